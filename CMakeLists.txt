@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.20)
+project(hatp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(HATP_WERROR "Treat warnings as errors" OFF)
+option(HATP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(CTest)
+
+find_package(pegtl 3.2 REQUIRED)
+find_package(fmt 9 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+find_package(Threads REQUIRED)
+
+set(HATP_WARNINGS -Wall -Wextra -Wpedantic)
+if(HATP_WERROR)
+  list(APPEND HATP_WARNINGS -Werror)
+endif()
+if(HATP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One object library per pipeline stage, so a stage and its tests build without the others.
+function(hatp_stage name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_library(hatp_${name} OBJECT ${sources})
+  target_include_directories(hatp_${name}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/include>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar)
+  target_compile_options(hatp_${name} PRIVATE ${HATP_WARNINGS})
+  set_target_properties(hatp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(hatp_${name} PRIVATE fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json Threads::Threads)
+endfunction()
+add_library(hatp STATIC)
+add_library(hatp::hatp ALIAS hatp)
+foreach(stage common parser semantics planner api)
+  hatp_stage(${stage})
+  if(TARGET hatp_${stage})
+    target_sources(hatp PRIVATE $<TARGET_OBJECTS:hatp_${stage}>)
+  endif()
+endforeach()
+target_include_directories(hatp PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(hatp PRIVATE fmt::fmt Threads::Threads)
+target_compile_features(hatp PUBLIC cxx_std_20)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
+add_executable(hatp_cli ${cli_sources})
+set_target_properties(hatp_cli PROPERTIES OUTPUT_NAME hatp)
+target_compile_options(hatp_cli PRIVATE ${HATP_WARNINGS})
+target_link_libraries(hatp_cli PRIVATE hatp::hatp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::LIBEDIT)
+
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS hatp EXPORT hatpTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS hatp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES src/include/hatp/hatp.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hatp)
+install(EXPORT hatpTargets NAMESPACE hatp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatp)
+configure_package_config_file(cmake/hatpConfig.cmake.in ${PROJECT_BINARY_DIR}/hatpConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatp)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hatpConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hatpConfig.cmake ${PROJECT_BINARY_DIR}/hatpConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatp)

@@ -1,0 +1,10 @@
+# Each bench/*.cpp is one benchmark program printing its figures.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(bench_${name} ${src})
+  target_compile_options(bench_${name} PRIVATE ${HATP_WARNINGS})
+  target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar)
+  target_link_libraries(bench_${name} PRIVATE hatp::hatp fmt::fmt taocpp::pegtl Threads::Threads)
+  target_compile_definitions(bench_${name} PRIVATE HATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,3 @@
+// Placeholder entry point, replaced by the command-line program proper.
+#include <hatp/hatp.hpp>
+int main() { return 0; }

@@ -1,0 +1,247 @@
+// hatp — the embedding API.
+//
+// This is the only header an embedder (and the `hatp` program) includes. It uses standard-library
+// types only: the parser, the checker's tables, the IR and the planner stay behind it. Nothing in
+// the library prints; diagnostics and results are values handed back to the caller, who decides
+// how to show them. There is no global state: several `Domain`s can be loaded and planned from
+// different threads at once (one `Domain` may be planned from several threads concurrently; the
+// host functions registered on it must then be thread-safe).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hatp {
+
+// ---------------------------------------------------------------------------------------------
+// Diagnostics
+
+enum class Severity : std::uint8_t { error, warning, note };
+
+// A half-open range of byte offsets into one file's text.
+struct Span {
+    std::uint32_t begin = 0;
+    std::uint32_t end = 0;
+};
+
+struct Note {
+    std::string message;
+    std::optional<Span> span;  // where the note points, if anywhere (e.g. a first declaration)
+};
+
+struct Diagnostic {
+    Severity severity = Severity::error;
+    std::string code;     // stable: E01xx syntax, E02xx names, E03xx types, E04xx agents/tasks,
+                          // E05xx problems/sweeps, Wxxxx warnings (docs/diagnostics.md)
+    std::string message;  // lowercase, no trailing period, code in backticks
+    Span span;
+    std::vector<Note> notes;
+    bool at_end_of_input = false;  // a syntax error at the very end (input may be incomplete)
+};
+
+// 1-based line and column (column counted in bytes) of a byte offset.
+struct LineColumn {
+    std::uint32_t line = 1;
+    std::uint32_t column = 1;
+};
+LineColumn line_column(std::string_view text, std::uint32_t byte_offset);
+// The same column counted in UTF-16 code units, 0-based (what LSP wants).
+std::uint32_t utf16_column(std::string_view text, std::uint32_t byte_offset);
+
+enum class DiagnosticStyle : std::uint8_t { human, gnu, json };
+
+// Renders diagnostics of one file. `human` draws the source line and a caret (with ANSI colour
+// when `colour` is set); `gnu` is one `FILE:LINE:COL: severity: message [CODE]` line each; `json`
+// is one JSON object per diagnostic, comma-separated, for the caller to wrap in an array.
+std::string render_diagnostics(const std::vector<Diagnostic>& diagnostics, std::string_view file_name,
+                               std::string_view text, DiagnosticStyle style, bool colour = false);
+
+// Sorts by position, errors before warnings at the same position.
+void sort_diagnostics(std::vector<Diagnostic>& diagnostics);
+
+// ---------------------------------------------------------------------------------------------
+// Policies (the planner's result), as data
+
+enum class BeliefModel : std::uint8_t { observed, omniscient };
+enum class AgentRole : std::uint8_t { robot, human };
+enum class StepKind : std::uint8_t { action, wait, idle, communicate };
+enum class FailureKind : std::uint8_t { NA, IDL, UNRESOLVED, LOOP, ERROR, LIMIT };
+enum class ChoiceKind : std::uint8_t { none, robot, human };
+
+const char* to_string(FailureKind kind);
+const char* to_string(BeliefModel model);
+
+// An attribute instance and a value, both as written in the domain (`balls(box1)`, `2`).
+struct InstanceValue {
+    std::string instance;
+    std::string value;
+};
+
+// A human-belief divergence: what the human believes versus the truth.
+struct Divergence {
+    std::string instance;
+    std::string believed;
+    std::string truth;
+};
+
+struct Step {
+    AgentRole agent = AgentRole::robot;
+    StepKind kind = StepKind::action;
+    std::string name;               // action name; empty for WAIT/IDLE/communicate
+    std::vector<std::string> args;  // action arguments as written
+    std::int64_t cost = 0;
+    std::vector<InstanceValue> payload;     // communicate: what is told, in divergence order
+    std::vector<Divergence> divergences;    // the human's divergences after this step
+    // `R:move(kitchen)`, `H:WAIT`, `R:IDLE`, `R:COM(stove=off,salt_in_pot=true)`
+    std::string text() const;
+};
+
+struct Failure {
+    FailureKind kind = FailureKind::NA;
+    std::string step;     // the failing step or task, e.g. `H:pour_pasta()`
+    std::string message;  // for ERROR and LIMIT: what happened
+};
+
+// A node is a run of consecutive steps; it ends in a leaf (success or failure) or in a choice
+// between children. A long plan without choices is one node, not a deep chain.
+struct PolicyNode {
+    std::vector<Step> steps;
+    ChoiceKind choice = ChoiceKind::none;
+    std::vector<std::uint32_t> children;  // indices into Policy::nodes
+    std::optional<std::uint32_t> selected;  // robot choice: the child the robot picks
+    std::optional<Failure> failure;         // a leaf that fails
+    bool solved = false;
+    double value = 0;  // cost of the steps of this node plus the value of what follows
+};
+
+struct PlanStats {
+    std::uint64_t nodes = 0;   // search nodes expanded
+    std::uint64_t states = 0;  // distinct search states interned
+    double millis = 0;
+};
+
+enum class PlanStatus : std::uint8_t { solved, unsolved, limit };
+
+struct Policy {
+    PlanStatus status = PlanStatus::unsolved;
+    std::optional<Failure> failure;  // the first failure met (planning.md §6) when not solved
+    double cost = 0;                 // the root's value
+    PlanStats stats;
+    std::vector<PolicyNode> nodes;
+    std::uint32_t root = 0;
+    std::vector<std::string> initial_divergences;  // before the first step, as `attr: believed (truth)`
+
+    // One string per branch, `plans` format (tools.md): at a solved robot choice only the
+    // selected child's branches; every branch elsewhere.
+    std::vector<std::string> plans() const;
+};
+
+enum class PolicyFormat : std::uint8_t { tree, plans, json, dot };
+std::string render_policy(const Policy& policy, PolicyFormat format);
+
+struct PlanOptions {
+    BeliefModel beliefs = BeliefModel::observed;
+    std::uint64_t max_nodes = 0;  // 0: no limit
+    double timeout_seconds = 0;   // 0: no limit
+};
+
+// ---------------------------------------------------------------------------------------------
+// Sweeps
+
+struct SweepRow {
+    std::uint64_t index = 0;
+    std::vector<std::string> dimension_values;
+    // Per model shown (in SweepResult::models order):
+    struct Outcome {
+        std::string result;  // `S` or the failure kind
+        bool communicates = false;
+        bool human_waits = false;
+        std::vector<std::string> plans;
+    };
+    std::vector<Outcome> outcomes;
+};
+
+struct SweepResult {
+    std::string name;
+    std::vector<std::string> dimension_headers;
+    std::vector<BeliefModel> models;
+    std::vector<SweepRow> rows;
+    double millis = 0;
+};
+
+enum class SweepFormat : std::uint8_t { table, tsv, json };
+std::string render_sweep(const SweepResult& result, SweepFormat format);
+
+struct SweepOptions {
+    std::vector<BeliefModel> models = {BeliefModel::omniscient, BeliefModel::observed};
+    unsigned jobs = 1;
+    std::uint64_t max_nodes = 0;
+    double timeout_seconds = 0;  // per problem
+    // Called after each problem (from the calling thread), with done and total counts.
+    std::function<void(std::uint64_t, std::uint64_t)> progress;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Domains
+
+// A host function for an `extern function` declaration: pure, takes and returns values as
+// 64-bit integers (bool as 0/1, constants as their ids from Domain::constant_id).
+using HostFunction = std::function<std::int64_t(const std::vector<std::int64_t>&)>;
+
+class Domain;
+
+struct LoadResult {
+    std::shared_ptr<Domain> domain;         // null when the text has errors
+    std::vector<Diagnostic> diagnostics;    // sorted; errors and warnings
+    std::string text;                       // the text that was read
+    bool unreadable = false;                // the file could not be read (message in io_error)
+    std::string io_error;
+    bool has_errors() const;
+};
+
+LoadResult load_file(const std::string& path);
+LoadResult load_string(std::string text);
+
+// A checked, compiled domain with its problems and sweeps. Immutable after loading, except for
+// registering host functions (do that before planning).
+class Domain {
+public:
+    ~Domain();
+    Domain(const Domain&) = delete;
+    Domain& operator=(const Domain&) = delete;
+
+    const std::string& name() const;
+    std::vector<std::string> problems() const;
+    std::vector<std::string> sweeps() const;
+    bool has_problem(std::string_view name) const;
+    bool has_sweep(std::string_view name) const;
+
+    // Registers the implementation of `extern function NAME`. Returns an error message when the
+    // name is not declared as an extern function, empty on success.
+    std::string register_function(std::string_view name, HostFunction function);
+    std::optional<std::int64_t> constant_id(std::string_view name) const;
+
+    Policy plan(std::string_view problem, const PlanOptions& options = {}) const;
+    SweepResult sweep(std::string_view sweep, const SweepOptions& options = {}) const;
+
+    std::string dump_ir() const;
+
+    struct Impl;
+    explicit Domain(std::unique_ptr<Impl> impl);
+    const Impl& impl() const { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+// The AST of a text, rendered (for `hatp dump --stage ast`); diagnostics are appended.
+std::string dump_ast(std::string_view text, std::vector<Diagnostic>& diagnostics);
+
+const char* version();
+
+} // namespace hatp

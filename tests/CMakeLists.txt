@@ -1,0 +1,21 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One test program per stage (tests/<stage>/*.cpp), linked against the whole library.
+function(hatp_test_program name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${name} ${sources})
+  target_compile_options(test_${name} PRIVATE ${HATP_WARNINGS})
+  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${name} PRIVATE hatp::hatp fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json Catch2::Catch2WithMain Threads::Threads)
+  target_compile_definitions(test_${name} PRIVATE
+    HATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HATP_BINARY="$<TARGET_FILE:hatp_cli>")
+  add_dependencies(test_${name} hatp_cli)
+  catch_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}: ")
+endfunction()
+foreach(group parser semantics planner sweep cli repl lsp)
+  hatp_test_program(${group})
+endforeach()
