@@ -1,0 +1,22 @@
+// The HATP/EHDA planner: from a compiled domain and one problem to a policy tree.
+//
+// `plan` explores the whole joint tree of the robot's and the human's refinements as
+// ../shared/spec/planning.md defines it, in either belief model, and returns the policy as the
+// public `hatp::Policy` data. It reads the IR only (never the AST), owns its search state, and
+// never prints. The IR is shared and immutable, so several plans may run at once.
+#pragma once
+
+#include "semantics/ir.hpp"
+
+#include <hatp/hatp.hpp>
+
+#include <vector>
+
+namespace hatp::planner {
+
+// `functions[i]` implements `domain.functions[i]` (an empty std::function: not provided; a call
+// then ends the branch with failure ERROR).
+Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
+            const std::vector<HostFunction>& functions);
+
+} // namespace hatp::planner
