@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Installs what hatp needs on Debian 12 and builds it.
+#
+#   bash scripts/setup.sh [--build-dir DIR] [--build-type TYPE] [--werror] [--sanitize] [--no-build]
+#
+# Packages are installed with apt only when one of them is missing, so re-runs are fast and work
+# offline. Run as root (or with sudo available). The default build goes to build/ (RelWithDebInfo),
+# where the program is build/hatp.
+set -euo pipefail
+
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="$repo_root/build"
+build_type="RelWithDebInfo"
+werror=OFF
+sanitize=OFF
+do_build=1
+
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --build-dir) build_dir="$2"; shift 2 ;;
+    --build-type) build_type="$2"; shift 2 ;;
+    --werror) werror=ON; shift ;;
+    --sanitize) sanitize=ON; shift ;;
+    --no-build) do_build=0; shift ;;
+    -h|--help) sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup.sh: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+
+# Build tools and libraries (the -dev packages carry the CMake configs), plus what the later
+# tests drive: tmux (REPL on a real terminal), neovim (LSP client) and graphviz (`--format svg`).
+packages=(
+  cmake ninja-build g++ pkg-config git
+  tao-pegtl-dev libfmt-dev catch2 libcli11-dev nlohmann-json3-dev libedit-dev
+  tmux neovim graphviz
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$package")
+  fi
+done
+
+if [[ ${#missing[@]} -gt 0 ]]; then
+  echo "setup.sh: installing ${missing[*]}"
+  as_root=()
+  if [[ $(id -u) -ne 0 ]]; then
+    if command -v sudo >/dev/null; then as_root=(sudo); else
+      echo "setup.sh: missing packages (${missing[*]}) and not root; run as root" >&2; exit 1
+    fi
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${as_root[@]}" apt-get update -q
+  "${as_root[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+[[ $do_build -eq 1 ]] || exit 0
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+# Options are passed explicitly every time so that an earlier configuration cached in the build
+# directory (say, -DHATP_WERROR=ON) does not leak into this one.
+cmake -S "$repo_root" -B "$build_dir" -G Ninja \
+  -DCMAKE_BUILD_TYPE="$build_type" -DHATP_WERROR="$werror" -DHATP_SANITIZE="$sanitize"
+cmake --build "$build_dir" -j "$jobs"
