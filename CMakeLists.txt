@@ -42,6 +42,7 @@ function(hatp_stage name)
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/include>
     PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar)
   target_compile_options(hatp_${name} PRIVATE ${HATP_WARNINGS})
+  target_compile_definitions(hatp_${name} PRIVATE HATP_VERSION="${PROJECT_VERSION}")
   set_target_properties(hatp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(hatp_${name} PRIVATE fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json Threads::Threads)
 endfunction()
