@@ -1,0 +1,100 @@
+// The helpers of cli.hpp: the subcommand registry, terminal detection and the shared ways of
+// reporting a file's diagnostics and choosing a problem or a sweep.
+#include "cli.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+namespace hatp::cli {
+namespace {
+
+// A function-local static, so that registrations from other files' static initialisers find it
+// constructed whatever the order those files are initialised in.
+std::vector<Subcommand>& registry() {
+    static std::vector<Subcommand> all;
+    return all;
+}
+
+} // namespace
+
+bool add_subcommand(Subcommand subcommand) {
+    registry().push_back(subcommand);
+    return true;
+}
+
+std::vector<Subcommand> subcommands() {
+    std::vector<Subcommand> sorted = registry();
+    std::sort(sorted.begin(), sorted.end(), [](const Subcommand& a, const Subcommand& b) {
+        return a.order != b.order ? a.order < b.order : std::string_view(a.name) < std::string_view(b.name);
+    });
+    return sorted;
+}
+
+bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }
+
+bool colour_on_stderr() {
+    const char* no_colour = std::getenv("NO_COLOR");
+    return stderr_is_terminal() && (no_colour == nullptr || *no_colour == '\0');
+}
+
+DiagnosticStyle default_diagnostic_style() {
+    return stderr_is_terminal() ? DiagnosticStyle::human : DiagnosticStyle::gnu;
+}
+
+void print_error(std::string_view message) {
+    std::string line = fmt::format("hatp: {}\n", message);
+    std::fputs(line.c_str(), stderr);
+}
+
+Loaded load_and_report(const std::string& path, DiagnosticStyle style) {
+    LoadResult result = load_file(path);
+    if (result.unreadable) {
+        print_error(result.io_error.empty() ? fmt::format("cannot read `{}`", path) : result.io_error);
+        return {nullptr, exit_usage};
+    }
+    if (!result.diagnostics.empty()) {
+        // JSON belongs on stdout as one array, which only `check` assembles; elsewhere the
+        // diagnostics are context for a human or an editor reading stderr.
+        const DiagnosticStyle shown = style == DiagnosticStyle::json ? DiagnosticStyle::gnu : style;
+        std::string text = render_diagnostics(result.diagnostics, path, result.text, shown, colour_on_stderr());
+        std::fputs(text.c_str(), stderr);
+    }
+    if (result.has_errors() || !result.domain) return {nullptr, exit_input_errors};
+    return {result.domain, exit_success};
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+    std::string list;
+    for (const std::string& name : names) {
+        if (!list.empty()) list += ", ";
+        list += fmt::format("`{}`", name);
+    }
+    return list;
+}
+
+std::optional<std::string> choose(std::string_view kind, std::string_view option, const std::string& requested,
+                                  const std::vector<std::string>& available, const std::string& file) {
+    if (!requested.empty()) {
+        if (std::find(available.begin(), available.end(), requested) != available.end()) return requested;
+        if (available.empty())
+            print_error(fmt::format("no {} `{}` in `{}`, which declares no {}", kind, requested, file, kind));
+        else
+            print_error(fmt::format("no {} `{}` in `{}`; choose one of {}", kind, requested, file,
+                                    quoted_list(available)));
+        return std::nullopt;
+    }
+    if (available.size() == 1) return available.front();
+    if (available.empty())
+        print_error(fmt::format("`{}` declares no {}", file, kind));
+    else
+        print_error(fmt::format("`{}` declares {} {}s; choose one with {}: {}", file, available.size(), kind, option,
+                                quoted_list(available)));
+    return std::nullopt;
+}
+
+} // namespace hatp::cli

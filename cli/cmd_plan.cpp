@@ -1,0 +1,173 @@
+// `hatp plan FILE [--problem NAME] [--beliefs observed|omniscient]
+//  [--format tree|plans|json|dot|svg] [--max-nodes N] [--timeout SECONDS]` (tools.md).
+//
+// The policy goes to stdout in the chosen format; when the problem is not solved, or a limit
+// stopped the search, one line on stderr says so. Exit code: 0 solved, 3 not solved, 4 limit
+// (and 1/2 as for every subcommand). `svg` is the `dot` rendering laid out by Graphviz.
+#include "cli.hpp"
+
+#include <fmt/format.h>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+extern char** environ;
+
+namespace hatp::cli {
+namespace {
+
+struct PlanCommandOptions {
+    std::string file;
+    std::string problem;
+    std::string beliefs = "observed";
+    std::string format = "tree";
+    std::uint64_t max_nodes = 0;
+    double timeout_seconds = 0;
+};
+
+// The path of `program` found in PATH, or empty.
+std::string find_in_path(std::string_view program) {
+    const char* path = std::getenv("PATH");
+    std::string_view dirs = path ? path : "";
+    while (!dirs.empty()) {
+        const auto colon = dirs.find(':');
+        std::string dir(dirs.substr(0, colon));
+        dirs = colon == std::string_view::npos ? std::string_view{} : dirs.substr(colon + 1);
+        if (dir.empty()) dir = ".";
+        std::string candidate = dir + "/" + std::string(program);
+        if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+    return {};
+}
+
+// Pipes DOT text through `dot -Tsvg`, whose output goes straight to our stdout. Writing all the
+// input first cannot deadlock: dot reads the whole graph before it writes anything, and its
+// output is not a pipe we would have to drain.
+bool write_svg(const std::string& dot_text) {
+    const std::string dot = find_in_path("dot");
+    if (dot.empty()) {
+        print_error("--format svg needs Graphviz's `dot` program, which is not installed "
+                    "(apt-get install graphviz); --format dot prints the graph itself");
+        return false;
+    }
+    int pipe_fds[2];
+    if (::pipe(pipe_fds) != 0) {
+        print_error(fmt::format("cannot run `dot`: {}", std::strerror(errno)));
+        return false;
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, pipe_fds[0], STDIN_FILENO);
+    posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
+    posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
+    std::string arg0 = "dot", arg1 = "-Tsvg";
+    char* argv[] = {arg0.data(), arg1.data(), nullptr};
+    std::fflush(stdout);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, dot.c_str(), &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(pipe_fds[0]);
+    if (spawned != 0) {
+        ::close(pipe_fds[1]);
+        print_error(fmt::format("cannot run `{}`: {}", dot, std::strerror(spawned)));
+        return false;
+    }
+    // If dot dies early, a write must fail with EPIPE rather than kill us with SIGPIPE.
+    void (*previous_handler)(int) = std::signal(SIGPIPE, SIG_IGN);
+    bool written = true;
+    for (std::size_t done = 0; done < dot_text.size();) {
+        const ssize_t n = ::write(pipe_fds[1], dot_text.data() + done, dot_text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            written = false;
+            break;
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    ::close(pipe_fds[1]);
+    std::signal(SIGPIPE, previous_handler);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (!written || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        print_error(fmt::format("`{} -Tsvg` failed on the plan's graph", dot));
+        return false;
+    }
+    return true;
+}
+
+std::string failure_text(const Policy& policy) {
+    if (!policy.failure) return "";
+    const Failure& failure = *policy.failure;
+    std::string text = to_string(failure.kind);
+    if (!failure.step.empty()) text += fmt::format(" at {}", failure.step);
+    if (!failure.message.empty()) text += fmt::format(": {}", failure.message);
+    return text;
+}
+
+int run_plan(const PlanCommandOptions& options) {
+    const Loaded loaded = load_and_report(options.file, default_diagnostic_style());
+    if (!loaded.domain) return loaded.exit_code;
+    const Domain& domain = *loaded.domain;
+    const auto problem = choose("problem", "--problem", options.problem, domain.problems(), options.file);
+    if (!problem) return exit_usage;
+
+    PlanOptions plan_options;
+    plan_options.beliefs = options.beliefs == "omniscient" ? BeliefModel::omniscient : BeliefModel::observed;
+    plan_options.max_nodes = options.max_nodes;
+    plan_options.timeout_seconds = options.timeout_seconds;
+    const Policy policy = domain.plan(*problem, plan_options);
+
+    if (options.format == "svg") {
+        if (!write_svg(render_policy(policy, PolicyFormat::dot))) return exit_usage;
+    } else {
+        const PolicyFormat format = options.format == "plans"  ? PolicyFormat::plans
+                                    : options.format == "json" ? PolicyFormat::json
+                                    : options.format == "dot"  ? PolicyFormat::dot
+                                                               : PolicyFormat::tree;
+        std::string text = render_policy(policy, format);
+        if (!text.empty() && text.back() != '\n') text += '\n';
+        std::fputs(text.c_str(), stdout);
+    }
+
+    switch (policy.status) {
+    case PlanStatus::solved: return exit_success;
+    case PlanStatus::unsolved:
+        print_error(fmt::format("problem `{}` is not solved: {}", *problem, failure_text(policy)));
+        return exit_unsolved;
+    case PlanStatus::limit:
+        print_error(fmt::format("planning `{}` stopped at a limit: {}", *problem, failure_text(policy)));
+        return exit_limit;
+    }
+    return exit_unsolved;
+}
+
+void register_plan(CLI::App& app, int& exit_code) {
+    auto options = std::make_shared<PlanCommandOptions>();
+    CLI::App* command = app.add_subcommand("plan", "Plan one problem and print the robot's policy");
+    command->add_option("file", options->file, "The .hatp file")->required();
+    command->add_option("--problem", options->problem, "The problem to plan (default: the file's only problem)");
+    command->add_option("--beliefs", options->beliefs, "How the human's beliefs evolve: observed or omniscient")
+        ->check(CLI::IsMember({"observed", "omniscient"}))
+        ->capture_default_str();
+    command->add_option("--format", options->format, "tree, plans, json, dot, or svg (needs Graphviz)")
+        ->check(CLI::IsMember({"tree", "plans", "json", "dot", "svg"}))
+        ->capture_default_str();
+    command->add_option("--max-nodes", options->max_nodes, "Stop after expanding N search nodes (0: no limit)");
+    command->add_option("--timeout", options->timeout_seconds, "Stop after SECONDS (0: no limit)")
+        ->check(CLI::NonNegativeNumber);
+    command->callback([options, &exit_code] { exit_code = run_plan(*options); });
+}
+
+const bool registered = add_subcommand({"plan", 20, register_plan});
+
+} // namespace
+} // namespace hatp::cli
