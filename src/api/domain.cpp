@@ -1,10 +1,12 @@
 // The public API's loading and planning entry points: text → parse → check → IR, wrapped in a
 // `hatp::Domain`.
 #include "api/domain_impl.hpp"
+#include "api/pipeline.hpp"
 #include "parser/ast.hpp"
 #include "planner/planner.hpp"
 #include "semantics/check.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -17,11 +19,41 @@ bool LoadResult::has_errors() const {
     return false;
 }
 
+namespace {
+
+// After a syntax error, declarations that failed to parse are missing from the module; checker
+// diagnostics that only say something is missing or unknown would then be consequences of the
+// syntax error, not new mistakes, so they are left out (one mistake, one message).
+bool is_consequence_of_missing_declarations(const Diagnostic& d) {
+    static const char* const codes[] = {"E0201", "E0202", "E0203", "E0204", "E0206", "E0207", "E0401",
+                                        "E0402", "E0403", "E0405", "E0411", "E0501"};
+    if (d.severity == Severity::warning) return true;
+    for (const char* c : codes)
+        if (d.code == c) return true;
+    return false;
+}
+
+} // namespace
+
+sema::CompileResult parse_and_check(std::string_view text, std::vector<Diagnostic>& diagnostics) {
+    syntax::Module module = syntax::parse(text, diagnostics);
+    bool syntax_errors = std::any_of(diagnostics.begin(), diagnostics.end(),
+                                     [](const Diagnostic& d) { return d.severity == Severity::error; });
+    std::size_t first_checker_diagnostic = diagnostics.size();
+    sema::CompileResult compiled = sema::compile(module, diagnostics);
+    if (syntax_errors) {
+        compiled.domain.reset();
+        diagnostics.erase(std::remove_if(diagnostics.begin() + static_cast<std::ptrdiff_t>(first_checker_diagnostic),
+                                         diagnostics.end(), is_consequence_of_missing_declarations),
+                          diagnostics.end());
+    }
+    sort_diagnostics(diagnostics);
+    return compiled;
+}
+
 LoadResult load_string(std::string text) {
     LoadResult result;
-    syntax::Module module = syntax::parse(text, result.diagnostics);
-    sema::CompileResult compiled = sema::compile(module, result.diagnostics);
-    sort_diagnostics(result.diagnostics);
+    sema::CompileResult compiled = parse_and_check(text, result.diagnostics);
     result.text = std::move(text);
     if (compiled.domain && !result.has_errors()) {
         auto impl = std::make_unique<Domain::Impl>();

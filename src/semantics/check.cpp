@@ -182,7 +182,7 @@ private:
     // ---- symbols -----------------------------------------------------------------------
     std::int32_t add_symbol(SymbolKind kind, const syntax::Name& name, Span decl_span, std::string detail,
                             std::string doc) {
-        index_.symbols.push_back({kind, name.text, name.span, decl_span, std::move(detail), std::move(doc)});
+        index_.symbols.push_back({kind, name.text, name.span, decl_span, std::move(detail), std::move(doc), Span{}});
         symbol_used_.push_back(false);
         return static_cast<std::int32_t>(index_.symbols.size() - 1);
     }
@@ -1167,6 +1167,7 @@ void Checker::lower_attributes() {
         static const char* obs[] = {"observable", "observable position", "inferable", "hidden"};
         detail += " : " + type_text(attr.type) + " " + obs[static_cast<int>(decl.observability)];
         index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
+        if (decl.location) index_.symbols[static_cast<std::size_t>(info->symbol)].location_span = decl.location->span;
         if (decl.observability == syntax::Observability::position) {
             if (position) {
                 auto& d = error("E0406", "a second position attribute `" + attr.name + "`: exactly one attribute is `observable position`", decl.observability_span);

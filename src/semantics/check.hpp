@@ -30,6 +30,7 @@ struct Symbol {
     Span decl_span;     // the whole declaration
     std::string detail; // a one-line signature, e.g. `attribute salt_in_pot : bool inferable at kitchen`
     std::string doc;    // its doc comment
+    Span location_span; // attributes with `at EXPR`: the location expression
 };
 
 struct SymbolIndex {

@@ -239,6 +239,35 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
+// ---------------------------------------------------------------------------------------------
+// Editor support: everything `check` finds, plus where each name is declared and used.
+
+struct SymbolInfo {
+    std::string name;
+    std::string kind;    // `place`, `attribute`, `action`, `task`, `method`, `parameter`, …
+    Span name_span;      // the declaring identifier
+    Span decl_span;      // the whole declaration
+    std::string detail;  // one-line signature; for attributes their type, observability and location
+    std::string doc;     // the `///` doc comment
+};
+
+struct SymbolReference {
+    Span span;
+    std::uint32_t symbol;  // index into Analysis::symbols
+};
+
+struct Analysis {
+    std::vector<Diagnostic> diagnostics;  // the same as load_string's
+    std::vector<SymbolInfo> symbols;
+    std::vector<SymbolReference> references;  // every use of a declared name, in source order
+};
+
+// Parses and checks without compiling a Domain; cheap enough to run on every keystroke.
+Analysis analyze(std::string_view text);
+
+// The language's reserved words (for completion and syntax colouring).
+const std::vector<std::string>& keywords();
+
 // The AST of a text, rendered (for `hatp dump --stage ast`); diagnostics are appended.
 std::string dump_ast(std::string_view text, std::vector<Diagnostic>& diagnostics);
 
