@@ -1,0 +1,381 @@
+// Text to AST: the only translation unit that instantiates the PEGTL grammar.
+//
+// One pass of `tao::pegtl::parse< grammar::file >` with
+//  - an *action* that records a flat CST node (cst.hpp) for each selected rule that matched,
+//    and reports the two error productions (`=` in a condition, `==` in an assignment);
+//  - a *control* that truncates the CST when a rule fails or is unwound (so backtracking and
+//    recovery leave no debris), keeps the "in action `move`" context stack, bounds the nesting
+//    depth of recursive rules, and turns every raised error into a Diagnostic with its code
+//    before `try_catch` swallows the exception at the next recovery point.
+// Then the CST is lowered to the AST (lower.cpp). Syntax diagnostics never throw out of here.
+#include "cst.hpp"
+
+#include "hatp_errors.hpp"
+#include "hatp_grammar.hpp"
+
+#include <parser/ast.hpp>
+
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace hatp::syntax {
+namespace {
+
+namespace pegtl = tao::pegtl;
+namespace g = hatp::grammar;
+using cst::NodeKind;
+
+// Past this depth of nested expressions/effects the parse stops with E0110, well before the
+// C++ stack is at risk (each level costs a few dozen PEGTL frames).
+constexpr std::uint32_t max_nesting = 256;
+// Past this many syntax errors, the rest of the file is not worth reading.
+constexpr std::size_t max_errors = 100;
+
+// ---------------------------------------------------------------------------------------------
+// Which rules make CST nodes
+
+template <typename Rule>
+constexpr NodeKind node_kind() {
+    // names: every role derives from `name` (types from `type_name`)
+    if constexpr (std::is_base_of_v<g::name, Rule> || std::is_base_of_v<g::type_name, Rule>) return NodeKind::name;
+    else if constexpr (std::is_base_of_v<g::integer_literal, Rule>) return NodeKind::integer;
+    else if constexpr (std::is_same_v<Rule, g::agent_kind> || std::is_same_v<Rule, g::cost_kind> || std::is_same_v<Rule, g::position_word>) return NodeKind::word;
+    else if constexpr (std::is_same_v<Rule, g::boolean_literal>) return NodeKind::boolean;
+    else if constexpr (std::is_same_v<Rule, g::self_ref>) return NodeKind::self;
+    else if constexpr (std::is_same_v<Rule, g::unary_operator> || std::is_same_v<Rule, g::multiplicative_operator> ||
+                       std::is_same_v<Rule, g::additive_operator> || std::is_same_v<Rule, g::comparison_operator> ||
+                       std::is_same_v<Rule, g::misused_assign_in_condition> || std::is_same_v<Rule, g::and_operator> ||
+                       std::is_same_v<Rule, g::or_operator> || std::is_same_v<Rule, g::effect_operator> ||
+                       std::is_same_v<Rule, g::init_operator>) return NodeKind::op;
+    else if constexpr (std::is_same_v<Rule, g::call_or_name>) return NodeKind::call;
+    else if constexpr (std::is_same_v<Rule, g::argument_list>) return NodeKind::argument_list;
+    else if constexpr (std::is_same_v<Rule, g::parenthesised>) return NodeKind::parenthesised;
+    else if constexpr (std::is_same_v<Rule, g::quantifier>) return NodeKind::quantifier;
+    else if constexpr (std::is_same_v<Rule, g::negated>) return NodeKind::negated;
+    else if constexpr (std::is_same_v<Rule, g::product>) return NodeKind::product;
+    else if constexpr (std::is_same_v<Rule, g::sum>) return NodeKind::sum;
+    else if constexpr (std::is_same_v<Rule, g::comparison>) return NodeKind::comparison;
+    else if constexpr (std::is_same_v<Rule, g::conjunction>) return NodeKind::conjunction;
+    else if constexpr (std::is_base_of_v<g::disjunction, Rule>) return NodeKind::disjunction;
+    else if constexpr (std::is_same_v<Rule, g::lvalue>) return NodeKind::lvalue;
+    else if constexpr (std::is_same_v<Rule, g::assignment_effect>) return NodeKind::assignment_effect;
+    else if constexpr (std::is_same_v<Rule, g::conditional_effect>) return NodeKind::conditional_effect;
+    else if constexpr (std::is_same_v<Rule, g::forall_effect>) return NodeKind::forall_effect;
+    else if constexpr (std::is_base_of_v<g::effect_block, Rule>) return NodeKind::effect_block;
+    else if constexpr (std::is_same_v<Rule, g::assignment>) return NodeKind::assignment;
+    else if constexpr (std::is_same_v<Rule, g::assignment_block>) return NodeKind::assignment_block;
+    else if constexpr (std::is_same_v<Rule, g::subtask_call>) return NodeKind::subtask_call;
+    else if constexpr (std::is_same_v<Rule, g::subtask_block>) return NodeKind::subtask_block;
+    else if constexpr (std::is_same_v<Rule, g::type_ref>) return NodeKind::type_ref;
+    else if constexpr (std::is_same_v<Rule, g::param>) return NodeKind::param;
+    else if constexpr (std::is_same_v<Rule, g::param_list>) return NodeKind::param_list;
+    else if constexpr (std::is_same_v<Rule, g::agent_list>) return NodeKind::agent_list;
+    else if constexpr (std::is_same_v<Rule, g::observable_clause>) return NodeKind::observable_clause;
+    else if constexpr (std::is_same_v<Rule, g::inferable_clause>) return NodeKind::inferable_clause;
+    else if constexpr (std::is_same_v<Rule, g::hidden_clause>) return NodeKind::hidden_clause;
+    else if constexpr (std::is_same_v<Rule, g::pre_clause>) return NodeKind::pre_clause;
+    else if constexpr (std::is_same_v<Rule, g::done_clause>) return NodeKind::done_clause;
+    else if constexpr (std::is_same_v<Rule, g::effect_clause>) return NodeKind::effect_clause;
+    else if constexpr (std::is_same_v<Rule, g::cost_clause>) return NodeKind::cost_clause;
+    else if constexpr (std::is_same_v<Rule, g::action_body>) return NodeKind::action_body;
+    else if constexpr (std::is_same_v<Rule, g::task_body>) return NodeKind::task_body;
+    else if constexpr (std::is_same_v<Rule, g::communicate_cost>) return NodeKind::communicate_cost;
+    else if constexpr (std::is_same_v<Rule, g::communicate_about>) return NodeKind::communicate_about;
+    else if constexpr (std::is_same_v<Rule, g::init_block>) return NodeKind::init_block;
+    else if constexpr (std::is_same_v<Rule, g::belief_block>) return NodeKind::belief_block;
+    else if constexpr (std::is_same_v<Rule, g::agenda_block>) return NodeKind::agenda_block;
+    else if constexpr (std::is_same_v<Rule, g::first_clause>) return NodeKind::first_clause;
+    else if constexpr (std::is_same_v<Rule, g::vary>) return NodeKind::vary;
+    else if constexpr (std::is_same_v<Rule, g::vary_first>) return NodeKind::vary_first;
+    else if constexpr (std::is_same_v<Rule, g::vary_belief>) return NodeKind::vary_belief;
+    else if constexpr (std::is_same_v<Rule, g::vary_truth>) return NodeKind::vary_truth;
+    else if constexpr (std::is_same_v<Rule, g::domain_decl>) return NodeKind::domain_decl;
+    else if constexpr (std::is_same_v<Rule, g::place_decl>) return NodeKind::place_decl;
+    else if constexpr (std::is_same_v<Rule, g::type_decl>) return NodeKind::type_decl;
+    else if constexpr (std::is_same_v<Rule, g::object_decl>) return NodeKind::object_decl;
+    else if constexpr (std::is_same_v<Rule, g::enum_decl>) return NodeKind::enum_decl;
+    else if constexpr (std::is_same_v<Rule, g::agent_decl>) return NodeKind::agent_decl;
+    else if constexpr (std::is_same_v<Rule, g::attribute_decl>) return NodeKind::attribute_decl;
+    else if constexpr (std::is_same_v<Rule, g::action_decl>) return NodeKind::action_decl;
+    else if constexpr (std::is_same_v<Rule, g::task_decl>) return NodeKind::task_decl;
+    else if constexpr (std::is_same_v<Rule, g::method_decl>) return NodeKind::method_decl;
+    else if constexpr (std::is_same_v<Rule, g::trigger_decl>) return NodeKind::trigger_decl;
+    else if constexpr (std::is_same_v<Rule, g::communicate_decl>) return NodeKind::communicate_decl;
+    else if constexpr (std::is_same_v<Rule, g::cost_decl>) return NodeKind::cost_decl;
+    else if constexpr (std::is_same_v<Rule, g::extern_decl>) return NodeKind::extern_decl;
+    else if constexpr (std::is_same_v<Rule, g::problem_decl>) return NodeKind::problem_decl;
+    else if constexpr (std::is_same_v<Rule, g::sweep_decl>) return NodeKind::sweep_decl;
+    else return NodeKind::none;
+}
+
+// Operator chains with a single operand add nothing: the operand stands for the chain.
+constexpr bool is_chain(NodeKind kind) {
+    return kind == NodeKind::product || kind == NodeKind::sum || kind == NodeKind::comparison ||
+           kind == NodeKind::conjunction || kind == NodeKind::disjunction;
+}
+
+// Rules that recurse: their nesting depth is bounded.
+template <typename Rule>
+constexpr bool nesting_guarded = std::is_base_of_v<g::disjunction, Rule> || std::is_same_v<Rule, g::negated> ||
+                                 std::is_same_v<Rule, g::effect>;
+
+// Rules that never fail, so `must< R >` on them never raises (they need no message).
+template <typename Rule> struct never_fails : std::false_type {};
+template <> struct never_fails<g::sep> : std::true_type {};
+template <typename... R> struct never_fails<pegtl::opt<R...>> : std::true_type {};
+template <typename... R> struct never_fails<pegtl::star<R...>> : std::true_type {};
+template <typename Item> struct never_fails<g::block_items<Item>> : std::true_type {};
+
+// The rule behind the wrappers that only add padding or repetition.
+template <typename Rule> struct unwrapped { using type = Rule; };
+template <typename Rule> struct unwrapped<g::p<Rule>> : unwrapped<Rule> {};
+template <typename Rule> struct unwrapped<g::comma_list<Rule>> : unwrapped<Rule> {};
+
+// ---------------------------------------------------------------------------------------------
+// Parse state
+
+struct Context {
+    const g::context_entry* entry;
+    std::string_view name;
+};
+
+// Thrown (not a parse_error, so no `try_catch` stops it) once there are too many errors.
+struct TooManyErrors {};
+
+struct State {
+    std::string_view text;
+    cst::Cst cst;
+    std::vector<std::uint32_t> marks;  // CST size at the start of each active rule
+    std::vector<Context> contexts;
+    std::uint32_t nesting = 0;
+    bool aborting = false;
+    std::vector<Diagnostic>& diagnostics;
+    std::size_t errors = 0;
+    // Offsets that already have an error: a second error at the same place is a consequence
+    // of the first (or the same error met again while backtracking), never news.
+    std::set<std::uint32_t> reported;
+    bool unterminated_comment = false;
+
+    State(std::string_view t, std::vector<Diagnostic>& d) : text(t), diagnostics(d) {}
+
+    std::uint32_t offset(const char* p) const { return static_cast<std::uint32_t>(p - text.data()); }
+
+    // Records a syntax error unless the same error at the same place is already known (the
+    // parser may pass over the same text twice while backtracking).
+    void report(const char* code, std::string message, std::uint32_t begin, std::uint32_t end) {
+        // After an unterminated comment ran to the end, whatever is missing there is implied.
+        if (unterminated_comment && begin >= text.size()) return;
+        if (!reported.insert(begin).second) return;
+        if (std::string_view(code) == g::code_unterminated_comment) unterminated_comment = true;
+        if (errors == max_errors) {
+            Diagnostic d;
+            d.code = g::code_too_many_errors;
+            d.message = "too many syntax errors, the rest of the file was not read";
+            d.span = {begin, begin};
+            d.at_end_of_input = false;
+            diagnostics.push_back(std::move(d));
+            ++errors;
+            aborting = true;
+            throw TooManyErrors{};
+        }
+        Diagnostic d;
+        d.severity = Severity::error;
+        d.code = code;
+        d.message = std::move(message);
+        d.span = {begin, end};
+        d.at_end_of_input = begin >= text.size();
+        diagnostics.push_back(std::move(d));
+        ++errors;
+    }
+
+    // ", in method `walk` of task `get_pasta`"
+    std::string context_suffix() const {
+        if (contexts.empty()) return {};
+        const Context& inner = contexts.back();
+        if (inner.entry->named != nullptr && inner.name.empty()) return {};  // the name is what is missing
+        std::string out = ", in ";
+        auto describe = [](const Context& c) {
+            if (c.entry->named != nullptr && !c.name.empty())
+                return std::string(c.entry->named) + " `" + std::string(c.name) + "`";
+            return std::string(c.entry->unnamed);
+        };
+        out += describe(inner);
+        if (contexts.size() >= 2) out += " of " + describe(contexts[contexts.size() - 2]);
+        return out;
+    }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Action: record CST nodes, name contexts, report error productions
+
+template <typename Rule>
+struct record_node {
+    template <typename ActionInput>
+    static void apply(const ActionInput& in, State& st) {
+        constexpr NodeKind kind = node_kind<Rule>();
+        const auto begin = st.offset(in.begin());
+        const auto end = st.offset(in.end());
+        if constexpr (std::is_base_of_v<g::declared_name, Rule>) {
+            if (!st.contexts.empty() && st.contexts.back().name.empty())
+                st.contexts.back().name = st.text.substr(begin, end - begin);
+        }
+        if constexpr (std::is_same_v<Rule, g::misused_assign_in_condition>) {
+            st.report(g::code_misused_assign_in_condition, "expected `==` to compare, found `=`" + st.context_suffix(), begin, end);
+        }
+        if constexpr (std::is_same_v<Rule, g::effect_operator> || std::is_same_v<Rule, g::init_operator>) {
+            if (in.string_view() == "==")
+                st.report(g::code_misused_compare_in_assignment, "use `=` to assign, `==` compares" + st.context_suffix(), begin, end);
+        }
+        if constexpr (std::is_same_v<Rule, g::unterminated_block_comment>) {
+            // the comment's `/*` is just before the rest of the text that this rule swallowed
+            st.report(g::code_unterminated_comment, "unterminated block comment: `/*` without `*/`", begin - 2, begin);
+        }
+        if constexpr (kind != NodeKind::none) {
+            const std::uint32_t first = st.marks.back();
+            const auto here = static_cast<std::uint32_t>(st.cst.nodes.size());
+            if constexpr (is_chain(kind)) {
+                if (here - first <= 1) return;  // a lone operand
+            }
+            st.cst.nodes.push_back({begin, end, first, kind});
+        }
+    }
+};
+
+template <typename Rule>
+struct action : std::conditional_t<node_kind<Rule>() != NodeKind::none || std::is_base_of_v<g::declared_name, Rule> ||
+                                       std::is_same_v<Rule, g::misused_assign_in_condition> ||
+                                       std::is_same_v<Rule, g::unterminated_block_comment>,
+                                   record_node<Rule>, pegtl::nothing<Rule>> {};
+
+// ---------------------------------------------------------------------------------------------
+// Control
+
+template <typename Rule>
+struct control : pegtl::normal<Rule> {
+    template <typename ParseInput>
+    static void start(const ParseInput& in, State& st) {
+        if constexpr (nesting_guarded<Rule>) {
+            if (st.nesting >= max_nesting) {
+                const auto at = st.offset(in.current());
+                st.report(g::code_nesting_too_deep,
+                          "nesting too deep: more than " + std::to_string(max_nesting) +
+                              " levels of parentheses, operators or effects",
+                          at, at + 1);
+                throw pegtl::parse_error("nesting too deep", pegtl::position(at, 1, 1, std::string()));
+            }
+            ++st.nesting;
+        }
+        if constexpr (context_info_of().unnamed != nullptr) st.contexts.push_back({&g::context_info<Rule>, {}});
+        st.marks.push_back(static_cast<std::uint32_t>(st.cst.nodes.size()));
+    }
+
+    template <typename ParseInput>
+    static void success(const ParseInput&, State& st) {
+        leave(st, false);
+    }
+    template <typename ParseInput>
+    static void failure(const ParseInput&, State& st) {
+        leave(st, true);
+    }
+    template <typename ParseInput>
+    static void unwind(const ParseInput&, State& st) {
+        leave(st, !st.aborting);
+    }
+
+    template <typename ParseInput>
+    [[noreturn]] static void raise(const ParseInput& in, State& st) {
+        using Target = typename unwrapped<Rule>::type;
+        if constexpr (never_fails<Rule>::value) {
+            throw std::logic_error("a rule that cannot fail was raised");
+        } else {
+            constexpr g::error_entry entry = g::error_info<Rule>;
+            static_assert(entry.message != nullptr, "every rule that can raise needs an error_info entry");
+            const char* at = g::scan::skip_separators(in.current(), in.end());
+            const char* token_end = g::scan::token_end(at, in.end());
+            std::string message = entry.message;
+            if constexpr (std::is_base_of_v<g::name, Target>) {
+                std::string_view word(at, static_cast<std::size_t>(token_end - at));
+                if (at < in.end() && g::scan::is_word_start(*at) && g::scan::contains(g::reserved_words, word))
+                    message += ", found the reserved word `" + std::string(word) + "`";
+            }
+            message += st.context_suffix();
+            st.report(entry.code, std::move(message), st.offset(at), st.offset(token_end));
+            throw pegtl::parse_error(entry.message, pegtl::position(st.offset(at), 1, 1, std::string()));
+        }
+    }
+
+private:
+    static constexpr g::context_entry context_info_of() { return g::context_info<Rule>; }
+
+    static void leave(State& st, bool discard) {
+        if (discard) st.cst.nodes.resize(st.marks.back());
+        st.marks.pop_back();
+        if constexpr (context_info_of().unnamed != nullptr) st.contexts.pop_back();
+        if constexpr (nesting_guarded<Rule>) --st.nesting;
+    }
+};
+
+// A first pass over the raw bytes: the grammar only admits ASCII outside comments, but comments
+// may hold any UTF-8, and an editor must be told about bytes that are not UTF-8 at all.
+void check_utf8(std::string_view text, std::vector<Diagnostic>& diagnostics) {
+    std::size_t bad = 0;
+    std::uint32_t first_bad = 0;
+    for (std::size_t i = 0; i < text.size();) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        bool ok = len != 0 && i + len <= text.size();
+        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+        if (ok && len == 2) ok = c >= 0xC2;  // overlong
+        if (ok && len == 3) {
+            const auto c1 = static_cast<unsigned char>(text[i + 1]);
+            ok = !(c == 0xE0 && c1 < 0xA0) && !(c == 0xED && c1 >= 0xA0);  // overlong, surrogates
+        }
+        if (ok && len == 4) {
+            const auto c1 = static_cast<unsigned char>(text[i + 1]);
+            ok = !(c == 0xF0 && c1 < 0x90) && !(c == 0xF4 && c1 >= 0x90) && c <= 0xF4;
+        }
+        if (ok) {
+            i += len;
+        } else {
+            if (bad++ == 0) first_bad = static_cast<std::uint32_t>(i);
+            ++i;
+        }
+    }
+    if (bad == 0) return;
+    Diagnostic d;
+    d.code = g::code_invalid_utf8;
+    d.message = "the file is not valid UTF-8: " + std::to_string(bad) + (bad == 1 ? " byte" : " bytes") +
+                " cannot be decoded, the first one here";
+    d.span = {first_bad, first_bad + 1};
+    diagnostics.push_back(std::move(d));
+}
+
+} // namespace
+
+Module parse(std::string_view text, std::vector<Diagnostic>& diagnostics) {
+    // Spans are 32-bit; a longer text is refused outright rather than mis-addressed.
+    if (text.size() >= std::numeric_limits<std::uint32_t>::max()) {
+        Diagnostic d;
+        d.code = "E0100";
+        d.message = "the file is too large (4 GiB or more)";
+        diagnostics.push_back(std::move(d));
+        return {};
+    }
+    check_utf8(text, diagnostics);
+    State st(text, diagnostics);
+    pegtl::memory_input<pegtl::tracking_mode::lazy, pegtl::eol::lf_crlf> in(text.data(), text.size(), "");
+    try {
+        (void)pegtl::parse<g::file, action, control>(in, st);
+    } catch (const TooManyErrors&) {
+        // reported; keep what parsed so far
+    } catch (const pegtl::parse_error&) {
+        // already reported by control::raise (only reachable outside any recovery point)
+    }
+    return cst::lower(st.cst, text, diagnostics);
+}
+
+} // namespace hatp::syntax
