@@ -19,3 +19,9 @@ endfunction()
 foreach(group parser semantics planner sweep cli repl lsp)
   hatp_test_program(${group})
 endforeach()
+
+# The installed package: `cmake --install` and a separate project using find_package(hatp).
+add_test(NAME "install: find_package(hatp) consumer"
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test -DSANITIZE=${HATP_SANITIZE}
+    -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
