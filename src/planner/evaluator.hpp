@@ -1,0 +1,73 @@
+// Expression evaluation and action effects over the dense IR.
+//
+// The planner evaluates guards, preconditions, `done` conditions, subtask arguments, locations and
+// effects thousands of times per plan, always against a flat state (`const Value*` indexed by
+// instance) and a binding array of variable slots. Nothing here allocates on the hot path except
+// the effect write list, which the caller owns and reuses.
+//
+// Run-time errors of the domain (a value outside a parameter's type, an arithmetic overflow, two
+// assignments to one instance, an extern function without implementation, nesting too deep) are
+// thrown as `RuntimeError`; the planner catches them where a branch is computed and ends that
+// branch with failure ERROR.
+#pragma once
+
+#include "semantics/ir.hpp"
+
+#include <hatp/hatp.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hatp::planner {
+
+struct RuntimeError {
+    std::string message;
+};
+
+// One assignment an action makes, computed from the state the action is computed *from*.
+struct Write {
+    ir::InstanceId instance = 0;
+    ir::Effect::Kind kind = ir::Effect::Kind::assign;  // assign, add or subtract
+    ir::Value value = 0;                              // the right-hand side's value
+};
+
+class Evaluator {
+public:
+    Evaluator(const ir::Domain& domain, const std::vector<HostFunction>& functions);
+
+    ir::Value eval(ir::ExprId expr, const ir::Value* state, ir::Value* slots, ir::ConstId self);
+    // `no_expr` holds (absent `pre`/guards are true); callers handle absent `done` themselves.
+    bool holds(ir::ExprId expr, const ir::Value* state, ir::Value* slots, ir::ConstId self) {
+        return expr == ir::no_expr || eval(expr, state, slots, self) != 0;
+    }
+
+    // The writes of `action` computed from `from`, appended to `out` (cleared first). Throws on
+    // two writes to one instance.
+    void collect_writes(const ir::Action& action, const ir::Value* from, ir::Value* slots, ir::ConstId self,
+                        std::vector<Write>& out);
+    // Performs `writes` on `target` (`+=`/`-=` relative to the target's own value).
+    void perform(const std::vector<Write>& writes, std::vector<ir::Value>& target) const;
+
+    // The instance of attribute `attribute` with argument values `args` (throws when a value is
+    // outside its parameter's type).
+    ir::InstanceId instance_of(ir::AttrId attribute, const ir::Value* args, std::size_t count) const;
+
+    bool value_in_type(const ir::Type& type, ir::Value value) const;
+    std::string type_text(const ir::Type& type) const;
+    std::string value_text(ir::Value value) const;  // best effort, for messages
+
+private:
+    ir::Value eval_at(ir::ExprId expr, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
+    void collect_effect(std::int32_t effect, const ir::Value* from, ir::Value* slots, ir::ConstId self,
+                        std::vector<Write>& out, int depth);
+    [[noreturn]] void fail_at(const ir::Expr& expr, const std::string& what) const;
+
+    const ir::Domain& domain_;
+    const std::vector<HostFunction>& functions_;
+    std::vector<std::uint32_t> write_stamp_;  // per instance: the collect_writes call that wrote it
+    std::uint32_t write_generation_ = 0;
+    std::vector<std::int64_t> call_args_;     // scratch for extern calls
+};
+
+} // namespace hatp::planner

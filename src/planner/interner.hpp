@@ -1,0 +1,86 @@
+// Hash-consing of integer sequences: the planner's one storage primitive.
+//
+// World states, beliefs, calls (an action or task with argument values), agenda list cells and
+// whole search states are all short sequences of integers. Interning each gives it a dense id, so
+// equal things share storage and compare by id: agendas become persistent linked lists whose
+// cells are shared between every search state that holds them, and a search state costs a few
+// words no matter how large its agendas are. Open addressing over a flat pool keeps lookups free
+// of allocation.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hatp::planner {
+
+class SequenceInterner {
+public:
+    SequenceInterner() : table_(64, 0) { offsets_.push_back(0); }
+
+    // The id of the sequence `[data, data + size)`, adding it if new.
+    std::uint32_t intern(const std::int64_t* data, std::size_t size) {
+        const std::uint64_t h = hash(data, size);
+        std::size_t mask = table_.size() - 1;
+        std::size_t at = static_cast<std::size_t>(h) & mask;
+        while (const std::uint32_t entry = table_[at]) {
+            const std::uint32_t id = entry - 1;
+            if (hashes_[id] == h && equal(id, data, size)) return id;
+            at = (at + 1) & mask;
+        }
+        const auto id = static_cast<std::uint32_t>(hashes_.size());
+        pool_.insert(pool_.end(), data, data + size);
+        offsets_.push_back(pool_.size());
+        hashes_.push_back(h);
+        table_[at] = id + 1;
+        if (hashes_.size() * 2 > table_.size()) grow();
+        return id;
+    }
+    std::uint32_t intern(std::span<const std::int64_t> values) { return intern(values.data(), values.size()); }
+
+    // Valid until the next `intern`.
+    std::span<const std::int64_t> get(std::uint32_t id) const {
+        return {pool_.data() + offsets_[id], offsets_[id + 1] - offsets_[id]};
+    }
+    std::int64_t at(std::uint32_t id, std::size_t k) const { return pool_[offsets_[id] + k]; }
+    std::size_t size() const { return hashes_.size(); }
+    std::size_t bytes() const {
+        return pool_.capacity() * sizeof(std::int64_t) + offsets_.capacity() * sizeof(std::size_t) +
+               hashes_.capacity() * sizeof(std::uint64_t) + table_.capacity() * sizeof(std::uint32_t);
+    }
+
+private:
+    static std::uint64_t hash(const std::int64_t* data, std::size_t size) {
+        std::uint64_t h = 0x9e3779b97f4a7c15ull ^ size;
+        for (std::size_t k = 0; k < size; ++k) {
+            h ^= static_cast<std::uint64_t>(data[k]) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+            h *= 0xff51afd7ed558ccdull;
+        }
+        return h ^ (h >> 33);
+    }
+    bool equal(std::uint32_t id, const std::int64_t* data, std::size_t size) const {
+        const std::size_t begin = offsets_[id];
+        if (offsets_[id + 1] - begin != size) return false;
+        for (std::size_t k = 0; k < size; ++k)
+            if (pool_[begin + k] != data[k]) return false;
+        return true;
+    }
+    void grow() {
+        std::vector<std::uint32_t> bigger(table_.size() * 2, 0);
+        const std::size_t mask = bigger.size() - 1;
+        for (std::uint32_t id = 0; id < hashes_.size(); ++id) {
+            std::size_t at = static_cast<std::size_t>(hashes_[id]) & mask;
+            while (bigger[at]) at = (at + 1) & mask;
+            bigger[at] = id + 1;
+        }
+        table_.swap(bigger);
+    }
+
+    std::vector<std::int64_t> pool_;
+    std::vector<std::size_t> offsets_;
+    std::vector<std::uint64_t> hashes_;
+    std::vector<std::uint32_t> table_;  // id + 1; 0 is empty
+};
+
+} // namespace hatp::planner

@@ -1,0 +1,134 @@
+// The `json` rendering of a policy (tools.md): one object with status, failure, cost, stats,
+// root and plans. Nodes are runs of steps; a run that ends in a choice carries `choice`, `value`
+// and `children`. Written by hand with an explicit stack (nlohmann's serialiser recurses, and a
+// policy may nest choices deeply); nlohmann is used for string escaping only.
+#include "planner/render.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace hatp::render {
+
+namespace {
+
+std::string quoted(const std::string& text) { return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+const char* agent_name(AgentRole agent) { return agent == AgentRole::robot ? "robot" : "human"; }
+
+const char* kind_name(StepKind kind) {
+    switch (kind) {
+    case StepKind::action: return "action";
+    case StepKind::wait: return "wait";
+    case StepKind::idle: return "idle";
+    case StepKind::communicate: return "communicate";
+    }
+    return "action";
+}
+
+std::string failure_object(const Failure& failure) {
+    return std::string("{\"kind\":") + quoted(to_string(failure.kind)) + ",\"step\":" + quoted(failure.step) +
+           ",\"message\":" + quoted(failure.message) + "}";
+}
+
+void append_step(std::string& out, const Step& step) {
+    out += "{\"agent\":\"";
+    out += agent_name(step.agent);
+    out += "\",\"kind\":\"";
+    out += kind_name(step.kind);
+    out += "\",\"step\":" + quoted(step.text()) + ",\"cost\":" + std::to_string(step.cost) + ",\"payload\":[";
+    for (std::size_t k = 0; k < step.payload.size(); ++k) {
+        if (k) out += ',';
+        out += "{\"instance\":" + quoted(step.payload[k].instance) + ",\"value\":" + quoted(step.payload[k].value) + "}";
+    }
+    out += "],\"divergences\":[";
+    for (std::size_t k = 0; k < step.divergences.size(); ++k) {
+        if (k) out += ',';
+        out += "{\"instance\":" + quoted(step.divergences[k].instance) +
+               ",\"believed\":" + quoted(step.divergences[k].believed) +
+               ",\"truth\":" + quoted(step.divergences[k].truth) + "}";
+    }
+    out += "]}";
+}
+
+const char* choice_name(ChoiceKind kind) { return kind == ChoiceKind::robot ? "robot" : "human"; }
+
+} // namespace
+
+std::string json(const Policy& policy) {
+    std::string out = "{\"status\":\"";
+    out += status_name(policy.status);
+    out += "\",\"failure\":" + (policy.failure ? failure_object(*policy.failure) : std::string("null"));
+    out += ",\"cost\":" + number(policy.cost);
+    out += ",\"stats\":{\"nodes\":" + std::to_string(policy.stats.nodes) +
+           ",\"states\":" + std::to_string(policy.stats.states) + ",\"millis\":" + number(policy.stats.millis) + "}";
+    out += ",\"initial_divergences\":[";
+    for (std::size_t k = 0; k < policy.initial_divergences.size(); ++k) {
+        if (k) out += ',';
+        out += quoted(policy.initial_divergences[k]);
+    }
+    out += "],\"root\":";
+    if (policy.nodes.empty()) {
+        out += "null";
+    } else {
+        // Each item either opens a node, or closes the children array of one.
+        struct Item {
+            std::uint32_t node;
+            bool close;
+            bool comma;
+        };
+        std::vector<Item> stack{{policy.root, false, false}};
+        std::size_t written = 0;
+        bool truncated = false;
+        while (!stack.empty()) {
+            const Item item = stack.back();
+            stack.pop_back();
+            if (item.close) {
+                out += "]}";
+                continue;
+            }
+            if (item.comma) out += ',';
+            const PolicyNode& node = policy.nodes[item.node];
+            if (truncated) {
+                out += "{\"steps\":[],\"truncated\":true}";
+                continue;
+            }
+            out += "{\"steps\":[";
+            for (std::size_t k = 0; k < node.steps.size(); ++k) {
+                if (k) out += ',';
+                append_step(out, node.steps[k]);
+            }
+            written += node.steps.size() + 1;
+            truncated = written > max_lines;
+            out += "],\"solved\":";
+            out += node.solved ? "true" : "false";
+            out += ",\"value\":" + number(node.value);
+            if (node.failure) out += ",\"failure\":" + failure_object(*node.failure);
+            if (node.choice == ChoiceKind::none) {
+                out += '}';
+                continue;
+            }
+            out += ",\"choice\":\"";
+            out += choice_name(node.choice);
+            out += '"';
+            if (node.selected) {
+                for (std::size_t k = 0; k < node.children.size(); ++k)
+                    if (node.children[k] == *node.selected) out += ",\"selected\":" + std::to_string(k);
+            }
+            out += ",\"children\":[";
+            stack.push_back(Item{0, true, false});
+            for (std::size_t k = node.children.size(); k-- > 0;) stack.push_back(Item{node.children[k], false, k > 0});
+        }
+    }
+    out += ",\"plans\":[";
+    const auto branches = policy.plans();
+    for (std::size_t k = 0; k < branches.size(); ++k) {
+        if (k) out += ',';
+        out += quoted(branches[k]);
+    }
+    out += "]}\n";
+    return out;
+}
+
+} // namespace hatp::render

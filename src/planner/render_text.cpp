@@ -1,0 +1,228 @@
+// Textual views of a policy: `Step::text`, `Policy::plans`, the `tree` and `plans` renderings,
+// and the names of failure kinds and belief models (tools.md). Every walk over the policy uses an
+// explicit stack: a policy can be deep (long chains of choices) and must never exhaust the stack.
+#include "planner/render.hpp"
+
+#include <hatp/hatp.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hatp {
+
+const char* to_string(FailureKind kind) {
+    switch (kind) {
+    case FailureKind::NA: return "NA";
+    case FailureKind::IDL: return "IDL";
+    case FailureKind::UNRESOLVED: return "UNRESOLVED";
+    case FailureKind::LOOP: return "LOOP";
+    case FailureKind::ERROR: return "ERROR";
+    case FailureKind::LIMIT: return "LIMIT";
+    }
+    return "ERROR";
+}
+
+const char* to_string(BeliefModel model) {
+    switch (model) {
+    case BeliefModel::observed: return "observed";
+    case BeliefModel::omniscient: return "omniscient";
+    }
+    return "observed";
+}
+
+std::string Step::text() const {
+    std::string out = agent == AgentRole::robot ? "R:" : "H:";
+    switch (kind) {
+    case StepKind::wait: return out + "WAIT";
+    case StepKind::idle: return out + "IDLE";
+    case StepKind::communicate:
+        out += "COM(";
+        for (std::size_t k = 0; k < payload.size(); ++k) {
+            if (k) out += ',';
+            out += payload[k].instance;
+            out += '=';
+            out += payload[k].value;
+        }
+        return out + ")";
+    case StepKind::action: break;
+    }
+    out += name;
+    out += '(';
+    for (std::size_t k = 0; k < args.size(); ++k) {
+        if (k) out += ',';
+        out += args[k];
+    }
+    return out + ")";
+}
+
+std::vector<std::string> Policy::plans() const {
+    std::vector<std::string> out;
+    if (nodes.empty()) return out;
+    struct Item {
+        std::uint32_t node;
+        std::size_t prefix;
+    };
+    std::vector<Item> stack{{root, 0}};
+    std::string current;
+    while (!stack.empty()) {
+        const Item item = stack.back();
+        stack.pop_back();
+        if (out.size() >= render::max_branches) {
+            out.push_back("... (more branches omitted)");
+            break;
+        }
+        current.resize(item.prefix);
+        const PolicyNode& node = nodes[item.node];
+        for (const auto& step : node.steps) {
+            if (!current.empty()) current += ' ';
+            current += step.text();
+        }
+        if (node.choice == ChoiceKind::none || node.children.empty()) {
+            if (node.failure) {
+                if (!current.empty()) current += ' ';
+                current += "FAIL:";
+                current += to_string(node.failure->kind);
+            }
+            out.push_back(current);
+            continue;
+        }
+        // At a solved robot choice only the selected child's branches; every child elsewhere.
+        if (node.choice == ChoiceKind::robot && node.selected) {
+            stack.push_back(Item{*node.selected, current.size()});
+            continue;
+        }
+        for (std::size_t k = node.children.size(); k-- > 0;) stack.push_back(Item{node.children[k], current.size()});
+    }
+    return out;
+}
+
+namespace render {
+
+std::string number(double value) {
+    if (std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15)
+        return std::to_string(static_cast<long long>(value));
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
+const char* status_name(PlanStatus status) {
+    switch (status) {
+    case PlanStatus::solved: return "solved";
+    case PlanStatus::unsolved: return "unsolved";
+    case PlanStatus::limit: return "limit";
+    }
+    return "unsolved";
+}
+
+namespace {
+
+std::string divergence_text(const std::vector<Divergence>& divergences) {
+    std::string out;
+    for (std::size_t k = 0; k < divergences.size(); ++k) {
+        if (k) out += ", ";
+        out += divergences[k].instance + " = " + divergences[k].believed + " (truth " + divergences[k].truth + ")";
+    }
+    return out;
+}
+
+std::string failure_text(const Failure& failure) {
+    std::string out = std::string("FAIL:") + to_string(failure.kind);
+    if (!failure.step.empty()) out += " at " + failure.step;
+    if (!failure.message.empty()) out += " — " + failure.message;
+    return out;
+}
+
+} // namespace
+
+std::string tree(const Policy& policy) {
+    std::string out = status_name(policy.status);
+    out += ", cost " + number(policy.cost) + " (" + std::to_string(policy.stats.nodes) + " nodes, " +
+           std::to_string(policy.stats.states) + " states)\n";
+    if (policy.failure) out += "failure: " + failure_text(*policy.failure) + "\n";
+    out += "initial divergences: ";
+    if (policy.initial_divergences.empty()) out += "none";
+    for (std::size_t k = 0; k < policy.initial_divergences.size(); ++k) {
+        if (k) out += "; ";
+        out += policy.initial_divergences[k];
+    }
+    out += "\n";
+    if (policy.nodes.empty()) return out;
+
+    struct Item {
+        std::uint32_t node;
+        std::size_t depth;
+        std::string heading;  // the alternative's heading line, empty for the root
+    };
+    std::vector<Item> stack{{policy.root, 0, {}}};
+    std::size_t lines = 0;
+    while (!stack.empty()) {
+        Item item = std::move(stack.back());
+        stack.pop_back();
+        if (lines > max_lines) {
+            out += "... (output truncated)\n";
+            break;
+        }
+        const PolicyNode& node = policy.nodes[item.node];
+        const std::string indent(item.depth * 2, ' ');
+        const std::size_t body_depth = item.heading.empty() ? item.depth : item.depth + 1;
+        const std::string body(body_depth * 2, ' ');
+        if (!item.heading.empty()) {
+            out += indent + item.heading + "\n";
+            ++lines;
+        }
+        for (const auto& step : node.steps) {
+            out += body + step.text() + "  [cost " + std::to_string(step.cost) + "]";
+            if (!step.divergences.empty()) out += "  human believes " + divergence_text(step.divergences);
+            out += "\n";
+            ++lines;
+        }
+        if (node.choice == ChoiceKind::none) {
+            out += body + (node.failure ? failure_text(*node.failure) : std::string("success")) + "\n";
+            ++lines;
+            continue;
+        }
+        out += body + (node.choice == ChoiceKind::robot ? "robot choice" : "human choice") + ", value " +
+               number(node.value - [&] {
+                   double own = 0;
+                   for (const auto& step : node.steps) own += static_cast<double>(step.cost);
+                   return own;
+               }()) +
+               (node.solved ? "" : ", unsolved") + ":\n";
+        ++lines;
+        for (std::size_t k = node.children.size(); k-- > 0;) {
+            const PolicyNode& child = policy.nodes[node.children[k]];
+            std::string heading = "alternative " + std::to_string(k + 1);
+            if (node.selected && *node.selected == node.children[k]) heading += " (selected)";
+            heading += ", value " + number(child.value) + (child.solved ? "" : ", unsolved") + ":";
+            stack.push_back(Item{node.children[k], body_depth + 1, std::move(heading)});
+        }
+    }
+    return out;
+}
+
+std::string plans(const Policy& policy) {
+    std::string out;
+    for (const auto& line : policy.plans()) {
+        out += line;
+        out += '\n';
+    }
+    return out;
+}
+
+} // namespace render
+
+std::string render_policy(const Policy& policy, PolicyFormat format) {
+    switch (format) {
+    case PolicyFormat::tree: return render::tree(policy);
+    case PolicyFormat::plans: return render::plans(policy);
+    case PolicyFormat::json: return render::json(policy);
+    case PolicyFormat::dot: return render::dot(policy);
+    }
+    return render::tree(policy);
+}
+
+} // namespace hatp

@@ -1,0 +1,958 @@
+#include "planner/search.hpp"
+
+#include "planner/planner.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <unordered_map>
+#include <utility>
+
+namespace hatp::planner {
+
+using ir::Value;
+
+namespace {
+
+// Thrown from anywhere in the search when a limit is reached; caught once, in `run`.
+struct LimitReached {
+    std::string message;
+};
+
+// A refinement that expands more tasks than this on one path ends in ERROR (planning.md §3.5).
+constexpr std::uint32_t max_expansions = 10000;
+// Beyond these, a single refinement or communication search is cut short as a LIMIT: they keep a
+// pathological domain from running for ever when no limit was given.
+constexpr std::uint64_t max_refinement_alternatives = 1'000'000;
+constexpr std::uint64_t max_alignment_trials = 4'000'000;
+// Memory the search may use before it stops with LIMIT instead of being killed.
+constexpr std::size_t memory_budget = std::size_t{1} << 31;
+
+} // namespace
+
+Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
+               const std::vector<HostFunction>& functions)
+    : domain_(domain),
+      problem_(problem),
+      options_(options),
+      eval_(domain, functions),
+      observed_(options.beliefs == BeliefModel::observed),
+      started_(std::chrono::steady_clock::now()) {
+    const std::int64_t sentinel[2] = {-1, -1};
+    empty_list_ = lists_.intern(sentinel, 2);
+    list_length_.push_back(0);
+
+    role_of_constant_.assign(domain.constants.size(), -1);
+    role_of_constant_[static_cast<std::size_t>(domain.agent_constant[ir::robot])] = ir::robot;
+    role_of_constant_[static_cast<std::size_t>(domain.agent_constant[ir::human])] = ir::human;
+
+    for (std::size_t i = 0; i < domain.instances.size(); ++i) {
+        const auto& attribute = domain.attributes[static_cast<std::size_t>(domain.instances[i].attribute)];
+        if (attribute.observability == ir::Observability::position ||
+            (attribute.observability == ir::Observability::observable && domain.instances[i].location != ir::no_expr))
+            observable_.push_back(static_cast<ir::InstanceId>(i));
+    }
+    triggers_of_.resize(2);
+    for (std::size_t t = 0; t < domain.triggers.size(); ++t)
+        triggers_of_[static_cast<std::size_t>(domain.triggers[t].agent)].push_back(static_cast<std::int32_t>(t));
+
+    std::size_t slots = 1;
+    for (const auto& a : domain.actions) slots = std::max({slots, a.params.size(), static_cast<std::size_t>(a.slot_count)});
+    for (const auto& t : domain.tasks) slots = std::max({slots, t.params.size(), static_cast<std::size_t>(t.slot_count)});
+    for (const auto& t : domain.triggers) slots = std::max(slots, static_cast<std::size_t>(t.slot_count));
+    for (const auto& a : domain.attributes) slots = std::max(slots, a.params.size());
+    slots_.assign(slots + 1, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Limits
+
+void Search::tick() {
+    if ((++work_ & 1023) == 0) check_limits();
+}
+
+void Search::check_limits() {
+    if (options_.timeout_seconds > 0) {
+        const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
+        if (elapsed.count() > options_.timeout_seconds)
+            throw LimitReached{"timeout of " + std::to_string(options_.timeout_seconds) + " s reached"};
+    }
+    const std::size_t bytes = vectors_.bytes() + calls_.bytes() + lists_.bytes() + states_.bytes() +
+                              links_.capacity() * sizeof(Link) + steps_.capacity() * sizeof(StepRec) +
+                              frames_.capacity() * sizeof(Frame) + payloads_.capacity() * sizeof(payloads_[0]) +
+                              status_.capacity() * (sizeof(Status) + 2 * sizeof(std::uint32_t));
+    if (bytes > memory_budget) throw LimitReached{"memory budget of the search exhausted"};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Calls and agendas
+
+std::uint32_t Search::intern_call(bool is_action, std::int32_t target, const Value* args, std::size_t count) {
+    std::int64_t buffer[17];
+    std::vector<std::int64_t> many;
+    std::int64_t* out = buffer;
+    if (count + 1 > 17) {
+        many.resize(count + 1);
+        out = many.data();
+    }
+    out[0] = static_cast<std::int64_t>(target) * 2 + (is_action ? 1 : 0);
+    for (std::size_t k = 0; k < count; ++k) out[k + 1] = args[k];
+    return calls_.intern(out, count + 1);
+}
+
+std::uint32_t Search::cons(std::uint32_t call, std::uint32_t rest) {
+    const std::int64_t cell[2] = {call, rest};
+    const std::size_t before = lists_.size();
+    const std::uint32_t id = lists_.intern(cell, 2);
+    if (lists_.size() != before) list_length_.push_back(list_length_[rest] + 1);
+    return id;
+}
+
+std::pair<bool, std::int32_t> Search::load_call(std::uint32_t call) {
+    const auto seq = calls_.get(call);
+    for (std::size_t k = 1; k < seq.size(); ++k) slots_[k - 1] = seq[k];
+    return {(seq[0] & 1) != 0, static_cast<std::int32_t>(seq[0] >> 1)};
+}
+
+std::string Search::call_text(std::uint32_t call) const {
+    const auto seq = calls_.get(call);
+    const bool is_action = (seq[0] & 1) != 0;
+    const auto target = static_cast<std::size_t>(seq[0] >> 1);
+    const auto& params = is_action ? domain_.actions[target].params : domain_.tasks[target].params;
+    std::string text = is_action ? domain_.actions[target].name : domain_.tasks[target].name;
+    text += '(';
+    for (std::size_t k = 1; k < seq.size(); ++k) {
+        if (k > 1) text += ',';
+        text += k - 1 < params.size() ? domain_.value_text(params[k - 1].type, seq[k]) : std::to_string(seq[k]);
+    }
+    text += ')';
+    return text;
+}
+
+std::string Search::step_text(int agent, std::uint32_t call) const {
+    return (agent == ir::robot ? "R:" : "H:") + call_text(call);
+}
+
+// Prepends the body's calls, arguments evaluated in `state` with the current slots, to `rest`.
+std::uint32_t Search::push_subtasks(const std::vector<ir::Subtask>& body, const std::vector<Value>& state,
+                                    ir::ConstId self, std::uint32_t rest) {
+    // Evaluate every argument first (left to right), then build the list from its end.
+    std::vector<std::uint32_t> calls(body.size());
+    Value args[16];
+    for (std::size_t s = 0; s < body.size(); ++s) {
+        const auto& sub = body[s];
+        const auto& params = sub.is_action ? domain_.actions[static_cast<std::size_t>(sub.target)].params
+                                           : domain_.tasks[static_cast<std::size_t>(sub.target)].params;
+        const auto& name = sub.is_action ? domain_.actions[static_cast<std::size_t>(sub.target)].name
+                                         : domain_.tasks[static_cast<std::size_t>(sub.target)].name;
+        std::vector<Value> many;
+        Value* values = args;
+        if (sub.args.size() > 16) {
+            many.resize(sub.args.size());
+            values = many.data();
+        }
+        for (std::size_t k = 0; k < sub.args.size(); ++k) {
+            values[k] = eval_.eval(sub.args[k], state.data(), slots_.data(), self);
+            if (k < params.size() && !eval_.value_in_type(params[k].type, values[k]))
+                throw RuntimeError{"argument " + std::to_string(k + 1) + " of `" + name + "` is " +
+                                   eval_.value_text(values[k]) + ", outside its type `" +
+                                   eval_.type_text(params[k].type) + "`"};
+        }
+        calls[s] = intern_call(sub.is_action, sub.target, values, sub.args.size());
+    }
+    std::uint32_t list = rest;
+    for (std::size_t s = body.size(); s-- > 0;) list = cons(calls[s], list);
+    return list;
+}
+
+void Search::load_vector(std::uint32_t id, std::vector<Value>& out) const {
+    const auto seq = vectors_.get(id);
+    out.assign(seq.begin(), seq.end());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Refinement (planning.md §3)
+
+void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t agenda, bool other_empty,
+                    std::vector<Alt>& out) {
+    out.clear();
+    ancestors_.clear();
+    refine_stack_.clear();
+    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1});
+    const ir::ConstId self = domain_.agent_constant[agent];
+    while (!refine_stack_.empty()) {
+        RefineFrame frame = refine_stack_.back();
+        refine_stack_.pop_back();
+        if (frame.error >= 0) {
+            out.push_back(Alt{AltKind::error, frame.list, frame.error});
+            continue;
+        }
+        for (;;) {
+            tick();
+            if (frame.list == empty_list_) {
+                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1});
+                break;
+            }
+            // Leave the expansions the list has used up.
+            while (frame.ancestry >= 0 &&
+                   list_length_[frame.list] <= ancestors_[static_cast<std::size_t>(frame.ancestry)].region_end)
+                frame.ancestry = ancestors_[static_cast<std::size_t>(frame.ancestry)].parent;
+            const std::uint32_t call = head(frame.list);
+            try {
+                const auto [is_action, target] = load_call(call);
+                if (is_action) {
+                    const auto& action = domain_.actions[static_cast<std::size_t>(target)];
+                    if (action.done != ir::no_expr && eval_.holds(action.done, state.data(), slots_.data(), self)) {
+                        frame.list = tail(frame.list);
+                        continue;
+                    }
+                    out.push_back(Alt{AltKind::action, frame.list, -1});
+                    break;
+                }
+                const auto& task = domain_.tasks[static_cast<std::size_t>(target)];
+                if (task.done != ir::no_expr && eval_.holds(task.done, state.data(), slots_.data(), self)) {
+                    frame.list = tail(frame.list);
+                    continue;
+                }
+                for (std::int32_t a = frame.ancestry; a >= 0; a = ancestors_[static_cast<std::size_t>(a)].parent)
+                    if (ancestors_[static_cast<std::size_t>(a)].call == call)
+                        throw RuntimeError{"task `" + call_text(call) +
+                                           "` is expanded again before any action (recursion)"};
+                if (frame.expansions >= max_expansions)
+                    throw RuntimeError{"refinement expands more than " + std::to_string(max_expansions) +
+                                       " tasks before reaching an action (at `" + call_text(call) + "`)"};
+                const std::uint32_t rest = tail(frame.list);
+                method_frames_.clear();
+                for (const auto& method : task.methods) {
+                    load_call(call);
+                    RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1};
+                    try {
+                        if (!eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
+                        if (!method.body.empty()) {
+                            next.list = push_subtasks(method.body, state, self, rest);
+                            ancestors_.push_back(Ancestor{call, list_length_[rest], frame.ancestry});
+                            next.ancestry = static_cast<std::int32_t>(ancestors_.size() - 1);
+                        }
+                    } catch (const RuntimeError& e) {
+                        messages_.push_back(e.message);
+                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1)};
+                    }
+                    method_frames_.push_back(next);
+                }
+                if (method_frames_.empty()) {
+                    out.push_back(Alt{AltKind::no_method, frame.list, -1});
+                    break;
+                }
+                // Depth first, first method first: push in reverse.
+                for (std::size_t m = method_frames_.size(); m-- > 0;) refine_stack_.push_back(method_frames_[m]);
+                break;
+            } catch (const RuntimeError& e) {
+                messages_.push_back(e.message);
+                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1)});
+                break;
+            }
+        }
+        if (out.size() > max_refinement_alternatives)
+            throw LimitReached{"a refinement produced more than " + std::to_string(max_refinement_alternatives) +
+                               " alternatives"};
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Divergence (planning.md §5)
+
+bool Search::effects_differ(std::uint32_t call, const std::vector<Value>& truth, const std::vector<Value>& belief) {
+    const auto [is_action, target] = load_call(call);
+    const auto& action = domain_.actions[static_cast<std::size_t>(target)];
+    const ir::ConstId self = domain_.agent_constant[action.agent];
+    const bool pre_belief = eval_.holds(action.pre, belief.data(), slots_.data(), self);
+    load_call(call);
+    const bool pre_truth = eval_.holds(action.pre, truth.data(), slots_.data(), self);
+    if (pre_belief != pre_truth) return true;
+    if (!pre_belief) return false;
+    load_call(call);
+    eval_.collect_writes(action, belief.data(), slots_.data(), self, writes_b_);
+    load_call(call);
+    eval_.collect_writes(action, truth.data(), slots_.data(), self, writes_a_);
+    // Δ(T, X) = Δ(T, Y) exactly when X = Y, so compare the two results directly.
+    for (const auto* target_state : {&truth, &belief}) {
+        scratch_a_ = *target_state;
+        scratch_b_ = *target_state;
+        eval_.perform(writes_b_, scratch_a_);
+        eval_.perform(writes_a_, scratch_b_);
+        if (scratch_a_ != scratch_b_) return true;
+    }
+    return false;
+}
+
+bool Search::refinements_differ(const std::vector<Alt>& believed, const std::vector<Alt>& truthful,
+                                const std::vector<Value>& truth, const std::vector<Value>& belief) {
+    if (believed.size() != truthful.size()) return true;
+    for (std::size_t k = 0; k < believed.size(); ++k)
+        if (believed[k].kind != truthful[k].kind || believed[k].list != truthful[k].list) return true;
+    for (const auto& alt : believed)
+        if (alt.kind == AltKind::action && effects_differ(head(alt.list), truth, belief)) return true;
+    return false;
+}
+
+template <class StillDiffers>
+bool Search::minimal_alignment(const std::vector<Value>& truth, const std::vector<Value>& belief,
+                               StillDiffers still_differs, std::vector<ir::InstanceId>& chosen) {
+    chosen.clear();
+    if (!domain_.channel.exists) return false;
+    std::vector<ir::InstanceId> candidates;
+    for (std::size_t i = 0; i < truth.size(); ++i)
+        if (truth[i] != belief[i] && i < domain_.channel.about_instance.size() && domain_.channel.about_instance[i])
+            candidates.push_back(static_cast<ir::InstanceId>(i));
+    const std::size_t n = candidates.size();
+    std::vector<std::size_t> pick;
+    std::uint64_t trials = 0;
+    for (std::size_t size = 1; size <= n; ++size) {
+        pick.resize(size);
+        for (std::size_t k = 0; k < size; ++k) pick[k] = k;
+        for (;;) {
+            if (++trials > max_alignment_trials)
+                throw LimitReached{"the search for a minimal communication tried more than " +
+                                   std::to_string(max_alignment_trials) + " sets"};
+            tick();
+            aligned_ = belief;
+            for (const auto k : pick) aligned_[static_cast<std::size_t>(candidates[k])] = truth[static_cast<std::size_t>(candidates[k])];
+            if (!still_differs(aligned_)) {
+                for (const auto k : pick) chosen.push_back(candidates[k]);
+                return true;
+            }
+            // Next combination in lexicographic order.
+            std::size_t k = size;
+            while (k > 0 && pick[k - 1] == n - size + k - 1) --k;
+            if (k == 0) break;
+            ++pick[k - 1];
+            for (std::size_t j = k; j < size; ++j) pick[j] = pick[j - 1] + 1;
+        }
+    }
+    return false;
+}
+
+Search::StepRec Search::communication(const std::vector<ir::InstanceId>& chosen, const std::vector<Value>& truth,
+                                      std::vector<Value>& belief) {
+    StepRec step;
+    step.agent = ir::robot;
+    step.kind = StepKind::communicate;
+    step.cost = domain_.channel.cost;
+    step.payload_begin = static_cast<std::uint32_t>(payloads_.size());
+    for (const auto i : chosen) {
+        payloads_.emplace_back(i, truth[static_cast<std::size_t>(i)]);
+        belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
+    }
+    step.payload_end = static_cast<std::uint32_t>(payloads_.size());
+    step.truth = intern_vector(truth);
+    step.belief = intern_vector(belief);
+    return step;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Observation
+
+void Search::situation_assessment(const std::vector<Value>& truth, std::vector<Value>& belief) {
+    const Value here = truth[static_cast<std::size_t>(domain_.position_instance[ir::human])];
+    for (const auto i : observable_) {
+        const auto& instance = domain_.instances[static_cast<std::size_t>(i)];
+        Value location = truth[static_cast<std::size_t>(i)];
+        if (instance.location != ir::no_expr) {
+            for (std::size_t k = 0; k < instance.args.size(); ++k) slots_[k] = instance.args[k];
+            location = eval_.eval(instance.location, truth.data(), slots_.data(), domain_.agent_constant[ir::robot]);
+        }
+        // An agent as a location means where that agent is.
+        if (location >= 0 && location < static_cast<Value>(role_of_constant_.size()) &&
+            role_of_constant_[static_cast<std::size_t>(location)] >= 0)
+            location = truth[static_cast<std::size_t>(
+                domain_.position_instance[role_of_constant_[static_cast<std::size_t>(location)]])];
+        if (location == here) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
+    }
+}
+
+bool Search::copresent(const std::vector<Value>& truth) const {
+    return truth[static_cast<std::size_t>(domain_.position_instance[ir::robot])] ==
+           truth[static_cast<std::size_t>(domain_.position_instance[ir::human])];
+}
+
+// ---------------------------------------------------------------------------------------------
+// States and steps (planning.md §4)
+
+Search::Key Search::decode(std::uint32_t state) const {
+    const auto seq = states_.get(state);
+    Key key{};
+    key.truth = static_cast<std::uint32_t>(seq[0]);
+    key.belief = static_cast<std::uint32_t>(seq[1]);
+    key.agenda[0] = static_cast<std::uint32_t>(seq[2]);
+    key.agenda[1] = static_cast<std::uint32_t>(seq[3]);
+    key.turn = static_cast<int>(seq[4]);
+    key.inactive[0] = static_cast<int>(seq[5]);
+    key.inactive[1] = static_cast<int>(seq[6]);
+    return key;
+}
+
+std::uint32_t Search::intern_state(const Key& key) {
+    const std::int64_t seq[7] = {key.truth,    key.belief,      key.agenda[0],  key.agenda[1],
+                                 key.turn,     key.inactive[0], key.inactive[1]};
+    const std::uint32_t id = states_.intern(seq, 7);
+    if (id >= status_.size()) {
+        status_.push_back(Status::fresh);
+        depth_.push_back(0);
+        result_.push_back(0);
+    }
+    return id;
+}
+
+void Search::fail_edge(Edge& edge, FailureKind kind, std::string step, std::string message) {
+    failures_.push_back(FailureRec{kind, std::move(step), std::move(message)});
+    edge.outcome = Outcome::failure;
+    edge.target = static_cast<std::uint32_t>(failures_.size() - 1);
+}
+
+void Search::expand(std::uint32_t state, Expansion& out) {
+    out.has_pre_step = false;
+    out.pre_failure = -1;
+    out.edges.clear();
+    const Key key = decode(state);
+    if (key.turn == ir::human) human_turn(key, out);
+    else robot_turn(key, out);
+}
+
+void Search::human_turn(const Key& key, Expansion& out) {
+    load_vector(key.truth, truth_);
+    load_vector(key.belief, belief_);
+    Key current = key;
+    const bool other_empty = key.agenda[ir::robot] == empty_list_;
+    try {
+        refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_);
+        if (observed_) {
+            refine(ir::human, truth_, key.agenda[ir::human], other_empty, alts_truthful_);
+            if (refinements_differ(alts_believed_, alts_truthful_, truth_, belief_)) {
+                const bool found = minimal_alignment(
+                    truth_, belief_,
+                    [&](const std::vector<Value>& aligned) {
+                        refine(ir::human, aligned, key.agenda[ir::human], other_empty, alts_trial_);
+                        return refinements_differ(alts_trial_, alts_truthful_, truth_, aligned);
+                    },
+                    chosen_);
+                if (!found) {
+                    const Alt& first = alts_believed_.front();
+                    failures_.push_back(FailureRec{FailureKind::UNRESOLVED,
+                                                   first.kind == AltKind::action ? step_text(ir::human, head(first.list))
+                                                                                 : std::string("H:WAIT"),
+                                                   "the human's relevant belief divergence cannot be communicated"});
+                    out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+                    return;
+                }
+                out.has_pre_step = true;
+                out.pre_step = communication(chosen_, truth_, belief_);
+                current.belief = out.pre_step.belief;
+                current.inactive[ir::robot] = 0;  // a communication is a robot step that is neither WAIT nor IDLE
+                refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_);
+            }
+        }
+    } catch (const RuntimeError& e) {
+        failures_.push_back(FailureRec{FailureKind::ERROR, "H", e.message});
+        out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+        return;
+    }
+    const std::vector<Alt> alts = alts_believed_;  // the alternatives' own refinements reuse the buffers
+    out.edges.resize(alts.size());
+    for (std::size_t k = 0; k < alts.size(); ++k) take_human_alternative(current, alts[k], out.edges[k]);
+}
+
+void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) {
+    load_vector(key.truth, next_truth_);
+    load_vector(key.belief, next_belief_);
+    StepRec step;
+    step.agent = ir::human;
+    switch (alt.kind) {
+    case AltKind::both_empty:
+        edge.outcome = Outcome::success;
+        return;
+    case AltKind::error:
+        fail_edge(edge, FailureKind::ERROR, "H:" + call_text(head(alt.list)), messages_[static_cast<std::size_t>(alt.error)]);
+        return;
+    case AltKind::empty:
+        step.kind = StepKind::idle;
+        step.cost = domain_.idle_cost[ir::human];
+        finish_step(key, ir::human, step, true, next_truth_, next_belief_, alt.list, false, edge);
+        return;
+    case AltKind::no_method:
+        step.kind = StepKind::wait;
+        step.cost = domain_.wait_cost[ir::human];
+        finish_step(key, ir::human, step, true, next_truth_, next_belief_, alt.list, false, edge);
+        return;
+    case AltKind::action: break;
+    }
+    const std::uint32_t call = head(alt.list);
+    try {
+        const auto [is_action, target] = load_call(call);
+        const auto& action = domain_.actions[static_cast<std::size_t>(target)];
+        const ir::ConstId self = domain_.agent_constant[ir::human];
+        if (!eval_.holds(action.pre, next_belief_.data(), slots_.data(), self)) {
+            step.kind = StepKind::wait;
+            step.cost = domain_.wait_cost[ir::human];
+            finish_step(key, ir::human, step, true, next_truth_, next_belief_, alt.list, false, edge);
+            return;
+        }
+        load_call(call);
+        if (!eval_.holds(action.pre, next_truth_.data(), slots_.data(), self)) {
+            fail_edge(edge, FailureKind::NA, step_text(ir::human, call),
+                      "`" + call_text(call) + "` is not applicable in the true state");
+            return;
+        }
+        load_call(call);
+        eval_.collect_writes(action, next_belief_.data(), slots_.data(), self, writes_b_);
+        load_call(call);
+        eval_.collect_writes(action, next_truth_.data(), slots_.data(), self, writes_a_);
+        eval_.perform(writes_b_, next_belief_);
+        eval_.perform(writes_a_, next_truth_);
+        if (observed_) situation_assessment(next_truth_, next_belief_);
+        step.kind = StepKind::action;
+        step.call = call;
+        step.cost = action.cost;
+        finish_step(key, ir::human, step, false, next_truth_, next_belief_, tail(alt.list), false, edge);
+    } catch (const RuntimeError& e) {
+        fail_edge(edge, FailureKind::ERROR, step_text(ir::human, call), e.message);
+    }
+}
+
+void Search::robot_turn(const Key& key, Expansion& out) {
+    load_vector(key.truth, truth_);
+    try {
+        refine(ir::robot, truth_, key.agenda[ir::robot], key.agenda[ir::human] == empty_list_, alts_believed_);
+    } catch (const RuntimeError& e) {
+        failures_.push_back(FailureRec{FailureKind::ERROR, "R", e.message});
+        out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+        return;
+    }
+    const std::vector<Alt> alts = alts_believed_;
+    out.edges.resize(alts.size());
+    for (std::size_t k = 0; k < alts.size(); ++k) take_robot_alternative(key, alts[k], out.edges[k]);
+}
+
+void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) {
+    load_vector(key.truth, next_truth_);
+    load_vector(key.belief, next_belief_);
+    StepRec step;
+    step.agent = ir::robot;
+    switch (alt.kind) {
+    case AltKind::both_empty:
+        edge.outcome = Outcome::success;
+        return;
+    case AltKind::error:
+        fail_edge(edge, FailureKind::ERROR, "R:" + call_text(head(alt.list)), messages_[static_cast<std::size_t>(alt.error)]);
+        return;
+    case AltKind::empty:
+        step.kind = StepKind::idle;
+        step.cost = domain_.idle_cost[ir::robot];
+        finish_step(key, ir::robot, step, true, next_truth_, next_belief_, alt.list, false, edge);
+        return;
+    case AltKind::no_method:
+        step.kind = StepKind::wait;
+        step.cost = domain_.wait_cost[ir::robot];
+        finish_step(key, ir::robot, step, true, next_truth_, next_belief_, alt.list, false, edge);
+        return;
+    case AltKind::action: break;
+    }
+    const std::uint32_t call = head(alt.list);
+    try {
+        bool communicated = false;
+        if (observed_ && effects_differ(call, next_truth_, next_belief_)) {
+            const std::vector<Value> truth = next_truth_;
+            const bool found = minimal_alignment(
+                truth, next_belief_,
+                [&](const std::vector<Value>& aligned) { return effects_differ(call, truth, aligned); }, chosen_);
+            if (!found) {
+                fail_edge(edge, FailureKind::UNRESOLVED, step_text(ir::robot, call),
+                          "the effects of `" + call_text(call) +
+                              "` differ in the human's belief, and no communication can align them");
+                return;
+            }
+            edge.steps[0] = communication(chosen_, next_truth_, next_belief_);
+            edge.step_count = 1;
+            communicated = true;
+        }
+        const auto [is_action, target] = load_call(call);
+        const auto& action = domain_.actions[static_cast<std::size_t>(target)];
+        const ir::ConstId self = domain_.agent_constant[ir::robot];
+        if (!eval_.holds(action.pre, next_truth_.data(), slots_.data(), self)) {
+            step.kind = StepKind::wait;
+            step.cost = domain_.wait_cost[ir::robot];
+            finish_step(key, ir::robot, step, true, next_truth_, next_belief_, alt.list, communicated, edge);
+            return;
+        }
+        load_call(call);
+        if (!eval_.holds(action.pre, next_belief_.data(), slots_.data(), self)) {
+            fail_edge(edge, FailureKind::NA, step_text(ir::robot, call),
+                      "`" + call_text(call) + "` is not applicable in the human's belief");
+            return;
+        }
+        load_call(call);
+        eval_.collect_writes(action, next_truth_.data(), slots_.data(), self, writes_a_);
+        // The human's update is computed from its belief before the action.
+        load_call(call);
+        eval_.collect_writes(action, next_belief_.data(), slots_.data(), self, writes_b_);
+        eval_.perform(writes_a_, next_truth_);
+        // Co-presence is judged after the action: the human never sees the robot leave.
+        if (!observed_ || copresent(next_truth_)) eval_.perform(writes_b_, next_belief_);
+        if (observed_) situation_assessment(next_truth_, next_belief_);
+        step.kind = StepKind::action;
+        step.call = call;
+        step.cost = action.cost;
+        finish_step(key, ir::robot, step, false, next_truth_, next_belief_, tail(alt.list), communicated, edge);
+    } catch (const RuntimeError& e) {
+        edge.step_count = 0;
+        fail_edge(edge, FailureKind::ERROR, step_text(ir::robot, call), e.message);
+    }
+}
+
+void Search::finish_step(const Key& key, int actor, StepRec step, bool inactive, std::vector<Value>& truth,
+                         std::vector<Value>& belief, std::uint32_t actor_agenda, bool robot_communicated,
+                         Edge& edge) {
+    Key next = key;
+    next.agenda[actor] = actor_agenda;
+    step.truth = intern_vector(truth);
+    step.belief = intern_vector(belief);
+    edge.steps[edge.step_count++] = step;
+    if (robot_communicated) next.inactive[ir::robot] = 0;
+    next.inactive[actor] = inactive ? std::min(next.inactive[actor] + 1, 2) : 0;
+    // Triggers: for each agent, the first whose condition holds in its own belief.
+    try {
+        for (int agent : {ir::robot, ir::human}) {
+            const std::vector<Value>& view = agent == ir::robot ? truth : belief;
+            const ir::ConstId self = domain_.agent_constant[agent];
+            for (const auto t : triggers_of_[static_cast<std::size_t>(agent)]) {
+                const auto& trigger = domain_.triggers[static_cast<std::size_t>(t)];
+                if (!eval_.holds(trigger.condition, view.data(), slots_.data(), self)) continue;
+                next.agenda[agent] = push_subtasks(trigger.body, view, self, next.agenda[agent]);
+                break;
+            }
+        }
+    } catch (const RuntimeError& e) {
+        fail_edge(edge, FailureKind::ERROR, make_step(step).text(), e.message);
+        return;
+    }
+    if (next.inactive[ir::robot] >= 2 && next.inactive[ir::human] >= 2) {
+        fail_edge(edge, FailureKind::IDL, make_step(step).text(), "both agents are inactive");
+        return;
+    }
+    next.truth = step.truth;
+    next.belief = step.belief;
+    next.turn = 1 - actor;
+    edge.outcome = Outcome::child;
+    edge.target = intern_state(next);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chains and the depth-first search (planning.md §6)
+
+std::uint32_t Search::step_link(const StepRec& step, std::uint32_t next) {
+    steps_.push_back(step);
+    Link link;
+    link.kind = Link::Kind::step;
+    link.next = next;
+    link.ref = static_cast<std::uint32_t>(steps_.size() - 1);
+    link.value = static_cast<double>(step.cost) + links_[next].value;
+    link.solved = links_[next].solved;
+    link.first_failure = links_[next].first_failure;
+    links_.push_back(link);
+    return static_cast<std::uint32_t>(links_.size() - 1);
+}
+
+std::uint32_t Search::terminal_link(Link::Kind kind, std::uint32_t ref, bool solved) {
+    Link link;
+    link.kind = kind;
+    link.ref = ref;
+    link.solved = solved;
+    if (kind == Link::Kind::failure) link.first_failure = static_cast<std::int32_t>(ref);
+    links_.push_back(link);
+    return static_cast<std::uint32_t>(links_.size() - 1);
+}
+
+std::uint32_t Search::edge_chain(const Edge& edge, std::uint32_t rest) {
+    for (std::size_t k = edge.step_count; k-- > 0;) rest = step_link(edge.steps[k], rest);
+    return rest;
+}
+
+std::uint32_t Search::finish_frame(Frame& frame) {
+    const Expansion& e = frame.expansion;
+    std::uint32_t head_link = 0;
+    if (e.pre_failure >= 0) {
+        head_link = terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(e.pre_failure), false);
+    } else if (frame.heads.size() == 1) {
+        head_link = frame.heads[0];
+    } else {
+        const int turn = decode(frame.state).turn;
+        ChoiceRec choice;
+        choice.kind = turn == ir::robot ? ChoiceKind::robot : ChoiceKind::human;
+        choice.heads = frame.heads;
+        Link link;
+        link.kind = Link::Kind::choice;
+        if (choice.kind == ChoiceKind::robot) {
+            // The cheapest solved child (ties: the first); with none solved, the cheapest.
+            std::int32_t best = -1, cheapest = -1;
+            for (std::size_t k = 0; k < frame.heads.size(); ++k) {
+                const Link& child = links_[frame.heads[k]];
+                if (cheapest < 0 || child.value < links_[frame.heads[static_cast<std::size_t>(cheapest)]].value)
+                    cheapest = static_cast<std::int32_t>(k);
+                if (child.solved && (best < 0 || child.value < links_[frame.heads[static_cast<std::size_t>(best)]].value))
+                    best = static_cast<std::int32_t>(k);
+            }
+            choice.selected = best;
+            link.solved = best >= 0;
+            link.value = links_[frame.heads[static_cast<std::size_t>(best >= 0 ? best : cheapest)]].value;
+        } else {
+            double sum = 0;
+            link.solved = true;
+            for (const auto h : frame.heads) {
+                sum += links_[h].value;
+                link.solved = link.solved && links_[h].solved;
+            }
+            link.value = sum / static_cast<double>(frame.heads.size());
+        }
+        if (!link.solved) {
+            // A failure on an alternative's own first step comes first, in alternative order; then
+            // the alternatives' deeper failures, one alternative after the other.
+            for (std::size_t k = 0; k < frame.heads.size() && link.first_failure < 0; ++k)
+                if (frame.direct_failure[k]) link.first_failure = links_[frame.heads[k]].first_failure;
+            for (std::size_t k = 0; k < frame.heads.size() && link.first_failure < 0; ++k)
+                if (!links_[frame.heads[k]].solved) link.first_failure = links_[frame.heads[k]].first_failure;
+        }
+        choices_.push_back(std::move(choice));
+        link.ref = static_cast<std::uint32_t>(choices_.size() - 1);
+        links_.push_back(link);
+        head_link = static_cast<std::uint32_t>(links_.size() - 1);
+    }
+    if (e.has_pre_step) head_link = step_link(e.pre_step, head_link);
+    return head_link;
+}
+
+std::uint32_t Search::search_from(std::uint32_t root) {
+    auto push = [&](std::uint32_t state) {
+        if (options_.max_nodes > 0 && nodes_ >= options_.max_nodes)
+            throw LimitReached{"node limit of " + std::to_string(options_.max_nodes) + " reached"};
+        ++nodes_;
+        if ((nodes_ & 1023) == 0) check_limits();
+        frames_.emplace_back();
+        Frame& frame = frames_.back();
+        frame.state = state;
+        frame.min_loop = std::numeric_limits<std::uint32_t>::max();
+        status_[state] = Status::on_stack;
+        depth_[state] = static_cast<std::uint32_t>(frames_.size() - 1);
+        expand(state, frames_.back().expansion);
+    };
+    push(root);
+    std::uint32_t finished = 0;
+    while (!frames_.empty()) {
+        const std::size_t top = frames_.size() - 1;
+        Frame& frame = frames_[top];
+        const auto& edges = frame.expansion.edges;
+        if (frame.expansion.pre_failure < 0 && frame.next < edges.size()) {
+            const Edge& edge = edges[frame.next];
+            if (edge.outcome == Outcome::child) {
+                const std::uint32_t child = edge.target;
+                if (status_[child] == Status::on_stack) {
+                    failures_.push_back(FailureRec{FailureKind::LOOP,
+                                                   edge.step_count ? make_step(edge.steps[edge.step_count - 1]).text() : "",
+                                                   "the branch comes back to a state already on its path"});
+                    const std::uint32_t leaf =
+                        terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
+                    frame.heads.push_back(edge_chain(edge, leaf));
+                    frame.direct_failure.push_back(true);
+                    frame.min_loop = std::min(frame.min_loop, depth_[child]);
+                    ++frame.next;
+                } else if (status_[child] == Status::shared) {
+                    frame.heads.push_back(edge_chain(edge, result_[child]));
+                    frame.direct_failure.push_back(false);
+                    ++frame.next;
+                } else {
+                    push(child);  // invalidates `frame`
+                }
+                continue;
+            }
+            const std::uint32_t leaf = edge.outcome == Outcome::success
+                                           ? terminal_link(Link::Kind::success, 0, true)
+                                           : terminal_link(Link::Kind::failure, edge.target, false);
+            frame.heads.push_back(edge_chain(edge, leaf));
+            frame.direct_failure.push_back(edge.outcome == Outcome::failure);
+            ++frame.next;
+            continue;
+        }
+        // Every alternative is evaluated: this state's chain is complete.
+        const std::uint32_t result = finish_frame(frame);
+        const std::uint32_t state = frame.state;
+        const std::uint32_t depth = static_cast<std::uint32_t>(top);
+        const std::uint32_t min_loop = frame.min_loop;
+        result_[state] = result;
+        // A result that depended on a LOOP to a state above this one holds on this path only.
+        status_[state] = min_loop < depth ? Status::path_dependent : Status::shared;
+        frames_.pop_back();
+        finished = result;
+        if (!frames_.empty()) {
+            Frame& parent = frames_.back();
+            const Edge& edge = parent.expansion.edges[parent.next];
+            parent.heads.push_back(edge_chain(edge, result));
+            parent.direct_failure.push_back(false);
+            parent.min_loop = std::min(parent.min_loop, min_loop);
+            ++parent.next;
+        }
+    }
+    return finished;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The public policy
+
+Step Search::make_step(const StepRec& rec) const {
+    Step step;
+    step.agent = rec.agent == ir::robot ? AgentRole::robot : AgentRole::human;
+    step.kind = rec.kind;
+    step.cost = rec.cost;
+    if (rec.kind == StepKind::action) {
+        const auto seq = calls_.get(rec.call);
+        const auto& action = domain_.actions[static_cast<std::size_t>(seq[0] >> 1)];
+        step.name = action.name;
+        for (std::size_t k = 1; k < seq.size(); ++k)
+            step.args.push_back(k - 1 < action.params.size() ? domain_.value_text(action.params[k - 1].type, seq[k])
+                                                             : std::to_string(seq[k]));
+    }
+    for (auto p = rec.payload_begin; p < rec.payload_end; ++p)
+        step.payload.push_back(InstanceValue{domain_.instances[static_cast<std::size_t>(payloads_[p].first)].text,
+                                             domain_.value_text(payloads_[p].first, payloads_[p].second)});
+    if (rec.truth != rec.belief) {  // equal ids: equal vectors, no divergence
+        const auto truth = vectors_.get(rec.truth);
+        const auto belief = vectors_.get(rec.belief);
+        for (std::size_t i = 0; i < truth.size(); ++i)
+            if (truth[i] != belief[i])
+                step.divergences.push_back(Divergence{domain_.instances[i].text,
+                                                      domain_.value_text(static_cast<ir::InstanceId>(i), belief[i]),
+                                                      domain_.value_text(static_cast<ir::InstanceId>(i), truth[i])});
+    }
+    return step;
+}
+
+Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
+    Policy policy;
+    std::unordered_map<std::uint32_t, std::uint32_t> node_of_link;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pending;  // (chain head, node)
+    auto node_for = [&](std::uint32_t head_link) {
+        const auto found = node_of_link.find(head_link);
+        if (found != node_of_link.end()) return found->second;
+        const auto index = static_cast<std::uint32_t>(policy.nodes.size());
+        policy.nodes.emplace_back();
+        node_of_link.emplace(head_link, index);
+        pending.emplace_back(head_link, index);
+        return index;
+    };
+    policy.root = node_for(root_link);
+    while (!pending.empty()) {
+        const auto [head_link, index] = pending.back();
+        pending.pop_back();
+        std::uint32_t l = head_link;
+        std::vector<Step> steps;
+        while (links_[l].kind == Link::Kind::step) {
+            steps.push_back(make_step(steps_[links_[l].ref]));
+            l = links_[l].next;
+        }
+        const Link terminal = links_[l];
+        std::vector<std::uint32_t> children;
+        std::optional<std::uint32_t> selected;
+        std::optional<Failure> failure;
+        ChoiceKind kind = ChoiceKind::none;
+        if (terminal.kind == Link::Kind::failure) {
+            const FailureRec& f = failures_[terminal.ref];
+            failure = Failure{f.kind, f.step, f.message};
+        } else if (terminal.kind == Link::Kind::choice) {
+            const ChoiceRec& choice = choices_[terminal.ref];
+            kind = choice.kind;
+            for (const auto h : choice.heads) children.push_back(node_for(h));
+            if (choice.selected >= 0) selected = children[static_cast<std::size_t>(choice.selected)];
+        }
+        PolicyNode& node = policy.nodes[index];
+        node.steps = std::move(steps);
+        node.choice = kind;
+        node.children = std::move(children);
+        node.selected = selected;
+        node.failure = std::move(failure);
+        node.solved = links_[head_link].solved;
+        node.value = links_[head_link].value;
+    }
+    const Link& root = links_[root_link];
+    policy.cost = root.value;
+    policy.status = root.solved ? PlanStatus::solved : PlanStatus::unsolved;
+    if (!root.solved && root.first_failure >= 0) {
+        const FailureRec& f = failures_[static_cast<std::size_t>(root.first_failure)];
+        policy.failure = Failure{f.kind, f.step, f.message};
+    }
+    const Key key = decode(root_state);
+    const auto truth = vectors_.get(key.truth);
+    const auto belief = vectors_.get(key.belief);
+    for (std::size_t i = 0; i < truth.size(); ++i)
+        if (truth[i] != belief[i])
+            policy.initial_divergences.push_back(domain_.instances[i].text + ": " +
+                                                 domain_.value_text(static_cast<ir::InstanceId>(i), belief[i]) + " (" +
+                                                 domain_.value_text(static_cast<ir::InstanceId>(i), truth[i]) + ")");
+    return policy;
+}
+
+Policy Search::run() {
+    Policy policy;
+    try {
+        std::vector<Value> truth = problem_.truth;
+        truth.resize(domain_.instances.size(), 0);
+        std::vector<Value> belief = truth;
+        for (const auto& [instance, value] : problem_.human_belief) belief[static_cast<std::size_t>(instance)] = value;
+        std::optional<Failure> initial_error;
+        if (observed_) {
+            try {
+                situation_assessment(truth, belief);
+            } catch (const RuntimeError& e) {
+                initial_error = Failure{FailureKind::ERROR, "", e.message};
+            }
+        }
+        Key key{};
+        key.truth = intern_vector(truth);
+        key.belief = intern_vector(belief);
+        for (int agent : {ir::robot, ir::human}) {
+            std::uint32_t list = empty_list_;
+            const auto& agenda = problem_.agenda[agent];
+            for (std::size_t k = agenda.size(); k-- > 0;)
+                list = cons(intern_call(agenda[k].is_action, agenda[k].target, agenda[k].args.data(),
+                                        agenda[k].args.size()),
+                            list);
+            key.agenda[agent] = list;
+        }
+        key.turn = problem_.first;
+        const std::uint32_t root = intern_state(key);
+        std::uint32_t root_link = 0;
+        if (initial_error) {
+            failures_.push_back(FailureRec{initial_error->kind, initial_error->step, initial_error->message});
+            root_link = terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
+        } else {
+            root_link = search_from(root);
+        }
+        policy = build_policy(root_link, root);
+    } catch (const LimitReached& limit) {
+        policy = Policy{};
+        policy.status = PlanStatus::limit;
+        policy.failure = Failure{FailureKind::LIMIT, "", limit.message};
+        PolicyNode node;
+        node.failure = policy.failure;
+        policy.nodes.push_back(std::move(node));
+        policy.root = 0;
+    }
+    policy.stats.nodes = nodes_;
+    policy.stats.states = states_.size();
+    policy.stats.millis =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+    return policy;
+}
+
+Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
+            const std::vector<HostFunction>& functions) {
+    Search search(domain, problem, options, functions);
+    return search.run();
+}
+
+} // namespace hatp::planner

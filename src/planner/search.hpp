@@ -1,0 +1,202 @@
+// The search behind `planner::plan` (planning.md §3–§6).
+//
+// A search state is (truth, human belief, both agendas, who acts next, how many of each agent's
+// last steps were WAIT/IDLE), interned as a handful of ids: truths and beliefs are interned
+// vectors, agendas interned persistent lists of interned calls. The joint tree is explored
+// depth-first with an explicit stack; a state already evaluated is shared (DAG) unless its
+// result depended on a LOOP against a state outside its own subtree.
+//
+// Results are built bottom-up as *chains*: immutable linked cells (a step followed by the rest,
+// or a terminal: success, failure, choice). A state's result is the head of its chain, and a
+// parent's chain points into its child's, so a plan of 200,000 steps costs 200,000 cells and no
+// copying. `build_policy` turns the root chain into the public `Policy` (runs of steps between
+// choices).
+#pragma once
+
+#include "planner/evaluator.hpp"
+#include "planner/interner.hpp"
+#include "semantics/ir.hpp"
+
+#include <hatp/hatp.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hatp::planner {
+
+class Search {
+public:
+    Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
+           const std::vector<HostFunction>& functions);
+    Policy run();
+
+private:
+    // ---- refinement (§3)
+    enum class AltKind : std::uint8_t { empty, both_empty, action, no_method, error };
+    struct Alt {
+        AltKind kind = AltKind::empty;
+        std::uint32_t list = 0;   // the agenda as refined (for `action`: the action in front)
+        std::int32_t error = -1;  // index into messages_ for `error`
+    };
+    struct RefineFrame {
+        std::uint32_t list = 0;
+        std::int32_t ancestry = -1;  // innermost task expansion still in progress, or -1
+        std::uint32_t expansions = 0;
+        std::int32_t error = -1;     // a pending error alternative (a method whose guard failed to evaluate)
+    };
+    struct Ancestor {
+        std::uint32_t call = 0;
+        std::uint32_t region_end = 0;  // the expansion is in progress while the list is longer than this
+        std::int32_t parent = -1;
+    };
+    void refine(int agent, const std::vector<ir::Value>& state, std::uint32_t agenda, bool other_empty,
+                std::vector<Alt>& out);
+    bool refinements_differ(const std::vector<Alt>& believed, const std::vector<Alt>& truthful,
+                            const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
+    bool effects_differ(std::uint32_t call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
+    // The smallest set of communicable divergences (increasing size, then lexicographic) whose
+    // alignment makes `still_differs` false; false when there is none.
+    template <class StillDiffers>
+    bool minimal_alignment(const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief,
+                           StillDiffers still_differs, std::vector<ir::InstanceId>& chosen);
+
+    // ---- steps (§4)
+    struct StepRec {
+        std::uint8_t agent = 0;
+        StepKind kind = StepKind::action;
+        std::uint32_t call = 0;  // action steps: the call
+        std::uint32_t payload_begin = 0, payload_end = 0;
+        std::int64_t cost = 0;
+        std::uint32_t truth = 0, belief = 0;  // after the step
+    };
+    enum class Outcome : std::uint8_t { child, success, failure };
+    struct Edge {
+        StepRec steps[2];
+        std::uint8_t step_count = 0;
+        Outcome outcome = Outcome::success;
+        std::uint32_t target = 0;  // child: state id; failure: index into failures_
+    };
+    struct Expansion {
+        bool has_pre_step = false;  // the human-turn communication, before every alternative
+        StepRec pre_step;
+        std::int32_t pre_failure = -1;
+        std::vector<Edge> edges;
+    };
+    struct Key {
+        std::uint32_t truth, belief, agenda[2];
+        int turn;
+        int inactive[2];
+    };
+    Key decode(std::uint32_t state) const;
+    std::uint32_t intern_state(const Key& key);
+    void expand(std::uint32_t state, Expansion& out);
+    void human_turn(const Key& key, Expansion& out);
+    void robot_turn(const Key& key, Expansion& out);
+    void take_human_alternative(const Key& key, const Alt& alt, Edge& edge);
+    void take_robot_alternative(const Key& key, const Alt& alt, Edge& edge);
+    // Records the step, runs triggers and the deadlock check, and sets the edge's outcome.
+    void finish_step(const Key& key, int actor, StepRec step, bool inactive, std::vector<ir::Value>& truth,
+                     std::vector<ir::Value>& belief, std::uint32_t actor_agenda, bool robot_communicated, Edge& edge);
+    void fail_edge(Edge& edge, FailureKind kind, std::string step, std::string message = {});
+    void situation_assessment(const std::vector<ir::Value>& truth, std::vector<ir::Value>& belief);
+    bool copresent(const std::vector<ir::Value>& truth) const;
+    StepRec communication(const std::vector<ir::InstanceId>& chosen, const std::vector<ir::Value>& truth,
+                          std::vector<ir::Value>& belief);
+
+    // ---- calls and agendas
+    std::uint32_t intern_call(bool is_action, std::int32_t target, const ir::Value* args, std::size_t count);
+    std::uint32_t cons(std::uint32_t call, std::uint32_t tail);
+    std::uint32_t head(std::uint32_t list) const { return static_cast<std::uint32_t>(lists_.at(list, 0)); }
+    std::uint32_t tail(std::uint32_t list) const { return static_cast<std::uint32_t>(lists_.at(list, 1)); }
+    // Loads the call's arguments into slots 0..n-1; returns (is_action, target).
+    std::pair<bool, std::int32_t> load_call(std::uint32_t call);
+    std::uint32_t push_subtasks(const std::vector<ir::Subtask>& body, const std::vector<ir::Value>& state,
+                                ir::ConstId self, std::uint32_t rest);
+    std::string call_text(std::uint32_t call) const;
+    std::string step_text(int agent, std::uint32_t call) const;
+    std::uint32_t intern_vector(const std::vector<ir::Value>& v) { return vectors_.intern(v.data(), v.size()); }
+    void load_vector(std::uint32_t id, std::vector<ir::Value>& out) const;
+
+    // ---- results (§6)
+    struct Link {
+        enum class Kind : std::uint8_t { step, success, failure, choice } kind = Kind::success;
+        bool solved = false;
+        std::uint32_t next = 0;
+        std::uint32_t ref = 0;  // step: index into steps_; failure: failures_; choice: choices_
+        std::int32_t first_failure = -1;
+        double value = 0;
+    };
+    struct ChoiceRec {
+        ChoiceKind kind = ChoiceKind::none;
+        std::vector<std::uint32_t> heads;
+        std::int32_t selected = -1;
+    };
+    struct FailureRec {
+        FailureKind kind = FailureKind::NA;
+        std::string step;
+        std::string message;
+    };
+    struct Frame {
+        std::uint32_t state = 0;
+        std::uint32_t next = 0;
+        std::uint32_t min_loop = 0;  // the shallowest stack depth a LOOP below here went back to
+        Expansion expansion;
+        std::vector<std::uint32_t> heads;
+        std::vector<bool> direct_failure;
+    };
+    std::uint32_t step_link(const StepRec& step, std::uint32_t next);
+    std::uint32_t terminal_link(Link::Kind kind, std::uint32_t ref, bool solved);
+    std::uint32_t edge_chain(const Edge& edge, std::uint32_t tail);
+    std::uint32_t finish_frame(Frame& frame);
+    std::uint32_t search_from(std::uint32_t root);
+    Policy build_policy(std::uint32_t root_link, std::uint32_t root_state);
+    Step make_step(const StepRec& step) const;
+
+    // ---- limits
+    void tick();
+    void check_limits();
+
+    const ir::Domain& domain_;
+    const ir::Problem& problem_;
+    PlanOptions options_;
+    Evaluator eval_;
+    bool observed_;
+    std::chrono::steady_clock::time_point started_;
+
+    SequenceInterner vectors_, calls_, lists_, states_;
+    std::vector<std::uint32_t> list_length_;
+    std::uint32_t empty_list_ = 0;
+    std::vector<ir::InstanceId> observable_;        // instances situation assessment may update
+    std::vector<int> role_of_constant_;             // ConstId -> 0/1/-1
+    std::vector<std::vector<std::int32_t>> triggers_of_;  // per agent, trigger indices in order
+
+    enum class Status : std::uint8_t { fresh, on_stack, shared, path_dependent };
+    std::vector<Status> status_;
+    std::vector<std::uint32_t> depth_;
+    std::vector<std::uint32_t> result_;
+    std::vector<Frame> frames_;
+
+    std::vector<Link> links_;
+    std::vector<StepRec> steps_;
+    std::vector<ChoiceRec> choices_;
+    std::vector<FailureRec> failures_;
+    std::vector<std::pair<ir::InstanceId, ir::Value>> payloads_;
+    std::vector<std::string> messages_;
+
+    // Scratch, reused across steps (never held across a nested use).
+    std::vector<ir::Value> slots_;
+    std::vector<ir::Value> truth_, belief_, next_truth_, next_belief_, aligned_, scratch_a_, scratch_b_;
+    std::vector<Write> writes_a_, writes_b_;
+    std::vector<Alt> alts_believed_, alts_truthful_, alts_trial_;
+    std::vector<RefineFrame> refine_stack_;
+    std::vector<Ancestor> ancestors_;
+    std::vector<RefineFrame> method_frames_;
+    std::vector<ir::InstanceId> chosen_;
+
+    std::uint64_t nodes_ = 0;
+    std::uint64_t work_ = 0;
+};
+
+} // namespace hatp::planner
