@@ -203,6 +203,12 @@ private:
             s += (k ? " | " : "") + ir_->base_types[static_cast<std::size_t>(t.bases[k])].name;
         return s.empty() ? "?" : s;
     }
+    // "a `place`", "an `int`": the type with its article, for messages.
+    std::string a_type(const ir::Type& t) const {
+        std::string text = type_text(t);
+        bool vowel = !text.empty() && std::string_view("aeiou").find(text[0]) != std::string_view::npos;
+        return std::string(vowel ? "an `" : "a `") + text + "`";
+    }
     static ir::Type single(ir::BaseTypeId b) { return ir::Type{{b}}; }
     static bool overlaps(const ir::Type& a, const ir::Type& b) {
         if (a.bases.empty() || b.bases.empty()) return true;
@@ -1015,7 +1021,7 @@ std::int32_t Checker::compile_effect(const syntax::Effect& e, Scope& scope) {
                 return -1;
             }
         } else if (!overlaps(value.type, attr.type)) {
-            error("E0301", "cannot assign a `" + type_text(value.type) + "` to `" + attr.name + "`, which is `" +
+            error("E0301", "cannot assign " + a_type(value.type) + " to `" + attr.name + "`, which is `" +
                                type_text(attr.type) + "`", e.value.span);
             return -1;
         }
@@ -1201,8 +1207,8 @@ void Checker::lower_attributes() {
             Typed loc = compile_expr(*decl.location, scope);
             if (!loc.type.bases.empty() && !loc.type.contains(ir::type_place) && !loc.type.contains(ir::type_agent)) {
                 if (decl.observability == syntax::Observability::observable)
-                    report(Severity::warning, "W0002", "the location of observable attribute `" + attr.name + "` is a `" +
-                               type_text(loc.type) + "`, which can never be an agent's position: no one will ever see it",
+                    report(Severity::warning, "W0002", "the location of observable attribute `" + attr.name + "` is " +
+                               a_type(loc.type) + ", which can never be an agent's position: no one will ever see it",
                            decl.location->span);
                 else
                     error("E0301", "a location must be a `place` or an `agent`, found `" + type_text(loc.type) + "`", decl.location->span);
@@ -1505,12 +1511,15 @@ void Checker::lower_problems() {
         std::vector<bool> has_default(n, false);
         for (auto& [_, info] : attributes_) {
             if (!info.decl->default_value) continue;
+            const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info.id)];
+            // An invalid default is reported once; its instances count as given so the mistake
+            // is not reported again as missing values.
+            for (std::int32_t k = 0; k < attr.instance_count; ++k) has_default[static_cast<std::size_t>(attr.first_instance + k)] = true;
             auto v = constant_value(*info.decl->default_value);
             if (!v) continue;
-            const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info.id)];
             if (!value_in_type(attr.type, v->second, v->first)) {
                 if (p == problem_decls_.front())
-                    error("E0304", "the default of `" + attr.name + "` is not a `" + type_text(attr.type) + "`", info.decl->default_value->span);
+                    error("E0304", "the default of `" + attr.name + "` is not " + a_type(attr.type) + "", info.decl->default_value->span);
                 continue;
             }
             for (std::int32_t k = 0; k < attr.instance_count; ++k) {
@@ -1522,11 +1531,13 @@ void Checker::lower_problems() {
                           std::vector<Span>& seen_at, const char* where) -> std::optional<ir::InstanceId> {
             auto inst = constant_instance(as.target);
             auto v = constant_value(as.value);
+            if (inst && !v) seen[static_cast<std::size_t>(*inst)] = true;  // diagnosed: not also "missing"
             if (!inst || !v) return std::nullopt;
             const ir::Type& type = ir_->instance_type(*inst);
             if (!value_in_type(type, v->second, v->first)) {
-                error("E0304", "`" + ir_->instances[static_cast<std::size_t>(*inst)].text + "` is a `" + type_text(type) +
-                                   "`; this value is a `" + type_text(v->second) + "`", as.value.span);
+                error("E0304", "`" + ir_->instances[static_cast<std::size_t>(*inst)].text + "` is " + a_type(type) +
+                                   "; this value is " + a_type(v->second), as.value.span);
+                seen[static_cast<std::size_t>(*inst)] = true;
                 return std::nullopt;
             }
             auto i = static_cast<std::size_t>(*inst);
@@ -1553,7 +1564,7 @@ void Checker::lower_problems() {
         }
         std::vector<std::string> missing;
         for (std::size_t i = 0; i < n; ++i)
-            if (!set[i] && !has_default[i]) missing.push_back("`" + ir_->instances[i].text + "`");
+            if (!set[i] && !has_default[i] && !ir_->instance_type(static_cast<ir::InstanceId>(i)).bases.empty()) missing.push_back("`" + ir_->instances[i].text + "`");
         if (!missing.empty()) {
             std::string list;
             for (std::size_t k = 0; k < missing.size() && k < 8; ++k) list += (k ? ", " : "") + missing[k];
@@ -1710,7 +1721,8 @@ void Checker::warnings() {
 
     // Unused declarations: attributes, actions, tasks, types, enums and extern functions that
     // nothing refers to.
-    for (std::size_t s = 0; s < index_.symbols.size(); ++s) {
+    // Only in a file without errors: a declaration whose uses failed to check is not unused.
+    for (std::size_t s = 0; s < index_.symbols.size() && !errors_; ++s) {
         const Symbol& sym = index_.symbols[s];
         bool candidate = sym.kind == SymbolKind::attribute || sym.kind == SymbolKind::action || sym.kind == SymbolKind::task ||
                          sym.kind == SymbolKind::type || sym.kind == SymbolKind::enum_type || sym.kind == SymbolKind::function;
