@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -66,6 +67,28 @@ Loaded load_and_report(const std::string& path, DiagnosticStyle style) {
     }
     if (result.has_errors() || !result.domain) return {nullptr, exit_input_errors};
     return {result.domain, exit_success};
+}
+
+CLI::Validator whole_number() {
+    return CLI::Validator(
+        [](std::string& value) -> std::string {
+            const bool digits = !value.empty() && std::all_of(value.begin(), value.end(), [](char c) {
+                return c >= '0' && c <= '9';
+            });
+            return digits && value.size() <= 18 ? "" : fmt::format("`{}` is not a whole number (0 or more)", value);
+        },
+        "N");
+}
+
+CLI::Validator seconds() {
+    return CLI::Validator(
+        [](std::string& value) -> std::string {
+            char* end = nullptr;
+            const double parsed = std::strtod(value.c_str(), &end);
+            const bool valid = !value.empty() && end == value.c_str() + value.size() && std::isfinite(parsed) && parsed >= 0;
+            return valid ? "" : fmt::format("`{}` is not a number of seconds (0 or more)", value);
+        },
+        "SECONDS");
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {

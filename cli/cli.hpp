@@ -76,6 +76,11 @@ Loaded load_and_report(const std::string& path, DiagnosticStyle style);
 std::optional<std::string> choose(std::string_view kind, std::string_view option, const std::string& requested,
                                   const std::vector<std::string>& available, const std::string& file);
 
+// Option checks with messages a user can act on (CLI11's numeric ranges print their bounds
+// with 300 digits): a whole number, 0 or more; a number of seconds, 0 or more.
+CLI::Validator whole_number();
+CLI::Validator seconds();
+
 // `a, b, c`, each name in backticks.
 std::string quoted_list(const std::vector<std::string>& names);
 

@@ -161,9 +161,10 @@ void register_plan(CLI::App& app, int& exit_code) {
     command->add_option("--format", options->format, "tree, plans, json, dot, or svg (needs Graphviz)")
         ->check(CLI::IsMember({"tree", "plans", "json", "dot", "svg"}))
         ->capture_default_str();
-    command->add_option("--max-nodes", options->max_nodes, "Stop after expanding N search nodes (0: no limit)");
+    command->add_option("--max-nodes", options->max_nodes, "Stop after expanding N search nodes (0: no limit)")
+        ->check(whole_number());
     command->add_option("--timeout", options->timeout_seconds, "Stop after SECONDS (0: no limit)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(seconds());
     command->callback([options, &exit_code] { exit_code = run_plan(*options); });
 }
 

@@ -77,9 +77,10 @@ void register_sweep(CLI::App& app, int& exit_code) {
     command->add_option("--jobs,-j", options->jobs, "Problems planned in parallel; results do not depend on it")
         ->check(CLI::Range(1u, 1024u))
         ->capture_default_str();
-    command->add_option("--max-nodes", options->max_nodes, "Per problem: stop after N search nodes (0: no limit)");
+    command->add_option("--max-nodes", options->max_nodes, "Per problem: stop after N search nodes (0: no limit)")
+        ->check(whole_number());
     command->add_option("--timeout", options->timeout_seconds, "Per problem: stop after SECONDS (0: no limit)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(seconds());
     command->callback([options, &exit_code] { exit_code = run_sweep(*options); });
 }
 

@@ -7,6 +7,7 @@
 #include <hatp/hatp.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <regex>
 #include <sstream>
@@ -68,9 +69,13 @@ std::string single_problem_domain() {
     return text.substr(0, stuck) + text.substr(sweep);
 }
 
-// A syntax error on line 2 (a missing `;`) and an unknown name on line 4.
-const char* const broken_domain = "domain broken;\nplace kitchen room;\nagent robot controllable;\n"
-                                  "agent human uncontrollable;\nattribute at(a: agent) : plaec observable position;\n";
+// Two semantic errors: an unknown name on line 6 (`kitchn`) and an unknown agent on line 7.
+const char* const broken_domain = "domain broken;\nplace kitchen, room;\nagent robot controllable;\n"
+                                  "agent human uncontrollable;\nattribute at(a: agent) : place observable position;\n"
+                                  "attribute lit : bool observable at kitchn;\naction a() by robt { }\n";
+
+// A syntax error: the comma between the places is missing (line 2, column 15).
+const char* const syntax_error_domain = "domain typo;\nplace kitchen room;\n";
 
 const std::regex gnu_line(R"(^[^:\n]+:\d+:\d+: (error|warning|note): .+( \[[EW]\d{4}\])?$)");
 
@@ -124,6 +129,7 @@ TEST_CASE("usage errors exit 2 with a message on stderr and nothing on stdout") 
         {"plan", file, "--beliefs", "psychic"},      // unknown belief model
         {"plan", file, "--timeout", "-1"},           // negative timeout
         {"plan", file, "--max-nodes", "many"},       // not a number
+        {"plan", file, "--max-nodes", "-1"},         // negative: not "no limit", not a huge limit
         {"sweep", file, "--jobs", "0"},              // no workers
         {"dump", "--stage", "cst", file},            // unknown stage
         {"plan", file, "--problem", "easy", "--no-such-option"},
@@ -177,8 +183,13 @@ TEST_CASE("check: errors exit 1, reported as gnu lines on stderr when it is not 
         CHECK(std::regex_match(line, gnu_line));
         CHECK(line.rfind(file + ":", 0) == 0);
     }
-    CHECK(std::regex_search(r.err, std::regex(":2:\\d+: error: .*\\[E01\\d\\d\\]")));
-    CHECK(std::regex_search(r.err, std::regex(":5:\\d+: error: .*`plaec`.*\\[E02\\d\\d\\]")));
+    CHECK(contains(r.err, file + ":6:36: error: unknown name `kitchn` [E0201]"));
+    CHECK(std::regex_search(r.err, std::regex(":7:\\d+: error: .*`robt`.*\\[E02\\d\\d\\]")));
+
+    const std::string typo = dir.write("typo.hatp", syntax_error_domain);
+    const auto syntax = run_hatp({"check", typo});
+    CHECK(syntax.exit_code == 1);
+    CHECK(std::regex_search(syntax.err, std::regex(R"(typo\.hatp:2:15: error: .* \[E01\d\d\])")));
 }
 
 TEST_CASE("check: warnings alone exit 0") {
@@ -203,7 +214,7 @@ TEST_CASE("check: every file of the run is reported; an unreadable one makes the
 
     const auto three = run_hatp({"check", bad, missing, good});
     CHECK(three.exit_code == 2);
-    CHECK(contains(three.err, bad + ":2:"));
+    CHECK(contains(three.err, bad + ":6:"));
     CHECK(contains(three.err, "missing.hatp"));
 }
 
@@ -225,8 +236,13 @@ TEST_CASE("check --format json: one array on stdout covering all files, 1-based 
         CHECK(d["column"].get<int>() >= 1);
         CHECK(d["end_line"].get<int>() >= d["line"].get<int>());
     }
-    CHECK(array[0]["line"] == 2);
-    CHECK(array[0]["severity"] == "error");
+    const auto unknown_name = std::find_if(array.begin(), array.end(), [](const auto& d) { return d["code"] == "E0201"; });
+    REQUIRE(unknown_name != array.end());
+    CHECK((*unknown_name)["line"] == 6);
+    CHECK((*unknown_name)["column"] == 36);
+    CHECK((*unknown_name)["end_line"] == 6);
+    CHECK((*unknown_name)["end_column"] == 42);
+    CHECK((*unknown_name)["severity"] == "error");
 
     const auto clean = run_hatp({"check", "--format", "json", good});
     CHECK(clean.exit_code == 0);
@@ -238,10 +254,9 @@ TEST_CASE("check --format human: code, location, source line and caret; no colou
     const std::string file = dir.write("bad.hatp", broken_domain);
     const auto r = run_hatp({"check", "--format", "human", file});
     CHECK(r.exit_code == 1);
-    CHECK(std::regex_search(r.err, std::regex(R"(error\[E02\d\d\]: .*`plaec`)")));
-    CHECK(contains(r.err, "--> " + file + ":5:"));
-    CHECK(contains(r.err, "5 | attribute at(a: agent) : plaec observable position;"));
-    CHECK(std::regex_search(r.err, std::regex(R"(\|\s+\^{5}\n)")));
+    CHECK(contains(r.err, "error[E0201]: unknown name `kitchn`\n --> " + file + ":6:36\n"));
+    CHECK(contains(r.err, "6 | attribute lit : bool observable at kitchn;\n"
+                          "  |                                    ^^^^^^\n"));
     CHECK_FALSE(contains(r.err, "\x1b["));
 }
 
