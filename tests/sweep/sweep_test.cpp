@@ -79,7 +79,8 @@ TEST_CASE("problem n of a sweep takes the first dimension as its most significan
     REQUIRE(sweep.problem_count() == 24);
     CHECK(hatp::sweeps::digits(sweep, 0) == std::vector<std::size_t>{0, 0, 0, 0});
     CHECK(hatp::sweeps::digits(sweep, 1) == std::vector<std::size_t>{0, 0, 0, 1});
-    CHECK(hatp::sweeps::digits(sweep, 13) == std::vector<std::size_t>{1, 0, 1, 1});
+    CHECK(hatp::sweeps::digits(sweep, 11) == std::vector<std::size_t>{1, 0, 1, 1});  // 11 = 1·8 + 0·4 + 1·2 + 1
+    CHECK(hatp::sweeps::digits(sweep, 13) == std::vector<std::size_t>{1, 1, 0, 1});
     CHECK(hatp::sweeps::digits(sweep, 23) == std::vector<std::size_t>{2, 1, 1, 1});
 }
 
@@ -90,9 +91,9 @@ TEST_CASE("an instantiated problem applies truth, then belief, then first", "[sw
     const hatp::ir::InstanceId at_r = instance_named(ir, "at(r)");
     const hatp::ir::InstanceId flag = instance_named(ir, "flag");
 
-    // 13 = digits {1, 0, 1, 1}: at(r) = b, the human believes at(r) = c, h first, flag = false.
-    const hatp::ir::Problem problem = hatp::sweeps::instantiate(ir, sweep, 13);
-    CHECK(problem.name == "mixed[13]");
+    // 11 = digits {1, 0, 1, 1}: at(r) = b, the human believes at(r) = c, h first, flag = false.
+    const hatp::ir::Problem problem = hatp::sweeps::instantiate(ir, sweep, 11);
+    CHECK(problem.name == "mixed[11]");
     CHECK(problem.truth[static_cast<std::size_t>(at_r)] == constant_named(ir, "b"));
     CHECK(problem.truth[static_cast<std::size_t>(flag)] == 0);
     CHECK(problem.first == hatp::ir::human);
