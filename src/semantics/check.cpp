@@ -680,6 +680,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         ir::Expr node;
         node.op = Op::constant;
         node.value = v;
+        node.constant_type = t.bases.empty() ? ir::type_int : t.bases[0];
         out.id = emit(node, {}, e.span);
         out.type = std::move(t);
         out.is_constant = true;

@@ -91,7 +91,7 @@ public:
                 seq.push_back({static_cast<ExprId>(-static_cast<ExprId>(pieces_.size()) - 1), 0});
             };
             switch (e.op) {
-            case Expr::Op::constant: text(std::to_string(e.value)); break;
+            case Expr::Op::constant: text(d_.value_text(Type{{e.constant_type}}, e.value)); break;
             case Expr::Op::variable: text("$" + std::to_string(e.slot)); break;
             case Expr::Op::self: text("self"); break;
             case Expr::Op::read: text(d_.instances[static_cast<std::size_t>(e.value)].text); break;

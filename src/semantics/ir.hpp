@@ -110,6 +110,7 @@ struct Expr {
     std::int32_t first_child = 0;
     std::int32_t child_count = 0;
     std::int32_t quantifier_domain = 0;  // exists/forall: index into Domain::domains
+    BaseTypeId constant_type = type_int;  // constant: the value's base type (for printing only)
     std::uint32_t source_begin = 0;      // for run-time error messages
     std::uint32_t source_end = 0;
 };

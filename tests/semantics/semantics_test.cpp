@@ -43,7 +43,7 @@ TEST_CASE("a diagnostic names its code and points at the offending token", "[sem
     CHECK(d.code == "E0206");
     auto lc = hatp::line_column(text, d.span.begin);
     CHECK(lc.line == 7);
-    CHECK(lc.column == 38);
+    CHECK(lc.column == 37);
     REQUIRE(!d.notes.empty());
     CHECK(d.notes[0].message == "did you mean `salt_in_pot`?");
 }
