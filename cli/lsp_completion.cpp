@@ -127,6 +127,11 @@ public:
         if (!seen_.insert(std::string(word) + "\x01keyword").second) return;
         items_.push_back({{"label", word}, {"kind", 14}});  // Keyword
     }
+    // A parameter found in the text only (the analysis, when it has it, gives its type first).
+    void parameter(std::string_view name) {
+        if (!seen_.insert(std::string(name) + "\x01parameter").second) return;
+        items_.push_back({{"label", name}, {"kind", lsp_completion_kind("parameter")}});
+    }
     void keywords(std::initializer_list<std::string_view> words) {
         for (std::string_view word : words) keyword(word);
     }
@@ -165,9 +170,9 @@ public:
         // The word under the cursor is what the client filters on; the context is before it.
         std::uint32_t word_start = offset_;
         while (word_start > 0 && is_word_char(text_[word_start - 1])) --word_start;
-        const std::vector<Token> tokens = lex(text_.substr(0, word_start), &in_comment);
+        tokens_ = lex(text_.substr(0, word_start), &in_comment);
         if (in_comment) return Json::array();
-        context_ = cursor_context(tokens);
+        context_ = cursor_context(tokens_);
         if (context_.statement.empty()) {
             statement_start();
         } else {
@@ -275,6 +280,16 @@ private:
         items_.symbols({"parameter"}, [&](std::uint32_t, const SymbolInfo& s) {
             return s.name_span.begin >= context_.declaration_start && s.name_span.begin < offset_;
         });
+        // A declaration with a syntax error may be missing from the analysis; its parameters are
+        // still in the text (`(NAME :`, `, NAME :`, `exists NAME :`).
+        for (std::size_t i = 1; i + 1 < tokens_.size(); ++i) {
+            const Token& name = tokens_[i];
+            const std::string_view before = tokens_[i - 1].text;
+            if (name.offset < context_.declaration_start || !is_word_start(name.text.front())) continue;
+            if (tokens_[i + 1].text == ":" &&
+                (before == "(" || before == "," || before == "exists" || before == "forall"))
+                items_.parameter(name.text);
+        }
         const std::string_view declaration = context_.blocks.empty() ? context_.first() : context_.blocks.front().first();
         if (declaration == "action" || declaration == "task" || declaration == "trigger") items_.keyword("self");
         items_.keywords({"true", "false", "not", "and", "or", "exists", "forall"});
@@ -311,6 +326,7 @@ private:
 
     std::string_view text_;
     std::uint32_t offset_;
+    std::vector<Token> tokens_;  // the text before the word under the cursor
     ItemList items_;
     CursorContext context_;
 };
