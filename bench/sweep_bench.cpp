@@ -1,8 +1,9 @@
 // Times the example sweeps (the paper's experiment) in each belief model, single-threaded.
 //
-// Prints, per sweep and model: problems, milliseconds per sweep (best of several repetitions,
-// so a busy machine disturbs it less), problems per second, and the speed-up over the
-// reference implementation's per-problem time on this machine (docs/reproduction.md).
+// Prints, per sweep and belief model (and both together): plans made, milliseconds per sweep
+// (best of several repetitions, so a busy machine disturbs it less), plans per second, time per
+// problem, and the speed-up over the reference implementation's time per problem on this
+// machine (docs/reproduction.md).
 //
 //   bench_sweep_bench [REPETITIONS]      (default 10)
 #include <hatp/hatp.hpp>
@@ -13,31 +14,39 @@
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace {
+
+using hatp::BeliefModel;
 
 struct Case {
     const char* file;
     const char* sweep;
-    hatp::BeliefModel model;
-    double reference_ms_per_problem;  // the Python reference, measured on this machine
+    std::vector<BeliefModel> models;
+    const char* label;
+    // The Python reference's time per problem on this machine, summed over `models`.
+    double reference_ms_per_problem;
 };
 
-constexpr Case cases[] = {
-    {"cooking.hatp", "paper", hatp::BeliefModel::observed, 12.5},
-    {"cooking.hatp", "paper", hatp::BeliefModel::omniscient, 6.4},
-    {"box.hatp", "paper", hatp::BeliefModel::observed, 108.0},
-    {"box.hatp", "paper", hatp::BeliefModel::omniscient, 58.0},
-    {"box.hatp", "full", hatp::BeliefModel::observed, 108.0},
-    {"box.hatp", "full", hatp::BeliefModel::omniscient, 58.0},
+const Case cases[] = {
+    {"cooking.hatp", "paper", {BeliefModel::observed}, "observed", 12.5},
+    {"cooking.hatp", "paper", {BeliefModel::omniscient}, "omniscient", 6.4},
+    {"cooking.hatp", "paper", {BeliefModel::omniscient, BeliefModel::observed}, "both", 12.5 + 6.4},
+    {"box.hatp", "paper", {BeliefModel::observed}, "observed", 108.0},
+    {"box.hatp", "paper", {BeliefModel::omniscient}, "omniscient", 58.0},
+    {"box.hatp", "paper", {BeliefModel::omniscient, BeliefModel::observed}, "both", 108.0 + 58.0},
+    {"box.hatp", "full", {BeliefModel::observed}, "observed", 108.0},
+    {"box.hatp", "full", {BeliefModel::omniscient}, "omniscient", 58.0},
+    {"box.hatp", "full", {BeliefModel::omniscient, BeliefModel::observed}, "both", 108.0 + 58.0},
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
     const int repetitions = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
-    std::printf("%-8s %-6s %-11s %8s %12s %14s %12s %10s\n", "domain", "sweep", "beliefs", "problems", "ms/sweep",
-                "problems/s", "ms/problem", "speed-up");
+    std::printf("%-8s %-6s %-11s %8s %12s %14s %12s %10s\n", "domain", "sweep", "beliefs", "plans", "ms/sweep",
+                "plans/s", "ms/problem", "speed-up");
     int status = 0;
     for (const Case& c : cases) {
         const std::string path = std::string(HATP_SOURCE_DIR) + "/examples/" + c.file;
@@ -48,7 +57,7 @@ int main(int argc, char** argv) {
             continue;
         }
         hatp::SweepOptions options;
-        options.models = {c.model};
+        options.models = c.models;
         options.jobs = 1;
         double best_ms = std::numeric_limits<double>::infinity();
         std::size_t problems = 0;
@@ -59,9 +68,11 @@ int main(int argc, char** argv) {
             best_ms = std::min(best_ms, ms);
             problems = result.rows.size();
         }
+        // A plan is one problem in one model: "both" plans each problem twice.
+        const std::size_t plans = problems * c.models.size();
         const double per_problem = problems ? best_ms / static_cast<double>(problems) : 0;
         std::printf("%-8s %-6s %-11s %8zu %12.2f %14.0f %12.4f %9.0fx\n", loaded.domain->name().c_str(), c.sweep,
-                    hatp::to_string(c.model), problems, best_ms, problems / (best_ms / 1000.0), per_problem,
+                    c.label, plans, best_ms, plans / (best_ms / 1000.0), per_problem,
                     per_problem > 0 ? c.reference_ms_per_problem / per_problem : 0.0);
     }
     return status;
