@@ -1,0 +1,197 @@
+// Real editors against the editor support: Neovim's built-in LSP client talking to `hatp lsp`,
+// Vim loading editors/vim (filetype, syntax groups, `:make` into quickfix), and the VS Code
+// TextMate grammar checked by vscode-tmgrammar-test on the annotated files in
+// editors/vscode/test. A test whose editor or tool is not installed says so and passes (Catch2 2
+// has no "skipped" state); scripts/setup.sh installs neovim, so CI runs the Neovim test.
+#include "lsp_client.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using hatp_test::CommandResult;
+using hatp_test::Json;
+using hatp_test::on_path;
+using hatp_test::run_command;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh directory, removed with its content at the end of the test.
+struct ScratchDirectory {
+    fs::path path;
+    ScratchDirectory() {
+        std::random_device seed;
+        path = fs::temp_directory_path() / ("hatp-editor-test-" + std::to_string(seed()));
+        fs::create_directories(path);
+    }
+    ~ScratchDirectory() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+    std::string write(const std::string& name, const std::string& content) const {
+        std::ofstream(path / name, std::ios::binary) << content;
+        return (path / name).string();
+    }
+};
+
+Json read_json(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream content;
+    content << in.rdbuf();
+    return Json::parse(content.str(), nullptr, false);
+}
+
+// A domain with one error, after non-ASCII text on the same line, and a documented attribute.
+const std::string domain_with_error = R"(domain editors;
+place kitchen, hall;
+agent robot controllable;
+agent human uncontrollable;
+/// Where each agent is.
+attribute at(a: agent) : place observable position;
+action go(p: place) by robot { pre at(self) != p /* → é 😀 */ and nowhere; effect at(self) = p; }
+problem start { init { at(robot) = hall; at(human) = hall; } agenda robot { go(kitchen); } }
+)";
+
+} // namespace
+
+TEST_CASE("Neovim's built-in LSP client receives the diagnostics of hatp lsp") {
+    if (!on_path("nvim")) {
+        WARN("skipped: nvim is not installed (apt-get install neovim)");
+        return;
+    }
+    ScratchDirectory scratch;
+    const std::string file = scratch.write("editors.hatp", domain_with_error);
+    const fs::path out = scratch.path / "nvim.json";
+    // Hover and complete on the `at` of `at(self)` in the action (line 6, 0-based).
+    const std::string line = "action go(p: place) by robot { pre at(self)";
+    const CommandResult run = run_command(
+        {"env", "HATP_LSP_PROGRAM=" HATP_BINARY, "HATP_NVIM_FILE=" + file, "HATP_NVIM_OUT=" + out.string(),
+         "HATP_NVIM_HOVER=6:" + std::to_string(line.find("at(self)")), "nvim", "--headless", "--clean", "-u", "NONE",
+         "-i", "NONE", "-c", "luafile " HATP_SOURCE_DIR "/tests/lsp/nvim_diagnostics.lua"},
+        scratch.path.string(), std::chrono::seconds(60));
+    INFO(run.output);
+    REQUIRE_FALSE(run.timed_out);
+    const Json result = read_json(out);
+    REQUIRE(result.is_object());
+    INFO(result.dump(2));
+    CHECK(result["errors"].empty());
+    CHECK(result["started"] == true);
+    REQUIRE(result["received"] == true);
+    REQUIRE(result["diagnostics"].size() == 1);
+    const Json& d = result["diagnostics"][0];
+    CHECK(d["code"] == "E0201");
+    CHECK(d["severity"] == 1);  // vim.diagnostic.severity.ERROR
+    CHECK(d["source"] == "hatp");
+    CHECK(d["message"] == "unknown name `nowhere`");
+    CHECK(d["lnum"] == 6);
+    // Neovim turns the server's UTF-16 column back into a byte column: it lands on `nowhere`
+    // only if the server counted the non-ASCII characters before it correctly.
+    const std::string error_line = "action go(p: place) by robot { pre at(self) != p /* → é 😀 */ and nowhere;";
+    CHECK(d["col"] == error_line.find("nowhere"));
+    CHECK(d["end_col"] == error_line.find("nowhere") + 7);
+    CHECK(result["hover"].get<std::string>().find("attribute at(a: agent) : place observable position") !=
+          std::string::npos);
+    CHECK(result["hover"].get<std::string>().find("Where each agent is.") != std::string::npos);
+    const Json& completion = result["completion"];
+    CHECK(std::find(completion.begin(), completion.end(), Json("kitchen")) != completion.end());
+    CHECK(result["stopped"] == true);
+}
+
+TEST_CASE("Vim: ftdetect, syntax groups, and :make with the gnu format fills the quickfix list") {
+    if (!on_path("vim")) {
+        WARN("skipped: vim is not installed");
+        return;
+    }
+    ScratchDirectory scratch;
+    const std::string text = "domain d;\nplace a, a;\n/// doc\nattribute at(x: agent) : place observable position;\n"
+                             "action go(p: place) by robot { effect at(self) = p; cost 2; }\n";
+    const std::string file = scratch.write("plain.hatp", text);
+    const fs::path out = scratch.path / "vim.json";
+    // Probes (1-based line:column) and the syntax group each must have.
+    const std::string line4 = "attribute at(x: agent) : place observable position;";
+    const std::string line5 = "action go(p: place) by robot { effect at(self) = p; cost 2; }";
+    const std::vector<std::pair<std::string, std::string>> probes = {
+        {"1:1", "hatpDeclaration"},
+        {"1:8", "hatpDeclaredName"},
+        {"3:1", "hatpDocComment"},
+        {"4:" + std::to_string(line4.find("observable") + 1), "hatpStorageClass"},
+        {"4:" + std::to_string(line4.find("position") + 1), "hatpStorageClass"},
+        {"5:" + std::to_string(line5.find("go") + 1), "hatpDeclaredName"},
+        {"5:" + std::to_string(line5.find("by") + 1), "hatpClause"},
+        {"5:" + std::to_string(line5.find("self") + 1), "hatpSelf"},
+        {"5:" + std::to_string(line5.find("2") + 1), "hatpNumber"},
+    };
+    std::string probe_list;
+    for (const auto& probe : probes) probe_list += probe.first + " ";
+    const CommandResult run = run_command({"env", "HATP_EDITORS_VIM=" HATP_SOURCE_DIR "/editors/vim",
+                                           "HATP_PROGRAM=" HATP_BINARY, "HATP_VIM_FILE=" + file,
+                                           "HATP_VIM_PROBES=" + probe_list, "HATP_VIM_OUT=" + out.string(), "vim",
+                                           "-Nu", "NONE", "-i", "NONE", "-es", "-S",
+                                           HATP_SOURCE_DIR "/tests/lsp/vim_check.vim"},
+                                          scratch.path.string(), std::chrono::seconds(60));
+    INFO(run.output);
+    REQUIRE_FALSE(run.timed_out);
+    const Json result = read_json(out);
+    REQUIRE(result.is_object());
+    INFO(result.dump(2));
+    CHECK(result["filetype"] == "hatp");
+    CHECK(result["compiler"] == "hatp");
+    for (const auto& [probe, group] : probes) {
+        INFO(probe);
+        CHECK(result["syntax"][probe] == group);
+    }
+
+    // The quickfix list holds what `hatp check --format gnu` reports, one valid entry each.
+    const CommandResult check = run_command({HATP_BINARY, "check", "--format", "gnu", file});
+    std::size_t expected = 0;
+    for (char c : check.output) expected += c == '\n';
+    const Json& quickfix = result["quickfix"];
+    REQUIRE(quickfix.size() == expected);
+    bool saw_duplicate = false;
+    for (const Json& entry : quickfix) {
+        CHECK(entry["valid"] == 1);
+        CHECK(entry["file"].get<std::string>().find("plain.hatp") != std::string::npos);
+        if (entry["text"].get<std::string>().find("[E0205]") != std::string::npos) {
+            saw_duplicate = true;
+            CHECK(entry["type"] == "e");
+            CHECK(entry["lnum"] == 2);
+            CHECK(entry["col"] == 10);
+        }
+    }
+    CHECK(saw_duplicate);
+}
+
+TEST_CASE("VS Code: the TextMate grammar passes vscode-tmgrammar-test on the annotated samples") {
+    if (!on_path("node") || !on_path("npm")) {
+        WARN("skipped: node and npm are not installed");
+        return;
+    }
+    const std::string extension = HATP_SOURCE_DIR "/editors/vscode";
+    const std::string tool = extension + "/node_modules/.bin/vscode-tmgrammar-test";
+    if (!fs::exists(tool)) {
+        // The devDependencies come from the npm registry; without it there is nothing to run.
+        const CommandResult install =
+            run_command({"npm", "ci", "--no-audit", "--no-fund"}, extension, std::chrono::seconds(300));
+        if (install.exit_code != 0 || !fs::exists(tool)) {
+            WARN("skipped: `npm ci` in editors/vscode failed (is the npm registry reachable?):\n" + install.output);
+            return;
+        }
+    }
+    std::vector<std::string> command = {tool, "-g", "syntaxes/hatp.tmLanguage.json"};
+    std::size_t samples = 0;
+    for (const auto& entry : fs::directory_iterator(extension + "/test"))
+        if (entry.path().string().size() > 10 && entry.path().string().ends_with(".test.hatp")) {
+            command.push_back(entry.path().string());
+            ++samples;
+        }
+    REQUIRE(samples >= 2);
+    const CommandResult run = run_command(command, extension);
+    INFO(run.output);
+    CHECK(run.exit_code == 0);
+    CHECK(run.output.find("successfuly") != std::string::npos);  // the tool's own spelling
+}
