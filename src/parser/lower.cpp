@@ -20,8 +20,8 @@ namespace hatp::syntax::cst {
 namespace {
 
 // Deepest expression tree lowering builds; a longer operator chain is cut with E0110. The
-// grammar already bounds nesting (256), so this only bites on absurdly long flat chains.
-constexpr int max_expression_depth = 1024;
+// grammar already bounds nesting (100 levels), so this only bites on absurdly long flat chains.
+constexpr int max_expression_depth = 512;
 
 class Lowerer {
 public:
@@ -40,6 +40,7 @@ private:
     const Cst& cst_;
     std::string_view text_;
     std::vector<Diagnostic>& diagnostics_;
+    bool chain_cut_ = false;  // the expression being lowered already had a chain cut (E0110)
 
     const CstNode& node(std::uint32_t i) const { return cst_.nodes[i]; }
     NodeKind kind(std::uint32_t i) const { return cst_.nodes[i].kind; }
@@ -189,6 +190,8 @@ private:
                 int rd = 0;
                 Expr right = expr(c[k + 1], rd);
                 if (std::max(depth, rd) + 1 > max_expression_depth) {
+                    if (chain_cut_) break;  // reported once per expression
+                    chain_cut_ = true;
                     error("E0110", "expression too long: its operator chain is deeper than " +
                                        std::to_string(max_expression_depth) + " levels; split it up",
                           span(c[k]));
@@ -211,6 +214,7 @@ private:
         return e;
     }
     Expr expr(std::uint32_t i) {
+        chain_cut_ = false;
         int depth = 0;
         return expr(i, depth);
     }
@@ -308,6 +312,7 @@ private:
             std::size_t k = 0;
             while (k < line.size() && (line[k] == ' ' || line[k] == '\t')) ++k;
             line.remove_prefix(k);
+            if (start == 0 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // a byte order mark
             if (line.substr(0, 3) != "///" || line.substr(0, 4) == "////") break;
             line.remove_prefix(3);
             if (!line.empty() && line[0] == ' ') line.remove_prefix(1);

@@ -1,0 +1,124 @@
+// The golden diagnostics driver: every tests/diagnostics/*.hatp file is loaded through the public
+// API (`hatp::load_string`: parse, then check) and the multiset of (line, severity, code) it
+// reports must equal the one its comments announce:
+//
+//     place kitchen room;   // error[E0102]
+//     ...                   // error[E0101] warning[W0001]     (several on one line)
+//     // error[E0103]@12    (an absolute line, e.g. for an error at the end of the file)
+//
+// A file without annotations must load without any diagnostic.
+#include <catch2/catch.hpp>
+
+#include <hatp/hatp.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace {
+
+using Expectation = std::tuple<std::uint32_t, std::string, std::string>;  // line, severity, code
+
+std::string read_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The annotations of a file, from the `//` comment of each line.
+std::vector<Expectation> annotations(const std::string& text) {
+    static const std::regex annotation(R"((error|warning)\[([EW][0-9]{4})\](@([0-9]+))?)");
+    std::vector<Expectation> out;
+    std::istringstream lines(text);
+    std::string line;
+    std::uint32_t number = 0;
+    while (std::getline(lines, line)) {
+        ++number;
+        const auto comment = line.find("//");
+        if (comment == std::string::npos) continue;
+        const std::string rest = line.substr(comment);
+        for (auto it = std::sregex_iterator(rest.begin(), rest.end(), annotation); it != std::sregex_iterator(); ++it) {
+            const auto& m = *it;
+            const std::uint32_t at = m[4].matched ? static_cast<std::uint32_t>(std::stoul(m[4].str())) : number;
+            out.emplace_back(at, m[1].str(), m[2].str());
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<Expectation> reported(const std::string& text, const std::vector<hatp::Diagnostic>& diagnostics) {
+    std::vector<Expectation> out;
+    for (const auto& d : diagnostics) {
+        if (d.severity == hatp::Severity::note) continue;
+        out.emplace_back(hatp::line_column(text, d.span.begin).line,
+                         d.severity == hatp::Severity::error ? "error" : "warning", d.code);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string show(const std::vector<Expectation>& es) {
+    std::string s;
+    for (const auto& [line, severity, code] : es) s += "  line " + std::to_string(line) + ": " + severity + "[" + code + "]\n";
+    return s.empty() ? "  (none)\n" : s;
+}
+
+std::vector<std::filesystem::path> diagnostic_files() {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(HATP_SOURCE_DIR) + "/tests/diagnostics"))
+        if (entry.path().extension() == ".hatp") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+} // namespace
+
+TEST_CASE("every annotated diagnostics file reports exactly what it announces", "[diagnostics]") {
+    const auto files = diagnostic_files();
+    REQUIRE_FALSE(files.empty());
+    for (const auto& path : files) {
+        const std::string text = read_file(path);
+        const hatp::LoadResult result = hatp::load_string(text);
+        const auto expected = annotations(text);
+        const auto actual = reported(text, result.diagnostics);
+        std::string messages;
+        for (const auto& d : result.diagnostics)
+            messages += "  " + std::to_string(hatp::line_column(text, d.span.begin).line) + ": " + d.code + " " + d.message + "\n";
+        INFO(path.filename().string() << "\nexpected:\n" << show(expected) << "reported:\n" << show(actual) << "messages:\n" << messages);
+        CHECK(actual == expected);
+    }
+}
+
+TEST_CASE("there are at least fifteen syntax-error files, one with five independent errors", "[diagnostics]") {
+    int syntax_files = 0;
+    bool five = false;
+    for (const auto& path : diagnostic_files()) {
+        if (path.filename().string().rfind("syntax_", 0) != 0) continue;
+        ++syntax_files;
+        const auto expected = annotations(read_file(path));
+        if (expected.size() == 5) five = true;
+        for (const auto& [line, severity, code] : expected) {
+            INFO(path.filename().string() << " line " << line);
+            CHECK(code.rfind("E01", 0) == 0);  // syntax files announce syntax errors only
+        }
+    }
+    CHECK(syntax_files >= 15);
+    CHECK(five);
+}
+
+TEST_CASE("the annotation reader", "[diagnostics]") {
+    const auto e = annotations("a; // error[E0102]\nb; // error[E0101] warning[W0001]\n// error[E0103]@7\nc; // no annotation\n");
+    REQUIRE(e.size() == 4);
+    CHECK(e[0] == Expectation{1, "error", "E0102"});
+    CHECK(e[1] == Expectation{2, "error", "E0101"});
+    CHECK(e[2] == Expectation{2, "warning", "W0001"});
+    CHECK(e[3] == Expectation{7, "error", "E0103"});
+}

@@ -1,0 +1,221 @@
+// The grammar on its own (grammar/hatp_grammar.hpp), PEGTL style: `analyze()` finds no cycle
+// without progress, and each rule accepts, rejects locally (another alternative may still
+// match) or rejects globally (a syntax error) the inputs of its table.
+#include <catch2/catch.hpp>
+
+#include "hatp_errors.hpp"
+#include "hatp_grammar.hpp"
+
+#include <tao/pegtl/contrib/analyze.hpp>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace pegtl = tao::pegtl;
+namespace g = hatp::grammar;
+
+enum class Result { success, local_failure, global_failure };
+
+const char* to_string(Result r) {
+    return r == Result::success ? "success" : r == Result::local_failure ? "local_failure" : "global_failure";
+}
+
+// Matches the whole input against Rule with PEGTL's default control (no recovery recording).
+template <typename Rule>
+Result match(const std::string& input) {
+    pegtl::memory_input in(input.data(), input.size(), "test");
+    try {
+        return pegtl::parse<pegtl::seq<Rule, pegtl::eof>>(in) ? Result::success : Result::local_failure;
+    } catch (const pegtl::parse_error&) {
+        return Result::global_failure;
+    }
+}
+
+struct Row {
+    std::string input;
+    Result expected;
+};
+
+template <typename Rule>
+void verify(const std::vector<Row>& rows) {
+    for (const Row& row : rows) {
+        INFO("input: " << row.input);
+        CHECK(to_string(match<Rule>(row.input)) == std::string(to_string(row.expected)));
+    }
+}
+
+constexpr Result ok = Result::success;
+constexpr Result no = Result::local_failure;
+constexpr Result error = Result::global_failure;
+
+} // namespace
+
+TEST_CASE("the grammar has no cycle without progress", "[grammar]") {
+    REQUIRE(tao::pegtl::analyze<g::file>(-1) == 0);
+}
+
+TEST_CASE("the keyword table of the sync scanner matches the keyword rules", "[grammar]") {
+    for (auto word : g::reserved_words) {
+        INFO(word);
+        CHECK(match<g::reserved_word>(std::string(word)) == ok);
+    }
+    CHECK(g::reserved_words.size() == 46);
+}
+
+TEST_CASE("names: keywords are reserved, but only whole words", "[grammar]") {
+    verify<g::name>({
+        {"agents", ok},
+        {"agent", no},
+        {"_x1", ok},
+        {"1x", no},
+        {"at", ok},        // contextual: a keyword only after observable/inferable
+        {"position", ok},
+        {"wait", ok},
+        {"idle", ok},
+        {"selfish", ok},
+        {"self", no},
+        {"done_", ok},
+    });
+}
+
+TEST_CASE("integer literals", "[grammar]") {
+    verify<g::integer_literal>({
+        {"0", ok},
+        {"-12", ok},
+        {"12a", no},
+        {"- 1", no},
+        {"99999999999999999999", ok},  // lexically an integer; its range is checked when lowering
+    });
+}
+
+TEST_CASE("expressions", "[grammar]") {
+    verify<g::expr>({
+        {"a", ok},
+        {"at(self) == p", ok},
+        {"a == b and not c or d", ok},
+        {"a + b * -c - -1 >= f(x, y)", ok},
+        {"exists b : box (balls(b) > 0)", ok},
+        {"forall b : box (balls(b) > 0)", ok},
+        {"a = b", ok},  // the error production: reported by the parser, parsed as `==`
+        {"a == b == c", no},  // comparisons do not chain
+        {"(a", error},
+        {"a +", error},
+        {"not", error},
+        {"f(a,)", error},
+        {"exists b box (x)", error},
+        {"true and", error},
+    });
+}
+
+TEST_CASE("types and parameters", "[grammar]") {
+    verify<g::type_ref>({{"place", ok}, {"place | agent", ok}, {"box|fire", ok}, {"place |", error}, {"place | 1", error}});
+    verify<g::param_list>({{"()", ok}, {"(a: agent)", ok}, {"(a: agent, b : box)", ok}, {"(a agent)", error}, {"(a: agent,)", error}});
+}
+
+TEST_CASE("effects", "[grammar]") {
+    verify<g::effect>({
+        {"at(self) = p;", ok},
+        {"balls(b) += 1;", ok},
+        {"bucket -= 1;", ok},
+        {"if a { x = 1; } else { x = 2; }", ok},
+        {"if a { x = 1; }", ok},
+        {"forall t : thing { x(t) = 0; }", ok},
+        {"x == 1;", ok},  // the error production: reported, parsed as `=`
+        {"x = 1", error},
+        {"x 1;", error},
+        {"if a x = 1;", error},
+    });
+}
+
+TEST_CASE("simple declarations", "[grammar]") {
+    verify<g::declaration>({
+        {"domain cooking;", ok},
+        {"domain ;", error},
+        {"place kitchen, room;", ok},
+        {"place kitchen room;", error},
+        {"type box;", ok},
+        {"object b1, b2 : box;", ok},
+        {"object b1 box;", error},
+        {"enum fire { off, on };", ok},
+        {"enum fire { off, on }", error},
+        {"agent robot controllable;", ok},
+        {"agent human uncontrollable;", ok},
+        {"agent robot;", error},
+        {"agents x;", no},  // not a declaration keyword at all
+        {"extern function dist(a: place, b: place) : int;", ok},
+        {"extern dist() : int;", error},
+        {"cost wait(human) 2;", ok},
+        {"cost idle(robot) 0;", ok},
+        {"cost 1;", error},
+        {"communicate robot -> human;", ok},
+        {"communicate robot -> human", ok},
+        {"communicate robot -> human { cost 3; about stove, salt_in_pot; }", ok},
+        {"communicate robot human;", error},
+    });
+}
+
+TEST_CASE("attributes", "[grammar]") {
+    verify<g::attribute_decl>({
+        {"attribute at(a: agent) : place observable position;", ok},
+        {"attribute pasta_at : place | agent observable at pasta_at;", ok},
+        {"attribute salt_in_pot : bool inferable at kitchen = false;", ok},
+        {"attribute salt_in_pot : bool inferable = false;", ok},
+        {"attribute balls(b: box) : int hidden = 0;", ok},
+        {"attribute x : bool observable;", error},
+        {"attribute x : bool;", error},
+        {"attribute x bool hidden;", error},
+        {"attribute x : bool hidden", error},
+    });
+}
+
+TEST_CASE("actions, tasks and triggers", "[grammar]") {
+    verify<g::action_decl>({
+        {"action move(p: place) by robot, human { done at(self) == p; effect at(self) = p; }", ok},
+        {"action a() by robot { }", ok},
+        {"action a() by robot { pre true; effect { x = 1; y += 2; } cost 1; }", ok},
+        {"action a by robot { }", error},
+        {"action a() robot { }", error},
+        {"action a() by robot { pre true; ", error},
+    });
+    verify<g::task_decl>({
+        {"task cook() by robot { method default { a(); b(); } }", ok},
+        {"task get() by human { done x; method here when y { } method walk { move(p); } }", ok},
+        {"task t() by human { method { a(); } }", ok},  // the broken method is skipped by recovery
+        {"task t() by human { method m { a(); }", error},
+    });
+    verify<g::trigger_decl>({
+        {"trigger notice by human when stove == on and not salt { add(); }", ok},
+        {"trigger notice by human { add(); }", error},
+    });
+}
+
+TEST_CASE("problems and sweeps", "[grammar]") {
+    verify<g::problem_decl>({
+        {"problem p { init { at(robot) = kitchen; x = 1; } belief human { x = 2; } agenda robot { cook(); } first human; }", ok},
+        {"problem p { }", ok},
+        {"problem p { init { } ", error},
+    });
+    verify<g::sweep_decl>({
+        {"sweep s of p { vary at(robot) : kitchen, room; vary belief human pasta_at : a, b; vary first : robot, human; }", ok},
+        {"sweep s p { }", error},
+    });
+    verify<g::vary>({
+        {"vary x : 1, 2;", ok},
+        {"vary belief human x(b1) : true, false;", ok},
+        {"vary first : robot;", ok},
+        {"vary x 1, 2;", error},
+        {"vary first robot;", error},
+    });
+}
+
+TEST_CASE("whole files", "[grammar]") {
+    verify<g::file>({
+        {"", ok},
+        {"\xEF\xBB\xBF" "domain d;\r\nplace a;\r\n", ok},
+        {"// only a comment\n/* and a block */", ok},
+        {"domain d; /* unterminated", ok},  // the parser reports it; the grammar reads to the end
+        {"domain d;\nfoo bar;\nplace a;", ok},  // recovered at the declaration level
+    });
+}
