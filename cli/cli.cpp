@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 namespace hatp::cli {
 namespace {
@@ -52,8 +53,19 @@ void print_error(std::string_view message) {
     std::fputs(line.c_str(), stderr);
 }
 
+LoadResult load_source_file(const std::string& path) {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(path, ignored)) {
+        LoadResult result;
+        result.unreadable = true;
+        result.io_error = fmt::format("cannot read `{}`: it is a directory", path);
+        return result;
+    }
+    return load_file(path);
+}
+
 Loaded load_and_report(const std::string& path, DiagnosticStyle style) {
-    LoadResult result = load_file(path);
+    LoadResult result = load_source_file(path);
     if (result.unreadable) {
         print_error(result.io_error.empty() ? fmt::format("cannot read `{}`", path) : result.io_error);
         return {nullptr, exit_usage};

@@ -61,6 +61,10 @@ DiagnosticStyle default_diagnostic_style();
 // Prints `hatp: MESSAGE` as one line on stderr.
 void print_error(std::string_view message);
 
+// Loads a file like hatp::load_file, but a directory is unreadable too (reading one would
+// otherwise yield an empty text and misleading "missing declaration" errors).
+LoadResult load_source_file(const std::string& path);
+
 // Loads a file and prints its diagnostics (errors and warnings) on stderr in `style`. Returns the
 // domain, or the exit code to end with: exit_usage for an unreadable file, exit_input_errors for
 // errors in the text.

@@ -40,7 +40,7 @@ int run_check(const CheckOptions& options) {
     bool reported_before = false;  // some earlier file's diagnostics are already on stderr
 
     for (const std::string& file : options.files) {
-        const LoadResult result = load_file(file);
+        const LoadResult result = load_source_file(file);
         if (result.unreadable) {
             print_error(result.io_error.empty() ? fmt::format("cannot read `{}`", file) : result.io_error);
             exit_code = exit_usage;

@@ -8,9 +8,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 namespace hatp::cli {
 namespace {
@@ -21,14 +19,14 @@ struct DumpOptions {
 };
 
 int dump_ast_of(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream buffer;
-    if (in) buffer << in.rdbuf();
-    if (!in || in.bad()) {
-        print_error(fmt::format("cannot read `{}`", file));
+    // Read through load_file so that "unreadable" means the same everywhere; the checker's
+    // diagnostics it also produces are not the AST's, so only dump_ast's are shown.
+    const LoadResult loaded = load_source_file(file);
+    if (loaded.unreadable) {
+        print_error(loaded.io_error.empty() ? fmt::format("cannot read `{}`", file) : loaded.io_error);
         return exit_usage;
     }
-    const std::string text = std::move(buffer).str();
+    const std::string& text = loaded.text;
     std::vector<Diagnostic> diagnostics;
     const std::string dump = dump_ast(text, diagnostics);
     std::fputs(dump.c_str(), stdout);

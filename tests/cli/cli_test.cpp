@@ -159,6 +159,20 @@ TEST_CASE("a missing file exits 2 with one line naming it") {
     }
 }
 
+TEST_CASE("a directory given as a file exits 2 with one line naming it") {
+    TempDir dir;
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"check", dir.path().string()},
+                                                 {"plan", dir.path().string()},
+                                                 {"dump", "--stage", "ast", dir.path().string()}}) {
+        INFO(args.front());
+        const auto r = run_hatp(args);
+        CHECK(r.exit_code == 2);
+        CHECK(r.out.empty());
+        CHECK(lines_of(r.err).size() == 1);
+        CHECK(contains(r.err, dir.path().string()));
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // check
 
@@ -261,6 +275,10 @@ TEST_CASE("check --format human: code, location, source line and caret; no colou
 }
 
 TEST_CASE("check on a terminal: human style by default, coloured unless NO_COLOR is set") {
+    if (!hatp_test::pseudo_terminals_available()) {
+        WARN("no pseudo-terminals here: terminal behaviour is not tested");
+        return;
+    }
     TempDir dir;
     const std::string file = dir.write("bad.hatp", broken_domain);
     RunOptions on_terminal;
@@ -450,6 +468,10 @@ TEST_CASE("sweep: an unknown sweep exits 2 naming the sweeps") {
 }
 
 TEST_CASE("sweep on a terminal draws progress on stderr only") {
+    if (!hatp_test::pseudo_terminals_available()) {
+        WARN("no pseudo-terminals here: terminal behaviour is not tested");
+        return;
+    }
     TempDir dir;
     RunOptions on_terminal;
     on_terminal.stderr_on_terminal = true;

@@ -46,6 +46,14 @@ std::string without_carriage_returns(std::string text) {
 
 } // namespace
 
+bool pseudo_terminals_available() {
+    const int master = ::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
+    if (master < 0) return false;
+    const bool usable = ::grantpt(master) == 0 && ::unlockpt(master) == 0 && ::ptsname(master) != nullptr;
+    ::close(master);
+    return usable;
+}
+
 RunResult run_hatp(const std::vector<std::string>& args, const RunOptions& options) {
     int in_pipe[2], out_pipe[2], err_pipe[2] = {-1, -1};
     check(::pipe2(in_pipe, O_CLOEXEC) == 0, "pipe");

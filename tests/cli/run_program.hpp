@@ -29,6 +29,9 @@ struct RunResult {
     std::string err;
 };
 
+// Whether this machine can open a pseudo-terminal (some containers have no /dev/pts).
+bool pseudo_terminals_available();
+
 // Runs HATP_BINARY with `args` (the program name is added).
 RunResult run_hatp(const std::vector<std::string>& args, const RunOptions& options = {});
 
