@@ -25,7 +25,7 @@ constexpr std::uint32_t max_expansions = 10000;
 constexpr std::uint64_t max_refinement_alternatives = 1'000'000;
 constexpr std::uint64_t max_alignment_trials = 4'000'000;
 // Memory the search may use before it stops with LIMIT instead of being killed.
-constexpr std::size_t memory_budget = std::size_t{1} << 31;
+constexpr std::size_t memory_budget = std::size_t{1} << 30;
 
 } // namespace
 
@@ -78,7 +78,9 @@ void Search::check_limits() {
     }
     const std::size_t bytes = vectors_.bytes() + calls_.bytes() + lists_.bytes() + states_.bytes() +
                               links_.capacity() * sizeof(Link) + steps_.capacity() * sizeof(StepRec) +
-                              frames_.capacity() * sizeof(Frame) + payloads_.capacity() * sizeof(payloads_[0]) +
+                              frames_.capacity() * sizeof(Frame) + edge_stack_.capacity() * sizeof(Edge) +
+                              head_stack_.capacity() * sizeof(Head) + payloads_.capacity() * sizeof(payloads_[0]) +
+                              choices_.capacity() * sizeof(ChoiceRec) + failures_.capacity() * sizeof(FailureRec) +
                               status_.capacity() * (sizeof(Status) + 2 * sizeof(std::uint32_t));
     if (bytes > memory_budget) throw LimitReached{"memory budget of the search exhausted"};
 }
@@ -136,7 +138,8 @@ std::string Search::step_text(int agent, std::uint32_t call) const {
 std::uint32_t Search::push_subtasks(const std::vector<ir::Subtask>& body, const std::vector<Value>& state,
                                     ir::ConstId self, std::uint32_t rest) {
     // Evaluate every argument first (left to right), then build the list from its end.
-    std::vector<std::uint32_t> calls(body.size());
+    std::vector<std::uint32_t>& calls = subtask_calls_;
+    calls.resize(body.size());
     Value args[16];
     for (std::size_t s = 0; s < body.size(); ++s) {
         const auto& sub = body[s];
@@ -411,7 +414,7 @@ void Search::fail_edge(Edge& edge, FailureKind kind, std::string step, std::stri
 void Search::expand(std::uint32_t state, Expansion& out) {
     out.has_pre_step = false;
     out.pre_failure = -1;
-    out.edges.clear();
+    out.edges_begin = out.edges_end = static_cast<std::uint32_t>(edge_stack_.size());
     const Key key = decode(state);
     if (key.turn == ir::human) human_turn(key, out);
     else robot_turn(key, out);
@@ -455,9 +458,12 @@ void Search::human_turn(const Key& key, Expansion& out) {
         out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
     }
-    const std::vector<Alt> alts = alts_believed_;  // the alternatives' own refinements reuse the buffers
-    out.edges.resize(alts.size());
-    for (std::size_t k = 0; k < alts.size(); ++k) take_human_alternative(current, alts[k], out.edges[k]);
+    // Taking an alternative never refines, so the buffer stays valid; the edges are reserved
+    // first so that references into the stack stay valid too.
+    edge_stack_.resize(out.edges_begin + alts_believed_.size());
+    out.edges_end = static_cast<std::uint32_t>(edge_stack_.size());
+    for (std::size_t k = 0; k < alts_believed_.size(); ++k)
+        take_human_alternative(current, alts_believed_[k], edge_stack_[out.edges_begin + k]);
 }
 
 void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) {
@@ -526,9 +532,10 @@ void Search::robot_turn(const Key& key, Expansion& out) {
         out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
     }
-    const std::vector<Alt> alts = alts_believed_;
-    out.edges.resize(alts.size());
-    for (std::size_t k = 0; k < alts.size(); ++k) take_robot_alternative(key, alts[k], out.edges[k]);
+    edge_stack_.resize(out.edges_begin + alts_believed_.size());
+    out.edges_end = static_cast<std::uint32_t>(edge_stack_.size());
+    for (std::size_t k = 0; k < alts_believed_.size(); ++k)
+        take_robot_alternative(key, alts_believed_[k], edge_stack_[out.edges_begin + k]);
 }
 
 void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) {
@@ -677,47 +684,52 @@ std::uint32_t Search::edge_chain(const Edge& edge, std::uint32_t rest) {
 
 std::uint32_t Search::finish_frame(Frame& frame) {
     const Expansion& e = frame.expansion;
+    const Head* heads = head_stack_.data() + frame.heads_begin;
+    const std::size_t count = head_stack_.size() - frame.heads_begin;
     std::uint32_t head_link = 0;
     if (e.pre_failure >= 0) {
         head_link = terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(e.pre_failure), false);
-    } else if (frame.heads.size() == 1) {
-        head_link = frame.heads[0];
+    } else if (count == 0) {
+        failures_.push_back(FailureRec{FailureKind::ERROR, "", "no alternative to refine"});
+        head_link = terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
+    } else if (count == 1) {
+        head_link = heads[0].link;
     } else {
         const int turn = decode(frame.state).turn;
         ChoiceRec choice;
         choice.kind = turn == ir::robot ? ChoiceKind::robot : ChoiceKind::human;
-        choice.heads = frame.heads;
+        for (std::size_t k = 0; k < count; ++k) choice.heads.push_back(heads[k].link);
         Link link;
         link.kind = Link::Kind::choice;
         if (choice.kind == ChoiceKind::robot) {
             // The cheapest solved child (ties: the first); with none solved, the cheapest.
             std::int32_t best = -1, cheapest = -1;
-            for (std::size_t k = 0; k < frame.heads.size(); ++k) {
-                const Link& child = links_[frame.heads[k]];
-                if (cheapest < 0 || child.value < links_[frame.heads[static_cast<std::size_t>(cheapest)]].value)
+            for (std::size_t k = 0; k < count; ++k) {
+                const Link& child = links_[heads[k].link];
+                if (cheapest < 0 || child.value < links_[heads[cheapest].link].value)
                     cheapest = static_cast<std::int32_t>(k);
-                if (child.solved && (best < 0 || child.value < links_[frame.heads[static_cast<std::size_t>(best)]].value))
+                if (child.solved && (best < 0 || child.value < links_[heads[best].link].value))
                     best = static_cast<std::int32_t>(k);
             }
             choice.selected = best;
             link.solved = best >= 0;
-            link.value = links_[frame.heads[static_cast<std::size_t>(best >= 0 ? best : cheapest)]].value;
+            link.value = links_[heads[best >= 0 ? best : cheapest].link].value;
         } else {
             double sum = 0;
             link.solved = true;
-            for (const auto h : frame.heads) {
-                sum += links_[h].value;
-                link.solved = link.solved && links_[h].solved;
+            for (std::size_t k = 0; k < count; ++k) {
+                sum += links_[heads[k].link].value;
+                link.solved = link.solved && links_[heads[k].link].solved;
             }
-            link.value = sum / static_cast<double>(frame.heads.size());
+            link.value = sum / static_cast<double>(count);
         }
         if (!link.solved) {
             // A failure on an alternative's own first step comes first, in alternative order; then
             // the alternatives' deeper failures, one alternative after the other.
-            for (std::size_t k = 0; k < frame.heads.size() && link.first_failure < 0; ++k)
-                if (frame.direct_failure[k]) link.first_failure = links_[frame.heads[k]].first_failure;
-            for (std::size_t k = 0; k < frame.heads.size() && link.first_failure < 0; ++k)
-                if (!links_[frame.heads[k]].solved) link.first_failure = links_[frame.heads[k]].first_failure;
+            for (std::size_t k = 0; k < count && link.first_failure < 0; ++k)
+                if (heads[k].direct_failure) link.first_failure = links_[heads[k].link].first_failure;
+            for (std::size_t k = 0; k < count && link.first_failure < 0; ++k)
+                if (!links_[heads[k].link].solved) link.first_failure = links_[heads[k].link].first_failure;
         }
         choices_.push_back(std::move(choice));
         link.ref = static_cast<std::uint32_t>(choices_.size() - 1);
@@ -734,22 +746,24 @@ std::uint32_t Search::search_from(std::uint32_t root) {
             throw LimitReached{"node limit of " + std::to_string(options_.max_nodes) + " reached"};
         ++nodes_;
         if ((nodes_ & 1023) == 0) check_limits();
-        frames_.emplace_back();
-        Frame& frame = frames_.back();
+        Frame frame;
         frame.state = state;
         frame.min_loop = std::numeric_limits<std::uint32_t>::max();
+        frame.heads_begin = static_cast<std::uint32_t>(head_stack_.size());
         status_[state] = Status::on_stack;
-        depth_[state] = static_cast<std::uint32_t>(frames_.size() - 1);
-        expand(state, frames_.back().expansion);
+        depth_[state] = static_cast<std::uint32_t>(frames_.size());
+        expand(state, frame.expansion);
+        frames_.push_back(frame);
     };
     push(root);
     std::uint32_t finished = 0;
     while (!frames_.empty()) {
         const std::size_t top = frames_.size() - 1;
         Frame& frame = frames_[top];
-        const auto& edges = frame.expansion.edges;
-        if (frame.expansion.pre_failure < 0 && frame.next < edges.size()) {
-            const Edge& edge = edges[frame.next];
+        const Expansion& expansion = frame.expansion;
+        const std::uint32_t edge_index = expansion.edges_begin + frame.next;
+        if (expansion.pre_failure < 0 && edge_index < expansion.edges_end) {
+            const Edge& edge = edge_stack_[edge_index];
             if (edge.outcome == Outcome::child) {
                 const std::uint32_t child = edge.target;
                 if (status_[child] == Status::on_stack) {
@@ -758,42 +772,40 @@ std::uint32_t Search::search_from(std::uint32_t root) {
                                                    "the branch comes back to a state already on its path"});
                     const std::uint32_t leaf =
                         terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
-                    frame.heads.push_back(edge_chain(edge, leaf));
-                    frame.direct_failure.push_back(true);
+                    head_stack_.push_back(Head{edge_chain(edge, leaf), true});
                     frame.min_loop = std::min(frame.min_loop, depth_[child]);
                     ++frame.next;
                 } else if (status_[child] == Status::shared) {
-                    frame.heads.push_back(edge_chain(edge, result_[child]));
-                    frame.direct_failure.push_back(false);
+                    head_stack_.push_back(Head{edge_chain(edge, result_[child]), false});
                     ++frame.next;
                 } else {
-                    push(child);  // invalidates `frame`
+                    push(child);  // invalidates `frame` and `edge`
                 }
                 continue;
             }
             const std::uint32_t leaf = edge.outcome == Outcome::success
                                            ? terminal_link(Link::Kind::success, 0, true)
                                            : terminal_link(Link::Kind::failure, edge.target, false);
-            frame.heads.push_back(edge_chain(edge, leaf));
-            frame.direct_failure.push_back(edge.outcome == Outcome::failure);
+            head_stack_.push_back(Head{edge_chain(edge, leaf), edge.outcome == Outcome::failure});
             ++frame.next;
             continue;
         }
         // Every alternative is evaluated: this state's chain is complete.
         const std::uint32_t result = finish_frame(frame);
         const std::uint32_t state = frame.state;
-        const std::uint32_t depth = static_cast<std::uint32_t>(top);
+        const auto depth = static_cast<std::uint32_t>(top);
         const std::uint32_t min_loop = frame.min_loop;
         result_[state] = result;
         // A result that depended on a LOOP to a state above this one holds on this path only.
         status_[state] = min_loop < depth ? Status::path_dependent : Status::shared;
+        head_stack_.resize(frame.heads_begin);
+        edge_stack_.resize(expansion.edges_begin);
         frames_.pop_back();
         finished = result;
         if (!frames_.empty()) {
             Frame& parent = frames_.back();
-            const Edge& edge = parent.expansion.edges[parent.next];
-            parent.heads.push_back(edge_chain(edge, result));
-            parent.direct_failure.push_back(false);
+            const Edge& edge = edge_stack_[parent.expansion.edges_begin + parent.next];
+            head_stack_.push_back(Head{edge_chain(edge, result), false});
             parent.min_loop = std::min(parent.min_loop, min_loop);
             ++parent.next;
         }

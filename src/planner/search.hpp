@@ -78,11 +78,13 @@ private:
         Outcome outcome = Outcome::success;
         std::uint32_t target = 0;  // child: state id; failure: index into failures_
     };
+    // What a state's turn produced: an optional communication before every alternative (human
+    // turn), or a failure before any; the alternatives' edges live in `edge_stack_`.
     struct Expansion {
-        bool has_pre_step = false;  // the human-turn communication, before every alternative
-        StepRec pre_step;
+        bool has_pre_step = false;
         std::int32_t pre_failure = -1;
-        std::vector<Edge> edges;
+        StepRec pre_step;
+        std::uint32_t edges_begin = 0, edges_end = 0;
     };
     struct Key {
         std::uint32_t truth, belief, agenda[2];
@@ -138,13 +140,19 @@ private:
         std::string step;
         std::string message;
     };
+    // One state on the depth-first path. Its edges and the chains of its finished alternatives
+    // are kept on two shared stacks (`edge_stack_`, `head_stack_`), so a deep path costs a few
+    // dozen bytes per state and no allocation.
     struct Frame {
         std::uint32_t state = 0;
-        std::uint32_t next = 0;
+        std::uint32_t next = 0;      // the next edge to evaluate, relative to edges_begin
         std::uint32_t min_loop = 0;  // the shallowest stack depth a LOOP below here went back to
+        std::uint32_t heads_begin = 0;
         Expansion expansion;
-        std::vector<std::uint32_t> heads;
-        std::vector<bool> direct_failure;
+    };
+    struct Head {
+        std::uint32_t link = 0;
+        bool direct_failure = false;  // the alternative failed on its own first step
     };
     std::uint32_t step_link(const StepRec& step, std::uint32_t next);
     std::uint32_t terminal_link(Link::Kind kind, std::uint32_t ref, bool solved);
@@ -177,6 +185,8 @@ private:
     std::vector<std::uint32_t> depth_;
     std::vector<std::uint32_t> result_;
     std::vector<Frame> frames_;
+    std::vector<Edge> edge_stack_;
+    std::vector<Head> head_stack_;
 
     std::vector<Link> links_;
     std::vector<StepRec> steps_;
@@ -194,6 +204,7 @@ private:
     std::vector<Ancestor> ancestors_;
     std::vector<RefineFrame> method_frames_;
     std::vector<ir::InstanceId> chosen_;
+    std::vector<std::uint32_t> subtask_calls_;
 
     std::uint64_t nodes_ = 0;
     std::uint64_t work_ = 0;
