@@ -11,8 +11,8 @@
 
 namespace hatp::render {
 
-inline constexpr std::size_t max_branches = 1'000'000;  // `plans`: branches listed at most
-inline constexpr std::size_t max_lines = 5'000'000;     // `tree`/`json`: steps written at most
+inline constexpr std::size_t max_branches = 100'000;  // `plans`: branches listed at most
+inline constexpr std::size_t max_lines = 1'000'000;   // `tree`/`json`/`dot`: steps written at most
 
 std::string number(double value);  // `8`, `2.5`
 const char* status_name(PlanStatus status);
