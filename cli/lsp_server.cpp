@@ -85,7 +85,10 @@ void Server::dispatch(const Json& message, std::vector<Json>& out) {
     }
     const std::string& method = method_field->get_ref<const std::string&>();
     const auto params_field = message.find("params");
-    const Json params = params_field == message.end() ? Json::object() : *params_field;
+    // JSON-RPC wants params structured when present, but clients send `null` for methods
+    // without any (eglot's `shutdown`): take that as absent.
+    const bool no_params = params_field == message.end() || params_field->is_null();
+    const Json params = no_params ? Json::object() : *params_field;
     if (!params.is_object() && !params.is_array()) {
         if (has_id) out.push_back(error_response(id, invalid_params, "`params` must be an object or an array"));
         return;

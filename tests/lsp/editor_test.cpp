@@ -1,12 +1,14 @@
 // Real editors against the editor support: Neovim's built-in LSP client talking to `hatp lsp`,
-// Vim loading editors/vim (filetype, syntax groups, `:make` into quickfix), and the VS Code
-// TextMate grammar checked by vscode-tmgrammar-test on the annotated files in
-// editors/vscode/test. A test whose editor or tool is not installed says so and passes (Catch2 2
-// has no "skipped" state); scripts/setup.sh installs neovim, so CI runs the Neovim test.
+// Vim loading editors/vim (filetype, syntax groups, `:make` into quickfix), Emacs loading
+// editors/emacs/hatp-mode.el and connecting eglot, and the VS Code TextMate grammar checked by
+// vscode-tmgrammar-test on the annotated files in editors/vscode/test. A test whose editor or
+// tool is not installed says so and passes (Catch2 2 has no "skipped" state); scripts/setup.sh
+// installs neovim, so CI runs the Neovim test at least.
 #include "lsp_client.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -194,4 +196,47 @@ TEST_CASE("VS Code: the TextMate grammar passes vscode-tmgrammar-test on the ann
     INFO(run.output);
     CHECK(run.exit_code == 0);
     CHECK(run.output.find("successfuly") != std::string::npos);  // the tool's own spelling
+}
+
+TEST_CASE("Emacs: hatp-mode and eglot show the diagnostics of hatp lsp") {
+    if (!on_path("emacs")) {
+        WARN("skipped: emacs is not installed (apt-get install emacs-nox elpa-eglot)");
+        return;
+    }
+    ScratchDirectory scratch;
+    const std::string file = scratch.write("editors.hatp", domain_with_error);
+    const fs::path out = scratch.path / "emacs.json";
+    // --batch without -Q, so that Debian's site start-up finds the elpa-eglot package.
+    const CommandResult run = run_command({"env", "HATP_EDITORS_EMACS=" HATP_SOURCE_DIR "/editors/emacs",
+                                           "HATP_PROGRAM=" HATP_BINARY, "HATP_EMACS_FILE=" + file,
+                                           "HATP_EMACS_OUT=" + out.string(), "emacs", "--batch", "-l",
+                                           HATP_SOURCE_DIR "/tests/lsp/emacs_check.el"},
+                                          scratch.path.string(), std::chrono::seconds(90));
+    INFO(run.output);
+    REQUIRE_FALSE(run.timed_out);
+    const Json result = read_json(out);
+    REQUIRE(result.is_object());
+    INFO(result.dump(2));
+    CHECK(result["mode"] == "hatp-mode");
+    CHECK(result["action_face"] == "font-lock-keyword-face");
+    CHECK(result["name_face"] == "font-lock-function-name-face");
+    const std::string errors = result["errors"].dump();
+    if (errors.find("Cannot open load file") != std::string::npos && errors.find("eglot") != std::string::npos) {
+        WARN("eglot part skipped: eglot is not available (Emacs 29 has it built in; on Debian 12 install elpa-eglot)");
+        return;
+    }
+    CHECK(result["errors"].empty());
+    CHECK(result["connected"] == true);
+    REQUIRE(result["diagnostics"].size() == 1);
+    const Json& d = result["diagnostics"][0];
+    CHECK(d["line"] == 7);
+    const std::string error_line = "action go(p: place) by robot { pre at(self) != p /* → é 😀 */ and nowhere;";
+    // Emacs counts characters (code points) from the line start: → é 😀 are one each.
+    const std::string before = error_line.substr(0, error_line.find("nowhere"));
+    CHECK(d["column"] == std::count_if(before.begin(), before.end(), [](char c) {
+              return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+          }));
+    CHECK(d["type"] == "eglot-error");
+    CHECK(d["text"].get<std::string>().find("unknown name `nowhere`") != std::string::npos);
+    CHECK(result["shut_down"] == true);
 }

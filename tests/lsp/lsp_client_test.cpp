@@ -427,6 +427,13 @@ TEST_CASE("malformed messages get JSON-RPC errors and the server keeps answering
         REQUIRE(logged);
         CHECK((*logged)["params"]["message"].get<std::string>().find("invalid params") != std::string::npos);
     }
+    SECTION("params that are neither structured nor null") {
+        client.send_raw(framed(R"({"jsonrpc":"2.0","id":9,"method":"textDocument/hover","params":"x"})"));
+        const auto reply = client.next_message();
+        REQUIRE(reply);
+        CHECK((*reply)["error"]["code"] == -32602);
+        CHECK((*reply)["id"] == 9);
+    }
     SECTION("deeply nested JSON") { expect_error(framed(std::string(100000, '[')), -32700); }
     SECTION("positions past the end are clamped") {
         client.open(uri, clean_domain);
@@ -462,6 +469,18 @@ TEST_CASE("random bytes never crash or hang the server") {
 }
 
 TEST_CASE("shutdown and exit: status 0; exit without shutdown: 1; end of input ends the server") {
+    SECTION("shutdown with null params, as eglot sends it") {
+        LspClient client;
+        client.initialize();
+        client.send({{"jsonrpc", "2.0"}, {"id", 99}, {"method", "shutdown"}, {"params", nullptr}});
+        const auto reply = client.next_message();
+        REQUIRE(reply);
+        CHECK((*reply)["id"] == 99);
+        CHECK((*reply)["result"].is_null());
+        CHECK_FALSE(reply->contains("error"));
+        client.send({{"jsonrpc", "2.0"}, {"method", "exit"}, {"params", nullptr}});
+        CHECK(client.process().wait(std::chrono::seconds(10)) == 0);
+    }
     SECTION("shutdown, then requests are refused, then exit") {
         LspClient client;
         client.initialize();
