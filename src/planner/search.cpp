@@ -26,6 +26,9 @@ constexpr std::uint64_t max_refinement_alternatives = 1'000'000;
 constexpr std::uint64_t max_alignment_trials = 4'000'000;
 // Memory the search may use before it stops with LIMIT instead of being killed.
 constexpr std::size_t memory_budget = std::size_t{1} << 30;
+// Steps, divergences and payload entries the returned policy may hold (each one costs about a
+// hundred bytes of strings): beyond this the policy is not materialised and the result is LIMIT.
+constexpr std::size_t policy_budget = 8'000'000;
 
 } // namespace
 
@@ -858,6 +861,7 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
         return index;
     };
     policy.root = node_for(root_link);
+    std::size_t materialised = 0;
     while (!pending.empty()) {
         const auto [head_link, index] = pending.back();
         pending.pop_back();
@@ -865,6 +869,10 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
         std::vector<Step> steps;
         while (links_[l].kind == Link::Kind::step) {
             steps.push_back(make_step(steps_[links_[l].ref]));
+            materialised += 1 + steps.back().divergences.size() + steps.back().payload.size();
+            if (materialised > policy_budget)
+                throw LimitReached{"the policy is too large to return (more than " + std::to_string(policy_budget) +
+                                   " steps, divergences and payload entries)"};
             l = links_[l].next;
         }
         const Link terminal = links_[l];
