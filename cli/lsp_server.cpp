@@ -88,7 +88,9 @@ void Server::dispatch(const Json& message, std::vector<Json>& out) {
     // JSON-RPC wants params structured when present, but clients send `null` for methods
     // without any (eglot's `shutdown`): take that as absent.
     const bool no_params = params_field == message.end() || params_field->is_null();
-    const Json params = no_params ? Json::object() : *params_field;
+    // A reference, not a copy: copying a JSON value recurses, and params can nest arbitrarily deep.
+    static const Json no_params_object = Json::object();
+    const Json& params = no_params ? no_params_object : *params_field;
     if (!params.is_object() && !params.is_array()) {
         if (has_id) out.push_back(error_response(id, invalid_params, "`params` must be an object or an array"));
         return;

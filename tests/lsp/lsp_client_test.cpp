@@ -434,7 +434,17 @@ TEST_CASE("malformed messages get JSON-RPC errors and the server keeps answering
         CHECK((*reply)["error"]["code"] == -32602);
         CHECK((*reply)["id"] == 9);
     }
-    SECTION("deeply nested JSON") { expect_error(framed(std::string(100000, '[')), -32700); }
+    SECTION("deeply nested JSON") {
+        expect_error(framed(std::string(100000, '[')), -32700);
+        // Well-formed and deep, inside the params of a request the server handles.
+        const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+        client.send_raw(framed(R"({"jsonrpc":"2.0","id":11,"method":"textDocument/hover","params":{"deep":)" + deep +
+                               R"(,"textDocument":{"uri":"file:///none"},"position":{"line":0,"character":0}}})"));
+        const auto reply = client.next_message();
+        REQUIRE(reply);
+        CHECK((*reply)["id"] == 11);
+        CHECK((*reply)["result"].is_null());
+    }
     SECTION("positions past the end are clamped") {
         client.open(uri, clean_domain);
         CHECK(client.request("textDocument/hover", text_position(uri, 100000, 100000))["result"].is_null());
