@@ -430,7 +430,7 @@ void Search::human_turn(const Key& key, Expansion& out) {
     const bool other_empty = key.agenda[ir::robot] == empty_list_;
     try {
         refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_);
-        if (observed_) {
+        if (observed_ && options_.communicate) {  // PlanOptions::communicate: the stepper's counterfactuals
             refine(ir::human, truth_, key.agenda[ir::human], other_empty, alts_truthful_);
             if (refinements_differ(alts_believed_, alts_truthful_, truth_, belief_)) {
                 const bool found = minimal_alignment(
@@ -568,7 +568,7 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
     const std::uint32_t call = head(alt.list);
     try {
         bool communicated = false;
-        if (observed_ && effects_differ(call, next_truth_, next_belief_)) {
+        if (observed_ && options_.communicate && effects_differ(call, next_truth_, next_belief_)) {
             const std::vector<Value> truth = next_truth_;
             const bool found = minimal_alignment(
                 truth, next_belief_,

@@ -32,6 +32,50 @@ public:
            const std::vector<HostFunction>& functions);
     Policy run();
 
+    // ==== exploration interface, used by the stepper (src/api/stepper.cpp) ====================
+    // Defined in explore.cpp. The stepper walks the joint tree one turn at a time over this
+    // Search's interned states: it builds the root (or any state) itself, asks for a turn's
+    // alternatives with what the policy selects among them (searching from that state when it
+    // has not been evaluated yet), and renders the policy from any state.
+    struct ExploreAlternative {
+        std::vector<Step> steps;  // the alternative's own steps (a robot action may follow its communication)
+        enum class End : std::uint8_t { state, success, failure } end = End::state;
+        std::uint32_t state = 0;  // End::state: the state it leads to
+        std::optional<Failure> failure;  // End::failure
+        std::uint32_t truth = 0, belief = 0;  // vector ids after its last step
+        bool solved = false;  // what follows this alternative (itself included) is solved
+        double value = 0;
+    };
+    struct ExploreTurn {
+        int actor = 0;
+        std::optional<Step> communication;  // human turn: the robot's communication before every alternative
+        std::uint32_t truth = 0, belief = 0;  // vector ids before the alternatives (after the communication)
+        std::optional<Failure> failure;     // the turn fails before offering any alternative
+        std::vector<ExploreAlternative> alternatives;
+        std::int32_t selected = -1;         // robot turn: the policy's pick (-1: none is solved)
+        bool solved = false;                // the policy from this state
+        double value = 0;
+        std::optional<Failure> first_failure;
+    };
+    // The problem's initial state (situation assessment in the observed model); a run-time error
+    // in that assessment is returned in `error` and the state is then the unassessed one.
+    std::uint32_t explore_root(std::optional<Failure>& error);
+    // `state` with its truth and belief replaced (same agendas, turn and inactivity).
+    std::uint32_t explore_replace(std::uint32_t state, const std::vector<ir::Value>& truth,
+                                  const std::vector<ir::Value>& belief);
+    // The same state as `other`'s `state`, interned here (a search with other options).
+    std::uint32_t explore_import(const Search& other, std::uint32_t state);
+    // The turn at `state`; false (with a message) when a limit stopped the search.
+    bool explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error);
+    // The policy from `state` (searched when needed); a LIMIT policy when a limit stopped it.
+    Policy explore_policy(std::uint32_t state);
+    void explore_values(std::uint32_t vector_id, std::vector<ir::Value>& out) const { load_vector(vector_id, out); }
+    std::uint32_t explore_truth(std::uint32_t state) const { return decode(state).truth; }
+    std::uint32_t explore_belief(std::uint32_t state) const { return decode(state).belief; }
+    int explore_actor(std::uint32_t state) const { return decode(state).turn; }
+    std::vector<std::string> explore_agenda(std::uint32_t state, int agent) const;
+    // ==== end of the exploration interface ====================================================
+
 private:
     // ---- refinement (§3)
     enum class AltKind : std::uint8_t { empty, both_empty, action, no_method, error };

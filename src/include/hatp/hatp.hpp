@@ -148,6 +148,9 @@ struct PlanOptions {
     BeliefModel beliefs = BeliefModel::observed;
     std::uint64_t max_nodes = 0;  // 0: no limit
     double timeout_seconds = 0;   // 0: no limit
+    // false: the robot never communicates (the human acts on its belief as it is); the stepper's
+    // `why` replans so to show what a communication prevented.
+    bool communicate = true;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -224,6 +227,10 @@ public:
     // Registers the implementation of `extern function NAME`. Returns an error message when the
     // name is not declared as an extern function, empty on success.
     std::string register_function(std::string_view name, HostFunction function);
+    // The same, with the host's signature checked against the declaration: parameter and result
+    // types written as in the language (`place`, `int`, `place | agent`, in any order).
+    std::string register_function(std::string_view name, const std::vector<std::string>& parameter_types,
+                                  std::string_view result_type, HostFunction function);
     std::optional<std::int64_t> constant_id(std::string_view name) const;
 
     Policy plan(std::string_view problem, const PlanOptions& options = {}) const;
@@ -236,6 +243,112 @@ public:
     const Impl& impl() const { return *impl_; }
 
 private:
+    std::unique_ptr<Impl> impl_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// The stepper: walking through a problem's policy one turn at a time (the engine of `hatp repl`).
+//
+// A stepper stands at one position of the joint tree: a state (truth, the human's belief, both
+// agendas, who acts next) or the end of a branch. It offers the alternatives of the next turn as
+// the planner generates them, with the one the policy picks, and moves along any of them; it can
+// go back, follow the policy to the end, change the truth or the belief (a what-if, replanned from
+// there) and explain a communication by replanning without it. Every failure to do what was asked
+// is a returned message; nothing throws or prints.
+
+// Empty `message`: done. Otherwise what went wrong, for the user.
+struct StepperStatus {
+    std::string message;
+    bool ok() const { return message.empty(); }
+};
+
+// One alternative of the next turn.
+struct StepperAlternative {
+    std::vector<Step> steps;           // its steps: one, or a communication and the robot's action
+    bool ends_in_success = false;      // the branch ends right after it, solved
+    std::optional<Failure> failure;    // the branch ends right after it, failing
+    bool solved = false;               // the policy from here through this alternative is solved
+    double value = 0;                  // its cost (expected cost across later human choices)
+};
+
+struct StepperOptions {
+    std::optional<AgentRole> actor;    // who acts; none at the end of a branch
+    std::optional<Step> communication; // human turn: what the robot tells first, before any alternative
+    std::vector<StepperAlternative> alternatives;  // numbered from 1 for the user
+    std::optional<std::size_t> chosen; // robot turn: the policy's pick (index into alternatives)
+    std::optional<Failure> failure;    // the turn, or the branch, ends in this failure
+    bool at_end = false;               // the branch has ended (success or `failure`)
+    std::string error;                 // a limit stopped the search: no alternatives known
+};
+
+struct StepperAgendas {
+    std::vector<std::string> robot;    // tasks and actions still to do, first first: `cook()`
+    std::vector<std::string> human;
+};
+
+// What `why` found about the last communication on the path.
+struct StepperExplanation {
+    StepperStatus status;              // not ok: there is nothing to explain, and why
+    Step communication;                // the communication
+    std::size_t step_number = 0;       // its 1-based position on the path
+    std::vector<Divergence> fixed;     // the divergences it aligned (belief before it, truth)
+    std::size_t replanned_from = 0;    // the step number of the state replanned without it
+    Policy without;                    // the policy from there with communication disabled
+};
+
+// How the position was reached from the problem's start, for replaying it (`reload`).
+struct StepperMove {
+    enum class Kind : std::uint8_t { step, set } kind = Kind::step;
+    std::size_t alternative = 0;       // step: the 0-based alternative
+    std::string instance, value;       // set
+    bool belief = false;               // set: the human's belief rather than the truth
+};
+
+class Stepper {
+public:
+    // A stepper at the start of `problem`; null with `error` set when the problem is unknown.
+    static std::unique_ptr<Stepper> create(std::shared_ptr<const Domain> domain, std::string_view problem,
+                                           const PlanOptions& options, std::string& error);
+    ~Stepper();
+    Stepper(const Stepper&) = delete;
+    Stepper& operator=(const Stepper&) = delete;
+
+    const std::string& problem() const;
+    std::size_t step_number() const;                // steps taken from the start
+    std::optional<AgentRole> next_actor() const;    // none at the end of a branch
+    bool at_end() const;
+    std::optional<Failure> end_failure() const;     // at the end of a failing branch
+
+    std::vector<InstanceValue> state() const;       // every attribute instance in the truth
+    std::vector<InstanceValue> belief() const;      // ... and in the human's belief
+    std::vector<Divergence> divergences() const;
+    StepperAgendas agendas() const;                 // at the end: those of the last state
+
+    StepperOptions options();
+    // The alternative `run` takes here: the policy's pick at a robot turn (the cheapest when
+    // nothing is solved), the first at a human turn; none at the end.
+    std::optional<std::size_t> default_alternative();
+    StepperStatus step(std::size_t alternative);   // 0-based
+    StepperStatus back();
+    // Follows default alternatives to the end of the branch; the steps taken are appended.
+    StepperStatus run(std::vector<Step>& taken);
+    // The policy from the current position (replanned from here).
+    Policy policy();
+    StepperExplanation why();
+    // What-if: sets an attribute instance (`balls(box1)`, spaces ignored) to a value as written in
+    // the domain, in the truth or in the human's belief, as a new position (back undoes it).
+    StepperStatus set(std::string_view instance, std::string_view value, bool in_belief);
+
+    std::vector<StepperMove> moves() const;         // from the start to here
+    StepperStatus apply(const StepperMove& move);
+
+    // For completion: every instance's text, and the values an instance can take (empty for int).
+    std::vector<std::string> instances() const;
+    std::vector<std::string> values(std::string_view instance) const;
+
+    struct Impl;
+private:
+    explicit Stepper(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,199 @@
+// The search's exploration interface (search.hpp, "exploration interface"), used by the stepper.
+//
+// The planner proper evaluates the whole joint tree from the problem's root in one depth-first
+// pass. The stepper instead stands at one state at a time: it needs that state's alternatives as
+// the planner generates them (`expand`), and what the policy does there (the chain `search_from`
+// leaves in `result_`). Both come from the same functions the planner uses, so what the stepper
+// shows is the plan, not a re-implementation of it. Searching from a new state reuses every state
+// already evaluated as path-independent (`Status::shared`), so stepping costs little after the
+// first search.
+#include "planner/search.hpp"
+
+#include <limits>
+
+namespace hatp::planner {
+
+using ir::Value;
+
+namespace {
+
+constexpr const char* limit_message =
+    "a limit was reached while searching (--max-nodes, --timeout or the search's memory budget)";
+
+} // namespace
+
+std::uint32_t Search::explore_root(std::optional<Failure>& error) {
+    // The same root as `run` builds.
+    std::vector<Value> truth = problem_.truth;
+    truth.resize(domain_.instances.size(), 0);
+    std::vector<Value> belief = truth;
+    for (const auto& [instance, value] : problem_.human_belief) belief[static_cast<std::size_t>(instance)] = value;
+    error.reset();
+    if (observed_) {
+        try {
+            situation_assessment(truth, belief);
+        } catch (const RuntimeError& e) {
+            error = Failure{FailureKind::ERROR, "", e.message};
+        }
+    }
+    Key key{};
+    key.truth = intern_vector(truth);
+    key.belief = intern_vector(belief);
+    for (int agent : {ir::robot, ir::human}) {
+        std::uint32_t list = empty_list_;
+        const auto& agenda = problem_.agenda[agent];
+        for (std::size_t k = agenda.size(); k-- > 0;)
+            list = cons(intern_call(agenda[k].is_action, agenda[k].target, agenda[k].args.data(), agenda[k].args.size()),
+                        list);
+        key.agenda[agent] = list;
+    }
+    key.turn = problem_.first;
+    return intern_state(key);
+}
+
+std::uint32_t Search::explore_replace(std::uint32_t state, const std::vector<Value>& truth,
+                                      const std::vector<Value>& belief) {
+    Key key = decode(state);
+    key.truth = intern_vector(truth);
+    key.belief = intern_vector(belief);
+    return intern_state(key);
+}
+
+std::uint32_t Search::explore_import(const Search& other, std::uint32_t state) {
+    const Key theirs = other.decode(state);
+    Key key = theirs;
+    std::vector<Value> values;
+    other.load_vector(theirs.truth, values);
+    key.truth = intern_vector(values);
+    other.load_vector(theirs.belief, values);
+    key.belief = intern_vector(values);
+    for (int agent : {ir::robot, ir::human}) {
+        std::vector<std::uint32_t> calls;
+        for (std::uint32_t list = theirs.agenda[agent]; list != other.empty_list_; list = other.tail(list)) {
+            const auto call = other.calls_.get(other.head(list));
+            calls.push_back(calls_.intern(call.data(), call.size()));
+        }
+        std::uint32_t list = empty_list_;
+        for (std::size_t k = calls.size(); k-- > 0;) list = cons(calls[k], list);
+        key.agenda[agent] = list;
+    }
+    return intern_state(key);
+}
+
+std::vector<std::string> Search::explore_agenda(std::uint32_t state, int agent) const {
+    std::vector<std::string> calls;
+    for (std::uint32_t list = decode(state).agenda[agent]; list != empty_list_; list = tail(list))
+        calls.push_back(call_text(head(list)));
+    return calls;
+}
+
+bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error) {
+    out = ExploreTurn{};
+    const Key key = decode(state);
+    out.actor = key.turn;
+    out.truth = key.truth;
+    out.belief = key.belief;
+    // Every limit counts from this request, not from the stepper's creation.
+    started_ = std::chrono::steady_clock::now();
+    nodes_ = 0;
+    const std::size_t edges_before = edge_stack_.size();
+    try {
+        if (status_[state] != Status::shared) search_from(state);
+        Expansion expansion;
+        expand(state, expansion);
+        const std::vector<Edge> edges(edge_stack_.begin() + expansion.edges_begin,
+                                      edge_stack_.begin() + expansion.edges_end);
+        edge_stack_.resize(edges_before);
+
+        std::uint32_t link = result_[state];
+        out.solved = links_[link].solved;
+        out.value = links_[link].value;
+        if (links_[link].first_failure >= 0) {
+            const FailureRec& f = failures_[static_cast<std::size_t>(links_[link].first_failure)];
+            out.first_failure = Failure{f.kind, f.step, f.message};
+        }
+        if (expansion.pre_failure >= 0) {
+            const FailureRec& f = failures_[static_cast<std::size_t>(expansion.pre_failure)];
+            out.failure = Failure{f.kind, f.step, f.message};
+            return true;
+        }
+        if (expansion.has_pre_step) {
+            out.communication = make_step(expansion.pre_step);
+            out.truth = expansion.pre_step.truth;
+            out.belief = expansion.pre_step.belief;
+            link = links_[link].next;  // the chain starts with the communication
+        }
+        if (edges.empty()) {
+            out.failure = Failure{FailureKind::ERROR, "", "no alternative to refine"};
+            return true;
+        }
+        // The alternatives' chains, in the order of the edges (as `finish_frame` collected them).
+        std::vector<std::uint32_t> heads;
+        if (edges.size() == 1) {
+            heads.push_back(link);
+            out.selected = links_[link].solved ? 0 : -1;
+        } else {
+            const ChoiceRec& choice = choices_[links_[link].ref];
+            heads = choice.heads;
+            out.selected = choice.selected;
+        }
+        for (std::size_t k = 0; k < edges.size(); ++k) {
+            const Edge& edge = edges[k];
+            ExploreAlternative alternative;
+            for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(edge.steps[s]));
+            alternative.truth = edge.step_count ? edge.steps[edge.step_count - 1].truth : out.truth;
+            alternative.belief = edge.step_count ? edge.steps[edge.step_count - 1].belief : out.belief;
+            switch (edge.outcome) {
+            case Outcome::child:
+                alternative.end = ExploreAlternative::End::state;
+                alternative.state = edge.target;
+                break;
+            case Outcome::success: alternative.end = ExploreAlternative::End::success; break;
+            case Outcome::failure: {
+                alternative.end = ExploreAlternative::End::failure;
+                const FailureRec& f = failures_[edge.target];
+                alternative.failure = Failure{f.kind, f.step, f.message};
+                break;
+            }
+            }
+            if (k < heads.size()) {
+                alternative.solved = links_[heads[k]].solved;
+                alternative.value = links_[heads[k]].value;
+            }
+            out.alternatives.push_back(std::move(alternative));
+        }
+        return true;
+    } catch (...) {
+        // A limit (the planner's own exception type is private to search.cpp; run-time errors
+        // never escape a search). Leave the search reusable: the states that were on the
+        // depth-first path are unevaluated again.
+        for (const Frame& frame : frames_) status_[frame.state] = Status::fresh;
+        frames_.clear();
+        edge_stack_.resize(edges_before);
+        head_stack_.clear();
+        error = limit_message;
+        return false;
+    }
+}
+
+Policy Search::explore_policy(std::uint32_t state) {
+    ExploreTurn turn;
+    std::string error;
+    if (!explore_turn(state, turn, error)) {
+        Policy policy;
+        policy.status = PlanStatus::limit;
+        policy.failure = Failure{FailureKind::LIMIT, "", error};
+        PolicyNode node;
+        node.failure = policy.failure;
+        policy.nodes.push_back(std::move(node));
+        return policy;
+    }
+    Policy policy = build_policy(result_[state], state);
+    policy.stats.nodes = nodes_;
+    policy.stats.states = states_.size();
+    policy.stats.millis =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+    return policy;
+}
+
+} // namespace hatp::planner
