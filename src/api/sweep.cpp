@@ -198,8 +198,16 @@ void run_parallel(std::uint64_t count, unsigned jobs, const std::function<void(s
             if (stop.load()) break;
             const std::uint64_t now = completed;
             lock.unlock();
-            if (progress)
-                for (std::uint64_t done = reported + 1; done <= now; ++done) progress(done, count);
+            try {
+                if (progress)
+                    for (std::uint64_t done = reported + 1; done <= now; ++done) progress(done, count);
+            } catch (...) {
+                // The caller's callback threw: stop the workers before letting it through.
+                lock.lock();
+                if (!failure) failure = std::current_exception();
+                stop.store(true);
+                break;
+            }
             reported = now;
             lock.lock();
         }

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <stdexcept>
 
 namespace {
 
@@ -151,6 +152,20 @@ TEST_CASE("sweep results do not depend on the number of jobs, and progress count
     CHECK(total_seen == 512);
     REQUIRE(reported.size() == 512);
     for (std::size_t i = 0; i < reported.size(); ++i) CHECK(reported[i] == i + 1);
+}
+
+TEST_CASE("an exception thrown by the progress callback reaches the caller, whatever the jobs", "[sweep]") {
+    const sweep_test::LoadedExample loaded = sweep_test::load_example("cooking.hatp");
+    INFO(loaded.errors);
+    REQUIRE(loaded.domain);
+    for (unsigned jobs : {1u, 2u}) {
+        hatp::SweepOptions options;
+        options.jobs = jobs;
+        options.progress = [](std::uint64_t done, std::uint64_t) {
+            if (done == 10) throw std::runtime_error("cancelled");
+        };
+        CHECK_THROWS_WITH(loaded.domain->sweep("paper", options), "cancelled");
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
