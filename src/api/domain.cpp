@@ -127,6 +127,66 @@ std::string Domain::register_function(std::string_view name, HostFunction functi
     return "no `extern function " + std::string(name) + "` is declared in domain `" + impl_->ir->name + "`";
 }
 
+namespace {
+
+// `a | b` → the sorted base type ids, or nullopt when a name is not a type of the domain.
+std::optional<std::vector<ir::BaseTypeId>> parse_type_text(const ir::Domain& d, std::string_view text) {
+    std::vector<ir::BaseTypeId> bases;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        std::size_t bar = text.find('|', start);
+        std::string_view part = text.substr(start, bar == std::string_view::npos ? std::string_view::npos : bar - start);
+        while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
+        while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
+        bool found = false;
+        for (std::size_t b = 0; b < d.base_types.size(); ++b)
+            if (d.base_types[b].name == part) {
+                bases.push_back(static_cast<ir::BaseTypeId>(b));
+                found = true;
+            }
+        if (!found) return std::nullopt;
+        if (bar == std::string_view::npos) break;
+        start = bar + 1;
+    }
+    std::sort(bases.begin(), bases.end());
+    bases.erase(std::unique(bases.begin(), bases.end()), bases.end());
+    return bases;
+}
+
+std::string type_text(const ir::Domain& d, const ir::Type& t) {
+    std::string s;
+    for (std::size_t k = 0; k < t.bases.size(); ++k) s += (k ? " | " : "") + d.base_types[static_cast<std::size_t>(t.bases[k])].name;
+    return s;
+}
+
+} // namespace
+
+std::string Domain::register_function(std::string_view name, const std::vector<std::string>& parameter_types,
+                                      std::string_view result_type, HostFunction function) {
+    const ir::Domain& d = *impl_->ir;
+    for (const auto& f : d.functions) {
+        if (f.name != name) continue;
+        std::string declared = "extern function " + f.name + "(";
+        for (std::size_t k = 0; k < f.params.size(); ++k) declared += (k ? ", " : "") + type_text(d, f.params[k].type);
+        declared += ") : " + type_text(d, f.result);
+        if (parameter_types.size() != f.params.size())
+            return "`" + std::string(name) + "` is declared with " + std::to_string(f.params.size()) + " parameters (" + declared +
+                   "), the host function has " + std::to_string(parameter_types.size());
+        for (std::size_t k = 0; k < parameter_types.size(); ++k) {
+            auto bases = parse_type_text(d, parameter_types[k]);
+            if (!bases || *bases != f.params[k].type.bases)
+                return "parameter " + std::to_string(k + 1) + " of `" + std::string(name) + "` is `" + type_text(d, f.params[k].type) +
+                       "` in the declaration (" + declared + "), the host function says `" + parameter_types[k] + "`";
+        }
+        auto result = parse_type_text(d, result_type);
+        if (!result || *result != f.result.bases)
+            return "`" + std::string(name) + "` returns `" + type_text(d, f.result) + "` in the declaration (" + declared +
+                   "), the host function says `" + std::string(result_type) + "`";
+        return register_function(name, std::move(function));
+    }
+    return "no `extern function " + std::string(name) + "` is declared in domain `" + d.name + "`";
+}
+
 std::optional<std::int64_t> Domain::constant_id(std::string_view name) const {
     const auto& constants = impl_->ir->constants;
     for (std::size_t i = 0; i < constants.size(); ++i)

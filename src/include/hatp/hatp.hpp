@@ -279,6 +279,9 @@ struct StepperOptions {
     std::optional<Failure> failure;    // the turn, or the branch, ends in this failure
     bool at_end = false;               // the branch has ended (success or `failure`)
     std::string error;                 // a limit stopped the search: no alternatives known
+    bool solved = false;               // the policy from here (as `policy()` would give it)
+    double value = 0;
+    std::optional<Failure> first_failure;
 };
 
 struct StepperAgendas {
@@ -329,6 +332,7 @@ public:
     // nothing is solved), the first at a human turn; none at the end.
     std::optional<std::size_t> default_alternative();
     StepperStatus step(std::size_t alternative);   // 0-based
+    const std::vector<Step>& last_steps() const;   // the steps that led to this position (none after a set)
     StepperStatus back();
     // Follows default alternatives to the end of the branch; the steps taken are appended.
     StepperStatus run(std::vector<Step>& taken);
