@@ -337,3 +337,95 @@ TEST_CASE("NO_METHOD makes the agent wait and keeps the expanded agenda") {
     CHECK(joined(plan(text, "p")) == "H:nap() R:switch_on() H:read()");
     CHECK(joined(plan(text, "dark")) == "H:WAIT R:IDLE H:WAIT R:IDLE FAIL:IDL");
 }
+
+TEST_CASE("a communication can be the last step of a successful branch") {
+    // The human believes the letter is not posted yet; it is. With a true belief it has nothing
+    // left to do, so the robot tells it, and the branch ends there.
+    const std::string text = domain_with(R"(
+        attribute posted : bool hidden;
+        action post() by human { done posted; effect posted = true; }
+        communicate robot -> human;
+        problem p {
+          init { at(robot) = here; at(human) = here; posted = true; }
+          belief human { posted = false; }
+          agenda human { post(); }
+          first human;
+        }
+    )");
+    const auto policy = plan(text, "p");
+    CHECK(policy.status == PlanStatus::solved);
+    CHECK(joined(policy) == "R:COM(posted=true)");
+    CHECK(policy.cost == 3);
+}
+
+TEST_CASE("the robot's alignment stays when it then waits") {
+    // The human believes the gate is open; the robot's `pass` needs it open. Its precondition
+    // holds in the belief only, so the effects differ: the robot corrects the belief first, then
+    // waits (pre false in the truth), and the human, who now knows, opens the gate.
+    const std::string text = domain_with(R"(
+        attribute gate : bool hidden;
+        action pass() by robot { pre gate; }
+        action open_gate() by human { done gate; effect gate = true; }
+        communicate robot -> human;
+        problem p {
+          init { at(robot) = here; at(human) = here; gate = false; }
+          belief human { gate = true; }
+          agenda robot { pass(); }
+          agenda human { open_gate(); }
+        }
+    )");
+    const auto policy = plan(text, "p");
+    CHECK(joined(policy) == "R:COM(gate=false) R:WAIT H:open_gate() R:pass()");
+    const auto& steps = policy.nodes[policy.root].steps;
+    REQUIRE(steps.size() == 4);
+    CHECK(steps[1].kind == hatp::StepKind::wait);
+    CHECK(steps[1].cost == 0);
+    CHECK(steps[1].divergences.empty());
+}
+
+TEST_CASE("the failure reported: first steps of every alternative before anything deeper") {
+    // Alternative 1 fails two steps in (NA on `late`), alternative 2 on its own first step (NA on
+    // `early`): the second is reported.
+    const std::string text = domain_with(R"(
+        attribute key : bool hidden = false;
+        action early() by human { pre key; }
+        action fine() by human { }
+        action late() by human { pre key; }
+        task choose() by human {
+          method a { fine(); late(); }
+          method b { early(); }
+        }
+        problem p {
+          init { at(robot) = here; at(human) = here; }
+          belief human { key = true; }
+          agenda human { choose(); }
+          first human;
+        }
+    )");
+    const auto policy = plan(text, "p", BeliefModel::omniscient);
+    CHECK(policy.status == PlanStatus::unsolved);
+    REQUIRE(policy.failure);
+    CHECK(policy.failure->kind == FailureKind::NA);
+    CHECK(policy.failure->step == "H:early()");
+    CHECK(policy.plans() == std::vector<std::string>{"H:fine() R:IDLE FAIL:NA", "FAIL:NA"});
+}
+
+TEST_CASE("cost overrides for WAIT and IDLE") {
+    const std::string text = domain_with(R"(
+        attribute ready : bool observable at here = false;
+        action prepare() by robot { effect ready = true; cost 2; }
+        action start() by human { pre ready; }
+        action relax() by human { }
+        cost wait(human) 7;
+        cost idle(robot) 1;
+        problem p {
+          init { at(robot) = here; at(human) = here; }
+          agenda robot { prepare(); }
+          agenda human { start(); relax(); }
+          first human;
+        }
+    )");
+    const auto policy = plan(text, "p");
+    CHECK(joined(policy) == "H:WAIT R:prepare() H:start() R:IDLE H:relax()");
+    CHECK(policy.cost == 12);  // WAIT 7, prepare 2, start 1, IDLE 1, relax 1
+}
