@@ -144,7 +144,7 @@ TEST_CASE("initialize advertises the capabilities the server implements") {
     shut_down(client);
 }
 
-TEST_CASE("a clean domain publishes no diagnostics; the reference domain neither") {
+TEST_CASE("a clean domain and the reference domain publish no diagnostics") {
     LspClient client;
     client.initialize();
     CHECK(client.open(uri, clean_domain)["diagnostics"].empty());
@@ -207,7 +207,7 @@ TEST_CASE("warnings are published with severity 2") {
     shut_down(client);
 }
 
-TEST_CASE("didChange re-checks (full and ranged changes); didClose clears the diagnostics") {
+TEST_CASE("didChange re-checks (full and ranged changes) and didClose clears the diagnostics") {
     LspClient client;
     client.initialize();
     const std::string broken = clean_domain + "action oops() by robot { pre missing_name; }\n";
@@ -478,7 +478,7 @@ TEST_CASE("random bytes never crash or hang the server") {
     }
 }
 
-TEST_CASE("shutdown and exit: status 0; exit without shutdown: 1; end of input ends the server") {
+TEST_CASE("shutdown then exit gives status 0, exit alone 1, and the end of input ends the server") {
     SECTION("shutdown with null params, as eglot sends it") {
         LspClient client;
         client.initialize();
