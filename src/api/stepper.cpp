@@ -281,6 +281,8 @@ StepperOptions Stepper::options() {
     if (at_end()) {
         out.at_end = true;
         out.failure = impl_->here().failure;
+        out.solved = !out.failure;
+        out.first_failure = out.failure;
         return out;
     }
     out.actor = next_actor();
@@ -290,6 +292,9 @@ StepperOptions Stepper::options() {
         return out;
     }
     out.communication = turn->communication;
+    out.solved = turn->solved;
+    out.value = turn->value;
+    out.first_failure = turn->first_failure;
     out.failure = turn->failure;
     for (const auto& alternative : turn->alternatives) {
         StepperAlternative a;
@@ -307,6 +312,7 @@ StepperOptions Stepper::options() {
 std::optional<std::size_t> Stepper::default_alternative() { return impl_->default_alternative(); }
 
 StepperStatus Stepper::step(std::size_t alternative) { return impl_->step(alternative); }
+const std::vector<Step>& Stepper::last_steps() const { return impl_->here().steps; }
 
 StepperStatus Stepper::back() {
     if (impl_->path.size() <= 1) return {"already at the start"};

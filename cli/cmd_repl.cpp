@@ -1,0 +1,55 @@
+// `hatp repl FILE [--problem NAME] [--beliefs observed|omniscient]`: step through a problem's
+// policy interactively (tools.md, docs/repl.md).
+//
+// The file is loaded as for `plan` (diagnostics on stderr, exit 1 on errors, 2 when unreadable
+// or the problem is unknown); the session then runs until `quit` or the end of input and ends
+// with status 0 whatever happened inside it: errors in commands are answers, not exits.
+#include "cli.hpp"
+#include "repl_session.hpp"
+#include "repl_terminal.hpp"
+
+#include <memory>
+#include <string>
+
+#include <unistd.h>
+
+namespace hatp::cli {
+namespace {
+
+struct ReplCommandOptions {
+    std::string file;
+    std::string problem;
+    std::string beliefs = "observed";
+};
+
+int run_repl(const ReplCommandOptions& options) {
+    const Loaded loaded = load_and_report(options.file, default_diagnostic_style());
+    if (!loaded.domain) return loaded.exit_code;
+    std::string problem = options.problem;
+    if (!problem.empty() && !loaded.domain->has_problem(problem)) {
+        // `choose` prints the error naming the choices.
+        if (!choose("problem", "--problem", problem, loaded.domain->problems(), options.file)) return exit_usage;
+    }
+    PlanOptions plan_options;
+    plan_options.beliefs = options.beliefs == "omniscient" ? BeliefModel::omniscient : BeliefModel::observed;
+    repl::Session session(options.file, loaded.domain, problem, plan_options);
+    if (::isatty(STDIN_FILENO)) repl::run_terminal(session);
+    else repl::run_plain(session);
+    return exit_success;
+}
+
+void register_repl(CLI::App& app, int& exit_code) {
+    auto options = std::make_shared<ReplCommandOptions>();
+    CLI::App* command = app.add_subcommand("repl", "Step through a problem's policy interactively");
+    command->add_option("file", options->file, "The .hatp file")->required();
+    command->add_option("--problem", options->problem, "The problem to start with (default: the file's first)");
+    command->add_option("--beliefs", options->beliefs, "How the human's beliefs evolve: observed or omniscient")
+        ->check(CLI::IsMember({"observed", "omniscient"}))
+        ->capture_default_str();
+    command->callback([options, &exit_code] { exit_code = run_repl(*options); });
+}
+
+const bool registered = add_subcommand({"repl", 50, register_repl});
+
+} // namespace
+} // namespace hatp::cli
