@@ -15,10 +15,17 @@ function(hatp_test_program name)
     HATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HATP_BINARY="$<TARGET_FILE:hatp_cli>")
   add_dependencies(test_${name} hatp_cli)
   catch_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}: ")
+  set_property(GLOBAL APPEND PROPERTY hatp_test_programs "$<TARGET_FILE:test_${name}>")
 endfunction()
 foreach(group parser semantics planner sweep cli repl lsp)
   hatp_test_program(${group})
 endforeach()
+
+# Every test name must reach ctest intact (see the script for how it can fail silently).
+get_property(test_programs GLOBAL PROPERTY hatp_test_programs)
+string(REPLACE ";" "|" test_programs "${test_programs}")
+add_test(NAME "tests: every test name survives ctest"
+  COMMAND ${CMAKE_COMMAND} -DPROGRAMS=${test_programs} -P ${PROJECT_SOURCE_DIR}/cmake/check_test_names.cmake)
 
 # The installed package: `cmake --install` and a separate project using find_package(hatp).
 add_test(NAME "install: find_package(hatp) consumer"

@@ -1,6 +1,7 @@
 // End-to-end tests of the `hatp` program (tools.md, docs/exit-codes.md): the real binary run on
 // small .hatp files written to a temporary directory, with stdout, stderr and the exit code
-// checked separately.
+// checked separately. Test names avoid ';' (ctest splits names there) and a leading '-' (Catch
+// would read an option).
 #include "run_program.hpp"
 
 #include <catch2/catch.hpp>
@@ -99,14 +100,14 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 // ---------------------------------------------------------------------------------------------
 // The program itself
 
-TEST_CASE("--version prints the library's version on stdout and exits 0") {
+TEST_CASE("hatp --version prints the library's version on stdout and exits 0") {
     const auto r = run_hatp({"--version"});
     CHECK(r.exit_code == 0);
     CHECK(r.out == std::string("hatp ") + hatp::version() + "\n");
     CHECK(r.err.empty());
 }
 
-TEST_CASE("--help lists every subcommand; SUBCOMMAND --help lists its options") {
+TEST_CASE("hatp --help lists every subcommand, and SUBCOMMAND --help its options") {
     const auto r = run_hatp({"--help"});
     CHECK(r.exit_code == 0);
     for (const char* name : {"check", "plan", "sweep", "dump"}) CHECK(contains(r.out, name));
@@ -217,7 +218,7 @@ TEST_CASE("check: warnings alone exit 0") {
     CHECK_FALSE(contains(r.err, ": error:"));
 }
 
-TEST_CASE("check: every file of the run is reported; an unreadable one makes the exit code 2") {
+TEST_CASE("check: every file of the run is reported, and an unreadable one makes the exit code 2") {
     TempDir dir;
     const std::string good = dir.write("good.hatp", tiny_domain);
     const std::string bad = dir.write("bad.hatp", broken_domain);
@@ -263,7 +264,7 @@ TEST_CASE("check --format json: one array on stdout covering all files, 1-based 
     CHECK(nlohmann::json::parse(clean.out) == nlohmann::json::array());
 }
 
-TEST_CASE("check --format human: code, location, source line and caret; no colour off a terminal") {
+TEST_CASE("check --format human: code, location, source line and caret, and no colour off a terminal") {
     TempDir dir;
     const std::string file = dir.write("bad.hatp", broken_domain);
     const auto r = run_hatp({"check", "--format", "human", file});
@@ -337,7 +338,7 @@ TEST_CASE("plan: a solved problem exits 0 with the policy on stdout") {
     CHECK(contains(dot.out, "digraph"));
 }
 
-TEST_CASE("plan: the default problem is the only one; several without --problem exit 2 naming them") {
+TEST_CASE("plan: the default problem is the only one, and several without --problem exit 2 naming them") {
     TempDir dir;
     const auto single = run_hatp({"plan", dir.write("one.hatp", single_problem_domain()), "--format", "plans"});
     CHECK(single.exit_code == 0);
@@ -425,7 +426,7 @@ TEST_CASE("plan --format svg: an SVG when Graphviz is installed, else exit 2 say
 // ---------------------------------------------------------------------------------------------
 // sweep
 
-TEST_CASE("sweep --format tsv: a header and one row per problem; --jobs does not change results") {
+TEST_CASE("sweep --format tsv: a header and one row per problem, and --jobs does not change results") {
     TempDir dir;
     const std::string file = dir.write("tiny.hatp", tiny_domain);
     const auto serial = run_hatp({"sweep", file, "--format", "tsv"});
