@@ -89,6 +89,7 @@ std::string step_line(std::size_t number, const Step& step) {
 }
 
 std::string steps_text(const std::vector<Step>& steps) {
+    if (steps.empty()) return "(no step: both agendas are done)";
     std::string text;
     for (const Step& step : steps) {
         if (!text.empty()) text += ' ';

@@ -56,6 +56,7 @@ void run_terminal(Session& session) {
 
     std::fputs(session.position().c_str(), stdout);
     std::fputs("Type `help` for the commands.\n", stdout);
+    std::string last_added;
     for (;;) {
         const std::string prompt = session.prompt();
         char* raw = readline(prompt.c_str());
@@ -65,7 +66,11 @@ void run_terminal(Session& session) {
         }
         const std::string line(raw);
         std::free(raw);
-        if (line.find_first_not_of(" \t") != std::string::npos) add_history(line.c_str());
+        // Blank lines and a repeat of the line before are not worth a history entry.
+        if (line.find_first_not_of(" \t") != std::string::npos && line != last_added) {
+            add_history(line.c_str());
+            last_added = line;
+        }
         const Response response = session.execute(line);
         std::fputs(response.text.c_str(), stdout);
         std::fflush(stdout);
