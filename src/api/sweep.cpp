@@ -311,22 +311,26 @@ ModelSummary summarise_model(const SweepResult& result, std::size_t model_index)
 }
 
 std::string render_table(const SweepResult& result) {
+    struct Line {
+        std::string label;
+        Ratio ratio;
+        bool of_failures = false;  // a share of the failed problems, not of all
+    };
     std::string out = fmt::format("sweep {}: {} problems\n", result.name, result.rows.size());
     for (std::size_t m = 0; m < result.models.size(); ++m) {
         const ModelSummary summary = summarise_model(result, m);
-        std::vector<std::pair<std::string, Ratio>> lines;
-        lines.emplace_back("S", summary.solved);
-        for (const auto& failure : summary.failures) lines.push_back(failure);
+        std::vector<Line> lines;
+        lines.push_back({"S", summary.solved});
+        for (const auto& [kind, ratio] : summary.failures) lines.push_back({kind, ratio, true});
         if (summary.model == BeliefModel::observed) {
-            lines.emplace_back("Com", summary.communicates);
-            lines.emplace_back("HWait", summary.human_waits);
+            lines.push_back({"Com", summary.communicates});
+            lines.push_back({"HWait", summary.human_waits});
         }
         out += fmt::format("\n{}\n", to_string(summary.model));
-        for (const auto& [label, ratio] : lines) {
-            const std::string fraction = fmt::format("{}/{}", ratio.count, ratio.total);
-            const std::string note =
-                label != "S" && ratio.total != result.rows.size() ? "  (of the failures)" : "";
-            out += fmt::format("  {:<6}{:>10}  {:>6} %{}\n", label, fraction, ratio.percent(), note);
+        for (const Line& line : lines) {
+            const std::string fraction = fmt::format("{}/{}", line.ratio.count, line.ratio.total);
+            out += fmt::format("  {:<6}{:>10}  {:>6} %{}\n", line.label, fraction, line.ratio.percent(),
+                               line.of_failures ? "  (of the failures)" : "");
         }
     }
     return out;
