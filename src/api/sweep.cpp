@@ -14,6 +14,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 namespace hatp {
@@ -152,13 +153,13 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
 template <typename Work>
 void run_parallel(std::uint64_t count, unsigned jobs, const std::function<void(std::uint64_t, std::uint64_t)>& progress,
                   Work&& work) {
-    if (jobs <= 1 || count <= 1) {
+    auto run_serially = [&] {
         for (std::uint64_t n = 0; n < count; ++n) {
             work(n);
             if (progress) progress(n + 1, count);
         }
-        return;
-    }
+    };
+    if (jobs <= 1 || count <= 1) return run_serially();
     std::atomic<std::uint64_t> next{0};
     std::atomic<bool> stop{false};
     std::mutex mutex;
@@ -188,7 +189,12 @@ void run_parallel(std::uint64_t count, unsigned jobs, const std::function<void(s
     const unsigned thread_count = static_cast<unsigned>(std::min<std::uint64_t>(jobs, count));
     std::vector<std::thread> threads;
     threads.reserve(thread_count);
-    for (unsigned t = 0; t < thread_count; ++t) threads.emplace_back(worker);
+    try {
+        for (unsigned t = 0; t < thread_count; ++t) threads.emplace_back(worker);
+    } catch (const std::system_error&) {
+        // No more threads to be had: the ones that started do the work; with none, this one does.
+        if (threads.empty()) return run_serially();
+    }
 
     std::uint64_t reported = 0;
     {
