@@ -200,7 +200,11 @@ struct Stepper::Impl {
         auto belief = values(here().belief);
         (in_belief ? belief : truth)[static_cast<std::size_t>(*instance)] = *value;
         Position next;
-        next.state = search->explore_replace(here().state, truth, belief);
+        // A change of the truth is seen by the human where it can see it; a change of the
+        // belief is exactly what was asked.
+        std::optional<Failure> assessment_error;
+        next.state = search->explore_replace(here().state, truth, belief, !in_belief, assessment_error);
+        if (assessment_error) return {"the human's observation of the change fails: " + assessment_error->message};
         next.truth = search->explore_truth(next.state);
         next.belief = search->explore_belief(next.state);
         next.step_number = here().step_number;

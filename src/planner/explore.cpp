@@ -52,7 +52,16 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
 }
 
 std::uint32_t Search::explore_replace(std::uint32_t state, const std::vector<Value>& truth,
-                                      const std::vector<Value>& belief) {
+                                      std::vector<Value> belief, bool assess, std::optional<Failure>& error) {
+    error.reset();
+    if (assess && observed_) {
+        try {
+            situation_assessment(truth, belief);
+        } catch (const RuntimeError& e) {
+            error = Failure{FailureKind::ERROR, "", e.message};
+            return state;
+        }
+    }
     Key key = decode(state);
     key.truth = intern_vector(truth);
     key.belief = intern_vector(belief);

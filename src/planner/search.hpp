@@ -60,9 +60,11 @@ public:
     // The problem's initial state (situation assessment in the observed model); a run-time error
     // in that assessment is returned in `error` and the state is then the unassessed one.
     std::uint32_t explore_root(std::optional<Failure>& error);
-    // `state` with its truth and belief replaced (same agendas, turn and inactivity).
+    // `state` with its truth and belief replaced (same agendas, turn and inactivity); with
+    // `assess`, in the observed model, the human then observes what it can (situation
+    // assessment). A run-time error in that assessment is returned in `error` (no state made).
     std::uint32_t explore_replace(std::uint32_t state, const std::vector<ir::Value>& truth,
-                                  const std::vector<ir::Value>& belief);
+                                  std::vector<ir::Value> belief, bool assess, std::optional<Failure>& error);
     // The same state as `other`'s `state`, interned here (a search with other options).
     std::uint32_t explore_import(const Search& other, std::uint32_t state);
     // The turn at `state`; false (with a message) when a limit stopped the search.
@@ -203,6 +205,8 @@ private:
     std::uint32_t edge_chain(const Edge& edge, std::uint32_t tail);
     std::uint32_t finish_frame(Frame& frame);
     std::uint32_t search_from(std::uint32_t root);
+    template <class Push>
+    std::uint32_t search_loop(Push& push, std::uint32_t root);
     Policy build_policy(std::uint32_t root_link, std::uint32_t root_state);
     Step make_step(const StepRec& step) const;
 

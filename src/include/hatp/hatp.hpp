@@ -340,7 +340,9 @@ public:
     Policy policy();
     StepperExplanation why();
     // What-if: sets an attribute instance (`balls(box1)`, spaces ignored) to a value as written in
-    // the domain, in the truth or in the human's belief, as a new position (back undoes it).
+    // the domain, in the truth or in the human's belief, as a new position (back undoes it). A
+    // change of the truth is then observed by the human as situation assessment allows (observed
+    // model); a change of the belief is taken as it is.
     StepperStatus set(std::string_view instance, std::string_view value, bool in_belief);
 
     std::vector<StepperMove> moves() const;         // from the start to here
