@@ -753,11 +753,28 @@ std::uint32_t Search::search_from(std::uint32_t root) {
         frame.state = state;
         frame.min_loop = std::numeric_limits<std::uint32_t>::max();
         frame.heads_begin = static_cast<std::uint32_t>(head_stack_.size());
+        expand(state, frame.expansion);
         status_[state] = Status::on_stack;
         depth_[state] = static_cast<std::uint32_t>(frames_.size());
-        expand(state, frame.expansion);
         frames_.push_back(frame);
     };
+    // A search may be resumed from other states of the same Search (the stepper does): when a
+    // limit interrupts this one, leave no state marked as on the path and no half-built frame.
+    const std::size_t edges_base = edge_stack_.size();
+    const std::size_t heads_base = head_stack_.size();
+    try {
+        return search_loop(push, root);
+    } catch (...) {
+        for (const Frame& frame : frames_) status_[frame.state] = Status::fresh;
+        frames_.clear();
+        edge_stack_.resize(edges_base);
+        head_stack_.resize(heads_base);
+        throw;
+    }
+}
+
+template <class Push>
+std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
     push(root);
     std::uint32_t finished = 0;
     while (!frames_.empty()) {
