@@ -30,13 +30,16 @@ int run_lsp() {
         case lsp::ReadResult::Kind::message: replies = server.handle(read.body); break;
         }
         for (const lsp::Json& reply : replies)
-            if (!lsp::write_message(STDOUT_FILENO, reply)) return exit_input_errors;
+            // The client has gone away: as at the end of input.
+            if (!lsp::write_message(STDOUT_FILENO, reply)) return server.end_of_input_status();
         if (server.exit_status()) return *server.exit_status();
     }
 }
 
 void register_lsp(CLI::App& app, int& exit_code) {
     CLI::App* command = app.add_subcommand("lsp", "Run the Language Server Protocol server on stdin/stdout");
+    command->footer("Exit status: 0 after `shutdown` then `exit`; 1 when `exit` or the end of input comes "
+                    "without `shutdown` (LSP). Set-up for VS Code, Neovim, Vim and Emacs: docs/editors.md.");
     command->callback([&exit_code] { exit_code = run_lsp(); });
 }
 

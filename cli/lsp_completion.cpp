@@ -221,7 +221,10 @@ private:
         if (last == "by" || (declares && context_.paren_depth == 0 && context_.statement_has("by") &&
                              !context_.statement_has("when") && last == ","))
             return agents();
-        if (first == "agent") return size == 1 ? void() : items_.keywords({"controllable", "uncontrollable"});
+        if (first == "agent") {
+            if (size > 1) items_.keywords({"controllable", "uncontrollable"});  // after the name
+            return;
+        }
         if ((first == "agenda" || first == "belief" || first == "first") && size == 1) return agents();
         if (first == "communicate" && (size == 1 || last == "->")) return agents();
         if (first == "cost" && context_.blocks.empty()) {
