@@ -295,7 +295,22 @@ struct kw_position : TAO_PEGTL_KEYWORD( "position" ) {};
 struct kw_wait : TAO_PEGTL_KEYWORD( "wait" ) {};
 struct kw_idle : TAO_PEGTL_KEYWORD( "idle" ) {};
 
-struct reserved_word : pegtl::sor< kw_domain, kw_place, kw_type, kw_object, kw_enum, kw_agent, kw_controllable, kw_uncontrollable, kw_attribute, kw_observable, kw_inferable, kw_hidden, kw_action, kw_task, kw_method, kw_trigger, kw_by, kw_when, kw_pre, kw_done, kw_effect, kw_cost, kw_if, kw_else, kw_and, kw_or, kw_not, kw_true, kw_false, kw_bool, kw_int, kw_self, kw_problem, kw_init, kw_belief, kw_agenda, kw_first, kw_sweep, kw_of, kw_vary, kw_communicate, kw_about, kw_extern, kw_function, kw_exists, kw_forall > {};
+// A reserved word as a whole word (the keyword rules above spell each of `reserved_words`; a
+// parser test checks that the two agree). One table lookup instead of trying 46 keyword rules
+// before every identifier.
+struct reserved_word {
+    using rule_t = reserved_word;
+    using subs_t = pegtl::type_list<>;
+    template< typename ParseInput >
+    [[nodiscard]] static bool match( ParseInput& in ) {
+        if( in.empty() || !scan::is_word_start( *in.current() ) ) return false;
+        const char* end = scan::token_end( in.current(), in.end() );
+        const std::string_view word( in.current(), static_cast< std::size_t >( end - in.current() ) );
+        if( !scan::contains( reserved_words, word ) ) return false;
+        in.bump( word.size() );
+        return true;
+    }
+};
 
 // Any identifier that is not a reserved word. Every role a name plays is its own rule (derived
 // from `name`) so that each gets its own error message.
@@ -577,4 +592,6 @@ template <typename Name>
 struct analyze_traits<Name, hatp::grammar::statement_sync> : analyze_any_traits<> {};
 template <typename Name>
 struct analyze_traits<Name, hatp::grammar::declaration_on_new_line> : analyze_opt_traits<> {};
+template <typename Name>
+struct analyze_traits<Name, hatp::grammar::reserved_word> : analyze_any_traits<> {};
 } // namespace tao::pegtl

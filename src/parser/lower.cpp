@@ -11,6 +11,7 @@
 
 #include <parser/ast.hpp>
 
+#include <cctype>
 #include <charconv>
 #include <limits>
 #include <string>

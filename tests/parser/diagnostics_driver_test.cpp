@@ -14,8 +14,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <regex>
+#include <string_view>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -32,9 +31,33 @@ std::string read_file(const std::filesystem::path& path) {
     return s.str();
 }
 
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// The annotations `severity[CODE]` or `severity[CODE]@LINE` in one comment (a hand-written
+// scanner: std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+void scan_comment(std::string_view comment, std::uint32_t line, std::vector<Expectation>& out) {
+    for (std::string_view severity : {"error", "warning"}) {
+        const std::string opening = std::string(severity) + "[";
+        for (std::size_t at = comment.find(opening); at != std::string_view::npos; at = comment.find(opening, at + 1)) {
+            const std::size_t code_begin = at + opening.size();
+            const std::string_view rest = comment.substr(code_begin);
+            // a code is a letter and four digits, then `]`
+            if (rest.size() < 6 || (rest[0] != 'E' && rest[0] != 'W') || !is_digit(rest[1]) || !is_digit(rest[2]) ||
+                !is_digit(rest[3]) || !is_digit(rest[4]) || rest[5] != ']')
+                continue;
+            std::uint32_t target = line;
+            if (rest.size() > 7 && rest[6] == '@' && is_digit(rest[7])) {
+                target = 0;
+                for (std::size_t k = 7; k < rest.size() && is_digit(rest[k]); ++k)
+                    target = target * 10 + static_cast<std::uint32_t>(rest[k] - '0');
+            }
+            out.emplace_back(target, std::string(severity), std::string(rest.substr(0, 5)));
+        }
+    }
+}
+
 // The annotations of a file, from the `//` comment of each line.
 std::vector<Expectation> annotations(const std::string& text) {
-    static const std::regex annotation(R"((error|warning)\[([EW][0-9]{4})\](@([0-9]+))?)");
     std::vector<Expectation> out;
     std::istringstream lines(text);
     std::string line;
@@ -42,13 +65,7 @@ std::vector<Expectation> annotations(const std::string& text) {
     while (std::getline(lines, line)) {
         ++number;
         const auto comment = line.find("//");
-        if (comment == std::string::npos) continue;
-        const std::string rest = line.substr(comment);
-        for (auto it = std::sregex_iterator(rest.begin(), rest.end(), annotation); it != std::sregex_iterator(); ++it) {
-            const auto& m = *it;
-            const std::uint32_t at = m[4].matched ? static_cast<std::uint32_t>(std::stoul(m[4].str())) : number;
-            out.emplace_back(at, m[1].str(), m[2].str());
-        }
+        if (comment != std::string::npos) scan_comment(std::string_view(line).substr(comment), number, out);
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -115,7 +132,8 @@ TEST_CASE("there are at least fifteen syntax-error files, one with five independ
 }
 
 TEST_CASE("the annotation reader", "[diagnostics]") {
-    const auto e = annotations("a; // error[E0102]\nb; // error[E0101] warning[W0001]\n// error[E0103]@7\nc; // no annotation\n");
+    const auto e = annotations(
+        "a; // error[E0102]\nb; // error[E0101] warning[W0001]\n// error[E0103]@7\nc; // no annotation, error[E12] error[x]\n");
     REQUIRE(e.size() == 4);
     CHECK(e[0] == Expectation{1, "error", "E0102"});
     CHECK(e[1] == Expectation{2, "error", "E0101"});

@@ -56,12 +56,27 @@ TEST_CASE("the grammar has no cycle without progress", "[grammar]") {
     REQUIRE(tao::pegtl::analyze<g::file>(-1) == 0);
 }
 
-TEST_CASE("the keyword table of the sync scanner matches the keyword rules", "[grammar]") {
+// Every keyword rule of the grammar, as the specification lists the keywords.
+using keyword_rules = pegtl::sor<g::kw_domain, g::kw_place, g::kw_type, g::kw_object, g::kw_enum, g::kw_agent, g::kw_controllable,
+                                 g::kw_uncontrollable, g::kw_attribute, g::kw_observable, g::kw_inferable, g::kw_hidden,
+                                 g::kw_action, g::kw_task, g::kw_method, g::kw_trigger, g::kw_by, g::kw_when, g::kw_pre,
+                                 g::kw_done, g::kw_effect, g::kw_cost, g::kw_if, g::kw_else, g::kw_and, g::kw_or, g::kw_not,
+                                 g::kw_true, g::kw_false, g::kw_bool, g::kw_int, g::kw_self, g::kw_problem, g::kw_init,
+                                 g::kw_belief, g::kw_agenda, g::kw_first, g::kw_sweep, g::kw_of, g::kw_vary,
+                                 g::kw_communicate, g::kw_about, g::kw_extern, g::kw_function, g::kw_exists, g::kw_forall>;
+
+TEST_CASE("the reserved-word table agrees with the keyword rules", "[grammar]") {
+    CHECK(g::reserved_words.size() == 46);
     for (auto word : g::reserved_words) {
         INFO(word);
+        CHECK(match<keyword_rules>(std::string(word)) == ok);
         CHECK(match<g::reserved_word>(std::string(word)) == ok);
     }
-    CHECK(g::reserved_words.size() == 46);
+    for (const char* word : {"at", "position", "wait", "idle", "agents", "Domain", "selfish", "_"}) {
+        INFO(word);
+        CHECK(match<g::reserved_word>(word) == no);
+        CHECK(match<keyword_rules>(word) == no);
+    }
 }
 
 TEST_CASE("names: keywords are reserved, but only whole words", "[grammar]") {
