@@ -1,5 +1,6 @@
-// `hatp repl FILE [--problem NAME] [--beliefs observed|omniscient]`: step through a problem's
-// policy interactively (tools.md, docs/repl.md).
+// `hatp repl FILE [--problem NAME] [--beliefs observed|omniscient] [--max-nodes N] [--timeout S]`:
+// step through a problem's policy interactively (tools.md, docs/repl.md). The limits apply to
+// each search the session makes (the first `options`, a replan after `set`, `why`).
 //
 // The file is loaded as for `plan` (diagnostics on stderr, exit 1 on errors, 2 when unreadable
 // or the problem is unknown); the session then runs until `quit` or the end of input and ends
@@ -8,6 +9,7 @@
 #include "repl_session.hpp"
 #include "repl_terminal.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -20,6 +22,8 @@ struct ReplCommandOptions {
     std::string file;
     std::string problem;
     std::string beliefs = "observed";
+    std::uint64_t max_nodes = 0;
+    double timeout_seconds = 0;
 };
 
 int run_repl(const ReplCommandOptions& options) {
@@ -32,6 +36,8 @@ int run_repl(const ReplCommandOptions& options) {
     }
     PlanOptions plan_options;
     plan_options.beliefs = options.beliefs == "omniscient" ? BeliefModel::omniscient : BeliefModel::observed;
+    plan_options.max_nodes = options.max_nodes;
+    plan_options.timeout_seconds = options.timeout_seconds;
     repl::Session session(options.file, loaded.domain, problem, plan_options);
     if (::isatty(STDIN_FILENO)) repl::run_terminal(session);
     else repl::run_plain(session);
@@ -46,6 +52,10 @@ void register_repl(CLI::App& app, int& exit_code) {
     command->add_option("--beliefs", options->beliefs, "How the human's beliefs evolve: observed or omniscient")
         ->check(CLI::IsMember({"observed", "omniscient"}))
         ->capture_default_str();
+    command->add_option("--max-nodes", options->max_nodes, "Stop each search after N nodes (0: no limit)")
+        ->check(whole_number());
+    command->add_option("--timeout", options->timeout_seconds, "Stop each search after SECONDS (0: no limit)")
+        ->check(seconds());
     command->callback([options, &exit_code] { exit_code = run_repl(*options); });
 }
 

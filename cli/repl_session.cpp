@@ -404,7 +404,8 @@ std::vector<std::string> Session::completions(std::string_view before, std::stri
                 }();
             } else {
                 std::string instance(before.substr(0, equals));
-                instance = instance.substr(instance.find_first_of(" \t"));  // drop the command
+                const auto command_end = instance.find_first_of(" \t");  // drop the command
+                instance = command_end == std::string::npos ? std::string() : instance.substr(command_end);
                 if (const auto w = words(instance); !w.empty() && w.front() == "belief" && w.size() > 1)
                     instance = instance.substr(instance.find("belief") + 6);
                 pool = stepper_->values(without_spaces(instance));
