@@ -396,12 +396,11 @@ std::vector<std::string> Session::completions(std::string_view before, std::stri
         } else if (command.front() == "set" && stepper_) {
             const auto equals = before.find('=');
             if (equals == std::string_view::npos) {
-                if (previous.size() == 1) pool.emplace_back("belief");
-                if (previous.size() == 1 || (previous.size() == 2 && previous[1] == "belief")) pool = [&] {
-                    auto all = pool;
-                    for (auto& i : stepper_->instances()) all.push_back(std::move(i));
-                    return all;
-                }();
+                // `set ▮` offers `belief` and the instances; `set belief ▮` the instances.
+                const bool first_argument = previous.size() == 1;
+                if (first_argument) pool.emplace_back("belief");
+                if (first_argument || (previous.size() == 2 && previous[1] == "belief"))
+                    for (auto& instance : stepper_->instances()) pool.push_back(std::move(instance));
             } else {
                 std::string instance(before.substr(0, equals));
                 const auto command_end = instance.find_first_of(" \t");  // drop the command
