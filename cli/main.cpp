@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 int main(int argc, char** argv) {
     using namespace hatp::cli;
@@ -27,7 +28,9 @@ int main(int argc, char** argv) {
         // --help and --version arrive here too, with CLI11 exit code 0; app.exit prints them on
         // stdout. A real usage error gets one line on stderr.
         if (e.get_exit_code() == 0) return app.exit(e);
-        print_error(fmt::format("{} (see `hatp --help`)", e.what()));
+        const auto selected = app.get_subcommands();
+        const std::string help = selected.empty() ? "hatp --help" : fmt::format("hatp {} --help", selected.front()->get_name());
+        print_error(fmt::format("{} (see `{}`)", e.what(), help));
         return exit_usage;
     } catch (const std::exception& e) {
         std::fflush(stdout);
