@@ -247,6 +247,7 @@ private:
     Typed compile_expr(const syntax::Expr& root, Scope& scope);
     Typed compile_expr_node(const syntax::Expr& e, Scope& scope, const std::vector<Typed>& kids);
     Typed expect_bool(const syntax::Expr& e, Scope& scope, const char* where);
+    const AttributeInfo* target_attribute(const syntax::LValue& lv);
     std::optional<std::pair<ir::AttrId, std::vector<Typed>>> compile_lvalue(const syntax::LValue& lv, Scope& scope);
     std::int32_t compile_effect(const syntax::Effect& e, Scope& scope);
     std::vector<std::int32_t> compile_effects(const std::vector<syntax::Effect>& effects, Scope& scope);
@@ -959,14 +960,16 @@ Typed Checker::expect_bool(const syntax::Expr& e, Scope& scope, const char* wher
     return t;
 }
 
-std::optional<std::pair<ir::AttrId, std::vector<Typed>>> Checker::compile_lvalue(const syntax::LValue& lv, Scope& scope) {
+// The attribute an assignment target or a sweep dimension names, with its argument count
+// checked; nullptr (diagnosed) when unknown or mis-applied.
+const AttributeInfo* Checker::target_attribute(const syntax::LValue& lv) {
     auto a = attributes_.find(lv.attribute.text);
     if (a == attributes_.end()) {
         std::vector<std::string> candidates;
         for (auto& [n, _] : attributes_) candidates.push_back(n);
         auto& d = error("E0206", "unknown attribute `" + lv.attribute.text + "`", lv.attribute.span);
         suggest(d, lv.attribute.text, candidates);
-        return std::nullopt;
+        return nullptr;
     }
     reference(lv.attribute.span, a->second.symbol);
     const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
@@ -974,8 +977,15 @@ std::optional<std::pair<ir::AttrId, std::vector<Typed>>> Checker::compile_lvalue
         error("E0302", "attribute `" + lv.attribute.text + "` takes " + std::to_string(attr.params.size()) + " argument" +
                            (attr.params.size() == 1 ? "" : "s") + ", " + std::to_string(lv.args.size()) + " given",
               lv.span);
-        return std::nullopt;
+        return nullptr;
     }
+    return &a->second;
+}
+
+std::optional<std::pair<ir::AttrId, std::vector<Typed>>> Checker::compile_lvalue(const syntax::LValue& lv, Scope& scope) {
+    const AttributeInfo* info = target_attribute(lv);
+    if (!info) return std::nullopt;
+    const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info->id)];
     std::vector<Typed> args;
     bool ok = true;
     for (std::size_t k = 0; k < lv.args.size(); ++k) {
@@ -988,7 +998,7 @@ std::optional<std::pair<ir::AttrId, std::vector<Typed>>> Checker::compile_lvalue
         args.push_back(t);
     }
     if (!ok) return std::nullopt;
-    return std::make_pair(a->second.id, std::move(args));
+    return std::make_pair(info->id, std::move(args));
 }
 
 std::vector<std::int32_t> Checker::compile_effects(const std::vector<syntax::Effect>& effects, Scope& scope) {
@@ -1417,21 +1427,9 @@ std::optional<std::pair<ir::Value, ir::Type>> Checker::constant_value(const synt
 }
 
 std::optional<ir::InstanceId> Checker::constant_instance(const syntax::LValue& lv) {
-    auto a = attributes_.find(lv.attribute.text);
-    if (a == attributes_.end()) {
-        std::vector<std::string> candidates;
-        for (auto& [n, _] : attributes_) candidates.push_back(n);
-        auto& d = error("E0206", "unknown attribute `" + lv.attribute.text + "`", lv.attribute.span);
-        suggest(d, lv.attribute.text, candidates);
-        return std::nullopt;
-    }
-    reference(lv.attribute.span, a->second.symbol);
-    const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
-    if (attr.params.size() != lv.args.size()) {
-        error("E0302", "attribute `" + lv.attribute.text + "` takes " + std::to_string(attr.params.size()) + " argument" +
-                           (attr.params.size() == 1 ? "" : "s") + ", " + std::to_string(lv.args.size()) + " given", lv.span);
-        return std::nullopt;
-    }
+    const AttributeInfo* info = target_attribute(lv);
+    if (!info) return std::nullopt;
+    const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info->id)];
     ir::InstanceId instance = attr.first_instance;
     std::int32_t stride = attr.instance_count;
     for (std::size_t k = 0; k < lv.args.size(); ++k) {
