@@ -186,9 +186,9 @@ struct context_entry {
 };
 template< typename Rule > inline constexpr context_entry context_info = { nullptr, nullptr };
 template<> inline constexpr context_entry context_info< domain_decl > = { "domain", "the `domain` declaration" };
-template<> inline constexpr context_entry context_info< place_decl > = { "place", "a `place` declaration" };
+template<> inline constexpr context_entry context_info< place_decl > = { nullptr, "a `place` declaration" };  // names a list, not itself
 template<> inline constexpr context_entry context_info< type_decl > = { "type", "a `type` declaration" };
-template<> inline constexpr context_entry context_info< object_decl > = { "object", "an `object` declaration" };
+template<> inline constexpr context_entry context_info< object_decl > = { nullptr, "an `object` declaration" };
 template<> inline constexpr context_entry context_info< enum_decl > = { "enum", "an `enum` declaration" };
 template<> inline constexpr context_entry context_info< agent_decl > = { "agent", "an `agent` declaration" };
 template<> inline constexpr context_entry context_info< attribute_decl > = { "attribute", "an `attribute` declaration" };

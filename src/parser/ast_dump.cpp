@@ -158,7 +158,8 @@ private:
         std::size_t start = 0;
         while (start <= d.size()) {
             const std::size_t nl = d.find('\n', start);
-            line("/// " + d.substr(start, nl == std::string::npos ? std::string::npos : nl - start));
+            const std::string text = d.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+            line(text.empty() ? "///" : "/// " + text);
             if (nl == std::string::npos) break;
             start = nl + 1;
         }

@@ -98,7 +98,7 @@ TEST_CASE("messages give the enclosing construct", "[errors]") {
     SECTION("a keyword where a name was expected is called out") {
         const Parsed p = parse_text("place kitchen, type;\n");
         REQUIRE(p.diagnostics.size() == 1);
-        CHECK(p.diagnostics[0].message == "expected a place name, found the reserved word `type`, in place `kitchen`");
+        CHECK(p.diagnostics[0].message == "expected a place name, found the reserved word `type`, in a `place` declaration");
     }
     SECTION("a declaration without a name") {
         const Parsed p = parse_text("communicate robot human;\n");
