@@ -30,8 +30,9 @@ namespace g = hatp::grammar;
 using cst::NodeKind;
 
 // Past this depth of nested expressions/effects the parse stops with E0110, well before the
-// C++ stack is at risk (each level costs a few dozen PEGTL frames).
-constexpr std::uint32_t max_nesting = 256;
+// C++ stack is at risk: each level costs about fifty PEGTL frames, measured at ~3 KB of stack in
+// an optimised build and ~32 KB under AddressSanitizer, so 100 levels stay under 4 MB even there.
+constexpr std::uint32_t max_nesting = 100;
 // Past this many syntax errors, the rest of the file is not worth reading.
 constexpr std::size_t max_errors = 100;
 
