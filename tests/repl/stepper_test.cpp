@@ -113,7 +113,7 @@ TEST_CASE("why replans without communication: IDL for the salt, NA for the door"
     }
 }
 
-TEST_CASE("set is a replanned what-if; bad instances and values are messages") {
+TEST_CASE("set is a replanned what-if, bad instances and values are messages") {
     const auto domain = load("tests/repl/choices.hatp");
     auto stepper = start(domain, "stuck");
     CHECK(!stepper->options().solved);
