@@ -182,7 +182,7 @@ std::string render_sweep(const SweepResult& result, SweepFormat format);
 
 struct SweepOptions {
     std::vector<BeliefModel> models = {BeliefModel::omniscient, BeliefModel::observed};
-    unsigned jobs = 1;
+    unsigned jobs = 1;  // 0: one per hardware thread
     std::uint64_t max_nodes = 0;
     double timeout_seconds = 0;  // per problem
     // Called after each problem (from the calling thread), with done and total counts.
