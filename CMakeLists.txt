@@ -27,6 +27,9 @@ if(HATP_WERROR)
   list(APPEND HATP_WARNINGS -Werror)
 endif()
 if(HATP_SANITIZE)
+  # GCC 12's flow analysis misreads sanitizer-instrumented std::function/std::regex internals
+  # (false -Wmaybe-uninitialized in libstdc++ headers); the plain build still checks for it.
+  list(APPEND HATP_WARNINGS -Wno-maybe-uninitialized)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
