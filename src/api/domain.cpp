@@ -7,6 +7,7 @@
 #include "semantics/check.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -66,6 +67,13 @@ LoadResult load_string(std::string text) {
 }
 
 LoadResult load_file(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        LoadResult result;
+        result.unreadable = true;
+        result.io_error = "cannot read `" + path + "`: it is a directory";
+        return result;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         LoadResult result;

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -17,26 +17,34 @@ std::string read(const std::filesystem::path& p) {
     return s.str();
 }
 
-std::set<std::string> codes_in(const std::string& text, const std::regex& pattern) {
+// Codes written as `PREFIX` + `E0ddd`/`W0ddd` + `SUFFIX` (a string literal `"E0201"`, a heading
+// `### E0201 `). A hand-written scan: GCC 12 warns falsely inside std::regex under ASan.
+std::set<std::string> codes_in(const std::string& text, const std::string& prefix, char suffix) {
     std::set<std::string> codes;
-    for (std::sregex_iterator it(text.begin(), text.end(), pattern), end; it != end; ++it) codes.insert((*it)[1].str());
+    for (std::size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at + 1)) {
+        std::size_t start = at + prefix.size();
+        if (start + 6 > text.size()) break;
+        std::string code = text.substr(start, 5);
+        bool shaped = (code[0] == 'E' || code[0] == 'W') && code[1] == '0' &&
+                      std::all_of(code.begin() + 1, code.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (code[0] == 'E' && (code[2] < '1' || code[2] > '5')) shaped = false;
+        if (shaped && text[start + 5] == suffix) codes.insert(code);
+    }
     return codes;
 }
 
 } // namespace
 
 TEST_CASE("every emitted diagnostic code is documented, and only those", "[semantics][docs]") {
-    const std::regex emitted(R"re("((?:E0[1-5]|W0)[0-9]{2})")re");
     std::set<std::string> in_sources;
     for (const char* dir : {"/src", "/grammar"}) {
         for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(HATP_SOURCE_DIR) + dir)) {
             if (!entry.is_regular_file()) continue;
-            auto codes = codes_in(read(entry.path()), emitted);
+            auto codes = codes_in(read(entry.path()), "\"", '"');
             in_sources.insert(codes.begin(), codes.end());
         }
     }
-    const std::regex documented(R"(### ((?:E0[1-5]|W0)[0-9]{2}) )");
-    auto in_docs = codes_in(read(HATP_SOURCE_DIR "/docs/diagnostics.md"), documented);
+    auto in_docs = codes_in(read(HATP_SOURCE_DIR "/docs/diagnostics.md"), "### ", ' ');
     REQUIRE(in_sources.size() > 40);
     for (const auto& code : in_sources) {
         INFO("emitted but not documented: " << code);

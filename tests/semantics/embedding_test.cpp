@@ -66,3 +66,13 @@ TEST_CASE("several domains plan at once from different threads", "[embedding]") 
     CHECK(pb.status == hatp::PlanStatus::solved);
     CHECK(pa.plans() == pa2.plans());
 }
+
+TEST_CASE("a missing file or a directory is unreadable, with a message naming it", "[embedding]") {
+    auto missing = hatp::load_file(HATP_SOURCE_DIR "/examples/nothing-here.hatp");
+    CHECK(missing.unreadable);
+    CHECK(missing.io_error.find("nothing-here.hatp") != std::string::npos);
+    auto directory = hatp::load_file(HATP_SOURCE_DIR "/examples");
+    CHECK(directory.unreadable);
+    CHECK(directory.io_error.find("directory") != std::string::npos);
+    CHECK_FALSE(directory.domain);
+}
