@@ -23,7 +23,8 @@ constexpr const char* limit_message =
 } // namespace
 
 std::uint32_t Search::explore_root(std::optional<Failure>& error) {
-    // The same root as `run` builds.
+    // The root state: the problem's truth and belief after the initial situation assessment.
+    // `run` starts from it too.
     std::vector<Value> truth = problem_.truth;
     truth.resize(domain_.instances.size(), 0);
     std::vector<Value> belief = truth;

@@ -936,32 +936,8 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
 Policy Search::run() {
     Policy policy;
     try {
-        std::vector<Value> truth = problem_.truth;
-        truth.resize(domain_.instances.size(), 0);
-        std::vector<Value> belief = truth;
-        for (const auto& [instance, value] : problem_.human_belief) belief[static_cast<std::size_t>(instance)] = value;
         std::optional<Failure> initial_error;
-        if (observed_) {
-            try {
-                situation_assessment(truth, belief);
-            } catch (const RuntimeError& e) {
-                initial_error = Failure{FailureKind::ERROR, "", e.message};
-            }
-        }
-        Key key{};
-        key.truth = intern_vector(truth);
-        key.belief = intern_vector(belief);
-        for (int agent : {ir::robot, ir::human}) {
-            std::uint32_t list = empty_list_;
-            const auto& agenda = problem_.agenda[agent];
-            for (std::size_t k = agenda.size(); k-- > 0;)
-                list = cons(intern_call(agenda[k].is_action, agenda[k].target, agenda[k].args.data(),
-                                        agenda[k].args.size()),
-                            list);
-            key.agenda[agent] = list;
-        }
-        key.turn = problem_.first;
-        const std::uint32_t root = intern_state(key);
+        const std::uint32_t root = explore_root(initial_error);
         std::uint32_t root_link = 0;
         if (initial_error) {
             failures_.push_back(FailureRec{initial_error->kind, initial_error->step, initial_error->message});
