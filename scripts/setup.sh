@@ -60,6 +60,10 @@ fi
 jobs="$(nproc 2>/dev/null || echo 2)"
 # Options are passed explicitly every time so that an earlier configuration cached in the build
 # directory (say, -DHATP_WERROR=ON) does not leak into this one.
-cmake -S "$repo_root" -B "$build_dir" -G Ninja \
+# ccache, where installed, makes rebuilds of unchanged files (another build directory, a re-run
+# of CI on the same machine) nearly free; it is optional.
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S "$repo_root" -B "$build_dir" -G Ninja "${launcher[@]}" \
   -DCMAKE_BUILD_TYPE="$build_type" -DHATP_WERROR="$werror" -DHATP_SANITIZE="$sanitize"
 cmake --build "$build_dir" -j "$jobs"

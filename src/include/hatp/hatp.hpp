@@ -144,8 +144,15 @@ struct Policy {
 enum class PolicyFormat : std::uint8_t { tree, plans, json, dot };
 std::string render_policy(const Policy& policy, PolicyFormat format);
 
+// Which planner rules apply: the 2022 model (planning.md §1–§8, the AAAI23 reference) or the
+// 2023 rules of the follow-up papers (planning.md §9: communication before the robot's
+// alternatives split, metric-based robot choices, and optionally delay).
+enum class Semantics : std::uint8_t { v2022, v2023 };
+
 struct PlanOptions {
     BeliefModel beliefs = BeliefModel::observed;
+    Semantics semantics = Semantics::v2022;
+    bool delay = false;  // §9.4: postpone unseen robot actions; only with Semantics::v2023
     std::uint64_t max_nodes = 0;  // 0: no limit
     double timeout_seconds = 0;   // 0: no limit
     // false: the robot never communicates (the human acts on its belief as it is); the stepper's
@@ -182,6 +189,17 @@ std::string render_sweep(const SweepResult& result, SweepFormat format);
 
 struct SweepOptions {
     std::vector<BeliefModel> models = {BeliefModel::omniscient, BeliefModel::observed};
+    Semantics semantics = Semantics::v2022;
+    bool delay = false;  // only with Semantics::v2023
+    // Sharding: run only the problems whose index n has n % shard_count == shard_index, so that a
+    // sweep can be split across processes or machines; the shards' rows together are exactly the
+    // unsharded result.
+    std::uint64_t shard_index = 0;
+    std::uint64_t shard_count = 1;
+    // Streaming: when set, each row is handed to this callback in index order (from the calling
+    // thread) as soon as it and every row before it are planned, and SweepResult::rows stays
+    // empty, so that memory is bounded by what is being planned, not by the number of problems.
+    std::function<void(const SweepRow&)> on_row;
     unsigned jobs = 1;  // 0: one per hardware thread
     std::uint64_t max_nodes = 0;
     double timeout_seconds = 0;  // per problem
