@@ -22,6 +22,7 @@ const char* kind_name(StepKind kind) {
     case StepKind::action: return "action";
     case StepKind::wait: return "wait";
     case StepKind::idle: return "idle";
+    case StepKind::delay: return "delay";
     case StepKind::communicate: return "communicate";
     }
     return "action";

@@ -38,6 +38,7 @@ std::string Step::text() const {
     switch (kind) {
     case StepKind::wait: return out + "WAIT";
     case StepKind::idle: return out + "IDLE";
+    case StepKind::delay: return out + "DELAY";
     case StepKind::communicate:
         out += "COM(";
         for (std::size_t k = 0; k < payload.size(); ++k) {

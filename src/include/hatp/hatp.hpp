@@ -69,7 +69,7 @@ void sort_diagnostics(std::vector<Diagnostic>& diagnostics);
 
 enum class BeliefModel : std::uint8_t { observed, omniscient };
 enum class AgentRole : std::uint8_t { robot, human };
-enum class StepKind : std::uint8_t { action, wait, idle, communicate };
+enum class StepKind : std::uint8_t { action, wait, idle, communicate, delay };  // delay: 2023 rules, R:DELAY
 enum class FailureKind : std::uint8_t { NA, IDL, UNRESOLVED, LOOP, ERROR, LIMIT };
 enum class ChoiceKind : std::uint8_t { none, robot, human };
 
@@ -107,6 +107,17 @@ struct Failure {
     std::string message;  // for ERROR and LIMIT: what happened
 };
 
+// The 2023 rules' branch metrics (planning.md §9.3): along a branch from the root, the number of
+// communications, of human WAITs, of steps that are not communications, and of DELAYs; at a
+// human-kind choice the mean of its children's (so fractional), at a robot choice the selected
+// child's.
+struct Metrics {
+    double com = 0;
+    double human_wait = 0;
+    double length = 0;
+    double delay = 0;
+};
+
 // A node is a run of consecutive steps; it ends in a leaf (success or failure) or in a choice
 // between children. A long plan without choices is one node, not a deep chain.
 struct PolicyNode {
@@ -117,6 +128,7 @@ struct PolicyNode {
     std::optional<Failure> failure;         // a leaf that fails
     bool solved = false;
     double value = 0;  // cost of the steps of this node plus the value of what follows
+    std::optional<Metrics> metrics;  // 2023 rules only: the metrics of the branch(es) through this node
 };
 
 struct PlanStats {
@@ -135,6 +147,13 @@ struct Policy {
     std::vector<PolicyNode> nodes;
     std::uint32_t root = 0;
     std::vector<std::string> initial_divergences;  // before the first step, as `attr: believed (truth)`
+
+    // The reported results of the 2023 rules (planning.md §9.5); empty/false under 2022.
+    std::optional<Metrics> metrics;  // the root's (com, human_wait, length, delay)
+    bool communicates = false;       // some branch of the policy has a communication
+    bool human_waits = false;        // ... a human WAIT
+    bool delayed = false;            // ... a DELAY
+    bool non_rel_div = false;        // some solved leaf of the whole tree ends with a divergence
 
     // One string per branch, `plans` format (tools.md): at a solved robot choice only the
     // selected child's branches; every branch elsewhere.
@@ -171,6 +190,9 @@ struct SweepRow {
         std::string result;  // `S` or the failure kind
         bool communicates = false;
         bool human_waits = false;
+        bool delayed = false;         // 2023 rules (planning.md §9.5)
+        bool non_rel_div = false;     // 2023 rules
+        std::optional<Metrics> metrics;  // 2023 rules: the root's metrics
         std::vector<std::string> plans;
     };
     std::vector<Outcome> outcomes;
