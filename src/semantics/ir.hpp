@@ -238,6 +238,7 @@ struct Domain {
     Channel channel;  // robot -> human
     std::int64_t wait_cost[2] = {0, 2};
     std::int64_t idle_cost[2] = {0, 0};
+    std::int64_t delay_cost = 0;  // the controllable agent's DELAY step (planning.md §9.4, `cost delay(robot) N;`)
 
     std::vector<Problem> problems;
     std::vector<Sweep> sweeps;
