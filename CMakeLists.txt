@@ -11,6 +11,9 @@ endif()
 
 option(HATP_WERROR "Treat warnings as errors" OFF)
 option(HATP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer harnesses (fuzz/, docs/fuzzing.md): needs clang; everything is then built with the
+# fuzzer's coverage instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer.
+option(HATP_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
 
 include(CTest)
 
@@ -25,6 +28,13 @@ find_package(Threads REQUIRED)
 set(HATP_WARNINGS -Wall -Wextra -Wpedantic)
 if(HATP_WERROR)
   list(APPEND HATP_WARNINGS -Werror)
+endif()
+if(HATP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HATP_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(HATP_SANITIZE)
   # GCC 12's flow analysis misreads sanitizer-instrumented std::function/std::regex internals
@@ -62,16 +72,29 @@ target_include_directories(hatp PUBLIC
 target_link_libraries(hatp PRIVATE fmt::fmt Threads::Threads)
 target_compile_features(hatp PUBLIC cxx_std_20)
 
+# The language server's protocol logic (cli/lsp_*.cpp): an internal library, so that the program,
+# the benchmarks and the fuzzers link the same code instead of compiling its sources again. It
+# uses only the public header.
+file(GLOB lsp_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/lsp_*.cpp)
+add_library(hatp_lsp STATIC ${lsp_sources})
+target_compile_options(hatp_lsp PRIVATE ${HATP_WARNINGS})
+target_include_directories(hatp_lsp PUBLIC ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(hatp_lsp PUBLIC hatp::hatp nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
+list(FILTER cli_sources EXCLUDE REGEX "/lsp_[^/]*\\.cpp$")
 add_executable(hatp_cli ${cli_sources})
 set_target_properties(hatp_cli PROPERTIES OUTPUT_NAME hatp)
 target_compile_options(hatp_cli PRIVATE ${HATP_WARNINGS})
-target_link_libraries(hatp_cli PRIVATE hatp::hatp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::LIBEDIT)
+target_link_libraries(hatp_cli PRIVATE hatp_lsp hatp::hatp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::LIBEDIT)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)
+if(HATP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -8,3 +8,5 @@ foreach(src ${bench_sources})
   target_link_libraries(bench_${name} PRIVATE hatp::hatp fmt::fmt taocpp::pegtl Threads::Threads)
   target_compile_definitions(bench_${name} PRIVATE HATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# The re-check benchmark measures the language server's own document code.
+target_link_libraries(bench_lsp_recheck PRIVATE hatp_lsp)

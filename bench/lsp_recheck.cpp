@@ -6,10 +6,8 @@
 // text and converts the diagnostics (published after every change) and the document symbols to
 // LSP JSON, serialised as they would be sent. Figures per step: median and worst of the runs.
 //
-// The server's document code lives in the `hatp` program (cli/), which the benchmarks do not
-// link, so its two source files are compiled into this program directly.
-#include "../cli/lsp_completion.cpp"
-#include "../cli/lsp_document.cpp"
+// The server's document code is the internal `hatp_lsp` library (cli/lsp_*.cpp), linked here.
+#include "lsp_document.hpp"
 
 #include <fmt/format.h>
 

@@ -85,10 +85,17 @@ std::string symbol_markdown(const SymbolInfo& symbol) {
 
 Document::Document(std::string uri, std::string text) : uri_(std::move(uri)) { set_text(std::move(text)); }
 
-void Document::set_text(std::string text) {
+void Document::set_text(std::string text, Analyse when) {
     text_ = std::move(text);
     reindex();
+    stale_ = true;
+    if (when == Analyse::now) analyse();
+}
+
+void Document::analyse() {
+    if (!stale_) return;
     analysis_ = analyze(text_);
+    stale_ = false;
 }
 
 void Document::reindex() {
@@ -97,13 +104,13 @@ void Document::reindex() {
         if (text_[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
 }
 
-bool Document::apply_change(const Json& change) {
+bool Document::apply_change(const Json& change, Analyse when) {
     if (!change.is_object()) return false;
     const auto new_text = change.find("text");
     if (new_text == change.end() || !new_text->is_string()) return false;
     const auto range = change.find("range");
     if (range == change.end() || range->is_null()) {
-        set_text(new_text->get<std::string>());
+        set_text(new_text->get<std::string>(), when);
         return true;
     }
     if (!range->is_object() || !range->contains("start") || !range->contains("end")) return false;
@@ -112,7 +119,7 @@ bool Document::apply_change(const Json& change) {
     if (!begin || !end || *end < *begin) return false;
     std::string edited = text_;
     edited.replace(*begin, *end - *begin, new_text->get<std::string>());
-    set_text(std::move(edited));
+    set_text(std::move(edited), when);
     return true;
 }
 

@@ -1,8 +1,10 @@
 // One open `.hatp` document as the language server sees it, and the LSP answers computed from it.
 //
 // A `Document` holds the client's text, an index of its line starts and the latest
-// `hatp::analyze` result, recomputed on every change (the whole text: analysis is fast enough
-// that incremental re-checking is not worth its complexity; bench/lsp_recheck.cpp measures it).
+// `hatp::analyze` result of the whole text (analysis is fast enough that incremental re-checking
+// is not worth its complexity; bench/lsp_recheck.cpp measures it). A change can leave the
+// analysis stale for the server to redo once typing pauses (`Analyse::later`); the queries below
+// read the analysis as it is, so the server analyses a stale document before asking them.
 // Positions cross the protocol as 0-based lines and UTF-16 columns; inside, everything is a
 // byte offset, as in `hatp::Span`. Out-of-range positions from the client are clamped, never
 // trusted. Each query returns ready-to-send LSP JSON.
@@ -23,11 +25,16 @@ class Document {
 public:
     Document(std::string uri, std::string text);
 
-    // Replaces the text (a full-text change) and re-analyses.
-    void set_text(std::string text);
+    enum class Analyse : bool { now, later };
+    // Replaces the text (a full-text change); re-analyses now, or marks the analysis stale.
+    void set_text(std::string text, Analyse when = Analyse::now);
     // Applies one `TextDocumentContentChangeEvent`: with a `range` it edits that part, without
     // one it replaces everything. Returns false when the change is malformed (nothing changed).
-    bool apply_change(const Json& change);
+    bool apply_change(const Json& change, Analyse when = Analyse::now);
+    // The analysis is of an older text (a change with Analyse::later came since).
+    bool stale() const { return stale_; }
+    // Brings a stale analysis up to date (nothing when it is current).
+    void analyse();
 
     const std::string& uri() const { return uri_; }
     const std::string& text() const { return text_; }
@@ -65,6 +72,7 @@ private:
     std::string text_;
     std::vector<std::uint32_t> line_starts_;
     Analysis analysis_;
+    bool stale_ = false;
 };
 
 // The LSP `SymbolKind` and `CompletionItemKind` numbers for a hatp symbol kind

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string_view>
 
+#include <poll.h>
 #include <unistd.h>
 
 namespace hatp::lsp {
@@ -91,6 +92,18 @@ bool MessageReader::skip_to_next_header() {
         // Keep a tail that could be the start of a header split across two reads.
         if (buffer_.size() - position_ > length_header.size()) position_ = buffer_.size() - length_header.size();
         if (!fill()) return false;
+    }
+}
+
+bool MessageReader::ready(int timeout_ms) const {
+    // Buffered bytes count, except garbage that next() would skip while resynchronising.
+    if (position_ < buffer_.size() && (!resynchronise_ || buffer_.find(length_header, position_) != std::string::npos))
+        return true;
+    pollfd descriptor{fd_, POLLIN, 0};
+    for (;;) {
+        const int got = ::poll(&descriptor, 1, timeout_ms);
+        if (got >= 0) return got > 0;  // readable, hung up or in error: next() will tell which
+        if (errno != EINTR) return true;
     }
 }
 

@@ -25,6 +25,7 @@ enum ErrorCode : int {
     invalid_params = -32602,
     internal_error = -32603,
     server_not_initialized = -32002,
+    request_cancelled = -32800,
 };
 
 // The largest body accepted; a bigger Content-Length is treated as a framing error rather than
@@ -41,6 +42,9 @@ class MessageReader {
 public:
     explicit MessageReader(int fd) : fd_(fd) {}
     ReadResult next();
+    // Whether more input is at hand: unread bytes are buffered, or the descriptor becomes readable
+    // (or reaches its end) within `timeout_ms` (negative: wait as long as it takes).
+    bool ready(int timeout_ms) const;
 
 private:
     bool fill();                                  // reads more bytes; false at end of input

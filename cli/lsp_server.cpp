@@ -1,6 +1,7 @@
 // Message validation, lifecycle and request handlers of the language server (lsp_server.hpp).
 #include "lsp_server.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <stdexcept>
 #include <utility>
@@ -48,18 +49,50 @@ std::vector<Json> Server::framing_error(const std::string& what) {
 }
 
 std::vector<Json> Server::handle(std::string_view body) {
+    return handle_batch({std::string(body)});
+}
+
+std::vector<Json> Server::handle_batch(const std::vector<std::string>& bodies) {
     std::vector<Json> out;
     // Parsed without exceptions; nlohmann's parser is iterative, so deep nesting is no threat.
-    const Json message = Json::parse(body, nullptr, false);
-    if (message.is_discarded()) {
-        out.push_back(error_response(nullptr, parse_error, "the message body is not valid JSON"));
-        return out;
+    std::vector<Json> messages;
+    messages.reserve(bodies.size());
+    for (const std::string& body : bodies) messages.push_back(Json::parse(body, nullptr, false));
+    // The ids that a `$/cancelRequest` of this batch names.
+    std::vector<Json> cancelled;
+    for (const Json& message : messages) {
+        if (!message.is_object()) continue;
+        const auto method = message.find("method");
+        const auto params = message.find("params");
+        if (method == message.end() || *method != "$/cancelRequest" || params == message.end() || !params->is_object()) continue;
+        const auto id = params->find("id");
+        if (id != params->end() && (id->is_string() || id->is_number_integer())) cancelled.push_back(*id);
     }
-    dispatch(message, out);
+    for (const Json& message : messages) {
+        if (message.is_discarded()) out.push_back(error_response(nullptr, parse_error, "the message body is not valid JSON"));
+        else dispatch(message, out, cancelled);
+    }
     return out;
 }
 
-void Server::dispatch(const Json& message, std::vector<Json>& out) {
+std::vector<Json> Server::analyse_pending() {
+    std::vector<std::string> uris;
+    uris.swap(pending_);
+    for (const std::string& uri : uris)
+        if (const auto it = documents_.find(uri); it != documents_.end()) bring_up_to_date(it->second);
+    std::vector<Json> out;
+    out.swap(notifications_);
+    return out;
+}
+
+void Server::bring_up_to_date(Document& document) {
+    if (!document.stale()) return;
+    document.analyse();
+    publish_diagnostics(document);
+    std::erase(pending_, document.uri());
+}
+
+void Server::dispatch(const Json& message, std::vector<Json>& out, const std::vector<Json>& cancelled) {
     if (!message.is_object()) {
         const char* what = message.is_array() ? "batches are not supported" : "a request must be a JSON object";
         out.push_back(error_response(nullptr, invalid_request, what));
@@ -124,6 +157,10 @@ void Server::dispatch(const Json& message, std::vector<Json>& out) {
         {"textDocument/didClose", &Server::did_close},
     };
 
+    if (has_id && std::find(cancelled.begin(), cancelled.end(), id) != cancelled.end()) {
+        out.push_back(error_response(id, request_cancelled, "the request was cancelled"));
+        return;
+    }
     const auto& table = has_id ? requests : notifications;
     const auto handler = table.find(method);
     if (handler == table.end()) {
@@ -171,6 +208,7 @@ Json Server::did_open(const Json& params) {
     const std::string& text = member(text_document, "text", Json::value_t::string, "textDocument.text").get_ref<const std::string&>();
     auto [it, inserted] = documents_.try_emplace(uri, uri, text);
     if (!inserted) it->second.set_text(text);  // re-opened: the client's text wins
+    std::erase(pending_, uri);
     publish_diagnostics(it->second);
     return nullptr;
 }
@@ -181,20 +219,28 @@ Json Server::did_change(const Json& params) {
     const auto it = documents_.find(uri);
     if (it == documents_.end()) throw InvalidParams("`" + uri + "` is not open");
     for (const Json& change : changes)
-        if (!it->second.apply_change(change)) throw InvalidParams("malformed content change");
-    publish_diagnostics(it->second);
+        if (!it->second.apply_change(change, Document::Analyse::later)) {
+            // The changes before the malformed one stand: analyse and publish them now.
+            bring_up_to_date(it->second);
+            throw InvalidParams("malformed content change");
+        }
+    // Analysed when typing pauses (analyse_pending) or when a request needs it.
+    if (std::find(pending_.begin(), pending_.end(), uri) == pending_.end()) pending_.push_back(uri);
     return nullptr;
 }
 
 Json Server::did_close(const Json& params) {
     const std::string uri = uri_of(params);
+    std::erase(pending_, uri);
     if (documents_.erase(uri) > 0) publish_cleared(uri);
     return nullptr;
 }
 
-const Document* Server::document(const Json& params) const {
+const Document* Server::document(const Json& params) {
     const auto it = documents_.find(uri_of(params));
-    return it == documents_.end() ? nullptr : &it->second;
+    if (it == documents_.end()) return nullptr;
+    bring_up_to_date(it->second);
+    return &it->second;
 }
 
 std::uint32_t Server::position(const Json& params, const Document& document) const {

@@ -1,9 +1,14 @@
 // The `hatp lsp` server's brain: JSON-RPC message in, responses and notifications out.
 //
 // `Server` knows nothing about file descriptors, so the protocol logic is separate from the
-// transport (cmd_lsp.cpp pumps messages between the two). It keeps the open documents by URI,
-// re-analyses one on every change and publishes its diagnostics, and answers the requests of
-// tools.md. It validates every message: a body that is not JSON, a request that is not a
+// transport (cmd_lsp.cpp pumps messages between the two). It keeps the open documents by URI
+// and answers the requests of tools.md. A change does not re-analyse at once: the document is
+// marked stale and analysed (and its diagnostics published) when the transport reports a pause
+// in typing (`analyse_pending`), so a burst of changes costs one analysis, and a newer change
+// supersedes an older one that was never analysed. A request about a stale document analyses it
+// first, so answers are never about an older text. Messages that arrive together are handled
+// as a batch, in which `$/cancelRequest` cancels a request of the same batch (it is answered
+// with RequestCancelled and not computed). It validates every message: a body that is not JSON, a request that is not a
 // JSON-RPC object, a method it does not know, parameters of the wrong shape — each gets the
 // matching JSON-RPC error (a notification, which has no response, gets a `window/logMessage`).
 // Lifecycle: requests before `initialize` are refused (ServerNotInitialized), requests after
@@ -25,6 +30,13 @@ class Server {
 public:
     // Handles one message body; returns what to send back, in order.
     std::vector<Json> handle(std::string_view body);
+    // Handles message bodies that arrived together, in order; a `$/cancelRequest` among them
+    // cancels a request among them, wherever it stands.
+    std::vector<Json> handle_batch(const std::vector<std::string>& bodies);
+    // Some document changed since it was last analysed.
+    bool has_pending_analysis() const { return !pending_.empty(); }
+    // Analyses every changed document and returns its publishDiagnostics notifications.
+    std::vector<Json> analyse_pending();
     // A message whose header could not be read.
     std::vector<Json> framing_error(const std::string& what);
 
@@ -36,7 +48,7 @@ public:
 private:
     using Handler = Json (Server::*)(const Json& params);
 
-    void dispatch(const Json& message, std::vector<Json>& out);
+    void dispatch(const Json& message, std::vector<Json>& out, const std::vector<Json>& cancelled = {});
     Json initialize(const Json& params);
     Json shutdown(const Json& params);
     Json did_open(const Json& params);
@@ -48,15 +60,19 @@ private:
     Json references(const Json& params);
     Json completion(const Json& params);
 
-    // The open document `params.textDocument.uri` names, or null when it is not open. Throws
-    // `InvalidParams` when params have no such field.
-    const Document* document(const Json& params) const;
+    // The open document `params.textDocument.uri` names, or null when it is not open; a stale
+    // one is analysed first (and its diagnostics published). Throws `InvalidParams` when params
+    // have no such field.
+    const Document* document(const Json& params);
+    // Analyses a stale document and publishes its diagnostics.
+    void bring_up_to_date(Document& document);
     // The byte offset of `params.position` in `document` (throws `InvalidParams`).
     std::uint32_t position(const Json& params, const Document& document) const;
     void publish_diagnostics(const Document& document);
     void publish_cleared(const std::string& uri);
 
     std::map<std::string, Document, std::less<>> documents_;
+    std::vector<std::string> pending_;  // URIs of documents changed but not analysed, first changed first
     std::vector<Json> notifications_;  // produced while handling the current message
     bool initialized_ = false;
     bool shutdown_requested_ = false;

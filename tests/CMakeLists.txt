@@ -20,6 +20,8 @@ endfunction()
 foreach(group parser semantics planner sweep cli repl lsp)
   hatp_test_program(${group})
 endforeach()
+# The server's protocol logic is tested in-process as well as through the program.
+target_link_libraries(test_lsp PRIVATE hatp_lsp)
 
 # Every test name must reach ctest intact (see the script for how it can fail silently).
 get_property(test_programs GLOBAL PROPERTY hatp_test_programs)

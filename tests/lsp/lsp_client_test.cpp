@@ -242,6 +242,35 @@ TEST_CASE("didChange re-checks (full and ranged changes) and didClose clears the
     shut_down(client);
 }
 
+TEST_CASE("a burst of changes is re-checked once, for the latest text") {
+    LspClient client;
+    client.initialize();
+    client.open(uri, clean_domain);
+    // Five edits written at once, as fast typing sends them: each adds one unknown name.
+    std::string burst;
+    std::string text = clean_domain;
+    for (int k = 1; k <= 5; ++k) {
+        text += "action typo" + std::to_string(k) + "() by robot { pre missing" + std::to_string(k) + "; }\n";
+        const Json change = {{"jsonrpc", "2.0"},
+                             {"method", "textDocument/didChange"},
+                             {"params", {{"textDocument", {{"uri", uri}, {"version", k + 1}}},
+                                         {"contentChanges", {{{"text", text}}}}}}};
+        const std::string body = change.dump();
+        burst += "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+    }
+    client.send_raw(burst);
+    const auto published = client.wait_notification("textDocument/publishDiagnostics");
+    REQUIRE(published);
+    CHECK((*published)["params"]["diagnostics"].size() == 5);  // the last text, not an earlier one
+    // Nothing else was published for the burst: the next message is the answer to this request.
+    client.send({{"jsonrpc", "2.0"}, {"id", 99}, {"method", "textDocument/documentSymbol"},
+                 {"params", {{"textDocument", {{"uri", uri}}}}}});
+    const auto next = client.next_message();
+    REQUIRE(next);
+    CHECK((*next)["id"] == 99);
+    shut_down(client);
+}
+
 TEST_CASE("documentSymbol lists the declarations, methods inside their task") {
     LspClient client;
     client.initialize();
