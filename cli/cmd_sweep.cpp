@@ -1,6 +1,7 @@
 // `hatp sweep FILE [--sweep NAME] [--beliefs observed|omniscient|both]
-//  [--format table|tsv|json] [--jobs N]` (tools.md): plan every problem of a sweep and print the
-// figures (table), one row per problem (tsv) or everything (json) on stdout.
+//  [--format table|tsv|json] [--jobs N] [--shard I/N]` (tools.md): plan every problem of a sweep
+// (or of one shard of it) and print the figures (table), one row per problem (tsv) or everything
+// (json) on stdout.
 //
 // A progress bar is drawn on stderr only when stderr is a terminal, so logs and pipes stay clean.
 #include "cli.hpp"
@@ -9,6 +10,9 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <string>
+#include <utility>
 
 namespace hatp::cli {
 namespace {
@@ -21,7 +25,21 @@ struct SweepCommandOptions {
     unsigned jobs = 1;
     std::uint64_t max_nodes = 0;
     double timeout_seconds = 0;
+    std::string shard;  // `I/N`, empty: the whole sweep
 };
+
+// `I/N` with 0 <= I < N: the shard index and count; nothing when the text is not that.
+std::optional<std::pair<std::uint64_t, std::uint64_t>> parse_shard(const std::string& text) {
+    const std::size_t slash = text.find('/');
+    if (slash == std::string::npos || slash == 0 || slash + 1 == text.size() || slash > 19 || text.size() - slash > 20)
+        return std::nullopt;
+    for (std::size_t i = 0; i < text.size(); ++i)
+        if (i != slash && (text[i] < '0' || text[i] > '9')) return std::nullopt;
+    const std::uint64_t index = std::stoull(text.substr(0, slash));
+    const std::uint64_t count = std::stoull(text.substr(slash + 1));
+    if (count == 0 || index >= count) return std::nullopt;
+    return std::pair{index, count};
+}
 
 // `\r[#########           ]  212/512` redrawn in place; erased when the sweep ends.
 void draw_progress(std::uint64_t done, std::uint64_t total) {
@@ -48,18 +66,42 @@ int run_sweep(const SweepCommandOptions& options) {
     sweep_options.jobs = options.jobs;
     sweep_options.max_nodes = options.max_nodes;
     sweep_options.timeout_seconds = options.timeout_seconds;
+    if (!options.shard.empty()) {
+        const auto shard = parse_shard(options.shard);  // validated by the option's check
+        if (!shard) return exit_usage;
+        sweep_options.shard_index = shard->first;
+        sweep_options.shard_count = shard->second;
+    }
     const bool show_progress = stderr_is_terminal();
     if (show_progress) sweep_options.progress = draw_progress;
 
-    const SweepResult result = domain.sweep(*sweep, sweep_options);
-    if (show_progress) erase_progress();
-
+    // Every format is streamed: rows are written as they come and none is kept, so memory does
+    // not grow with the number of problems (the table needs only counts).
     const SweepFormat format = options.format == "tsv"    ? SweepFormat::tsv
                                : options.format == "json" ? SweepFormat::json
                                                           : SweepFormat::table;
-    std::string text = render_sweep(result, format);
-    if (!text.empty() && text.back() != '\n') text += '\n';
-    std::fputs(text.c_str(), stdout);
+    const SweepResult heading = domain.sweep_heading(*sweep, sweep_options);
+    if (!heading.error.empty()) {
+        print_error(fmt::format("sweep `{}`: {}", *sweep, heading.error));
+        return exit_usage;
+    }
+    SweepWriter writer(format, heading);
+    auto write = [&](const std::string& text) {
+        if (text.empty()) return;
+        if (show_progress) erase_progress();
+        std::fputs(text.c_str(), stdout);
+    };
+    write(writer.begin());
+    sweep_options.on_row = [&](const SweepRow& row) { write(writer.row(row)); };
+
+    const SweepResult result = domain.sweep(*sweep, sweep_options);
+    if (show_progress) erase_progress();
+    if (!result.error.empty()) {
+        std::fflush(stdout);
+        print_error(fmt::format("sweep `{}` stopped: {}", *sweep, result.error));
+        return exit_limit;
+    }
+    write(writer.end(result.millis));
     return exit_success;
 }
 
@@ -81,6 +123,13 @@ void register_sweep(CLI::App& app, int& exit_code) {
         ->check(whole_number());
     command->add_option("--timeout", options->timeout_seconds, "Per problem: stop after SECONDS (0: no limit)")
         ->check(seconds());
+    command->add_option("--shard", options->shard,
+                        "Run only shard I of N (0 <= I < N): the problems n with n % N == I")
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                return parse_shard(text) ? "" : fmt::format("`{}` is not a shard I/N (whole numbers, 0 <= I < N)", text);
+            },
+            "I/N"));
     command->callback([options, &exit_code] { exit_code = run_sweep(*options); });
 }
 

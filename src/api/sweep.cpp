@@ -3,17 +3,18 @@
 #include "api/sweep.hpp"
 
 #include "api/domain_impl.hpp"
+#include "common/errors.hpp"
 #include "planner/planner.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <new>
 #include <system_error>
 #include <thread>
 
@@ -147,85 +148,136 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
     return row;
 }
 
-// Runs `work(n)` for every n in [0, count) on `jobs` threads. Each n writes only its own result,
-// so the outcome does not depend on the number of threads. Progress is reported from the
-// calling thread; the first exception thrown by a worker is rethrown there after all joined.
-template <typename Work>
-void run_parallel(std::uint64_t count, unsigned jobs, const std::function<void(std::uint64_t, std::uint64_t)>& progress,
-                  Work&& work) {
-    auto run_serially = [&] {
-        for (std::uint64_t n = 0; n < count; ++n) {
-            work(n);
-            if (progress) progress(n + 1, count);
-        }
-    };
-    if (jobs <= 1 || count <= 1) return run_serially();
-    std::atomic<std::uint64_t> next{0};
-    std::atomic<bool> stop{false};
-    std::mutex mutex;
-    std::condition_variable changed;
-    std::uint64_t completed = 0;
-    std::exception_ptr failure;
+// Plans `count` problems (`produce(k)` makes the row of the k-th) and hands the rows to
+// `deliver` in order, from the calling thread, each as soon as it and every row before it exist.
+// With several jobs, workers plan ahead of the next row to deliver by at most `window` rows, so
+// memory is bounded by the window, not by `count`. An exception thrown by `produce` (a worker)
+// or by `deliver` / `progress` (the caller's callbacks) stops the workers and is rethrown here
+// once they have all finished.
+class OrderedRun {
+public:
+    using Produce = std::function<SweepRow(std::uint64_t)>;
+    using Deliver = std::function<void(SweepRow&&)>;
+    using Progress = std::function<void(std::uint64_t, std::uint64_t)>;
 
-    auto worker = [&] {
+    OrderedRun(std::uint64_t count, unsigned jobs, Produce produce, Deliver deliver, const Progress& progress)
+        : count_(count), jobs_(jobs), produce_(std::move(produce)), deliver_(std::move(deliver)), progress_(progress) {}
+
+    void run() {
+        if (jobs_ <= 1 || count_ <= 1) return run_serially();
+        window_ = static_cast<std::uint64_t>(jobs_) * 4;
+        slots_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(window_, count_)));
+        const unsigned thread_count = static_cast<unsigned>(std::min<std::uint64_t>(jobs_, count_));
+        std::vector<std::thread> threads;
+        threads.reserve(thread_count);
+        try {
+            for (unsigned t = 0; t < thread_count; ++t) threads.emplace_back([this] { work(); });
+        } catch (const std::system_error&) {
+            // No more threads to be had: the ones that started do the work; with none, this one does.
+            if (threads.empty()) return run_serially();
+        }
+        try {
+            hand_over();
+        } catch (...) {
+            stop(std::current_exception());
+        }
+        for (std::thread& thread : threads) thread.join();
+        if (failure_) std::rethrow_exception(failure_);
+    }
+
+private:
+    struct Slot {
+        bool ready = false;
+        SweepRow row;
+    };
+
+    void run_serially() {
+        for (std::uint64_t k = 0; k < count_; ++k) {
+            deliver_(produce_(k));
+            if (progress_) progress_(k + 1, count_);
+        }
+    }
+
+    // A worker: takes the next problem once it is within the window of the next row to deliver.
+    void work() {
         for (;;) {
-            if (stop.load()) return;
-            const std::uint64_t n = next.fetch_add(1);
-            if (n >= count) return;
-            try {
-                work(n);
-            } catch (...) {
-                std::lock_guard lock(mutex);
-                if (!failure) failure = std::current_exception();
-                stop.store(true);
-            }
+            std::uint64_t k = 0;
             {
-                std::lock_guard lock(mutex);
-                ++completed;
+                std::unique_lock lock(mutex_);
+                changed_.wait(lock, [&] { return stopped_ || next_ >= count_ || next_ < delivered_ + window_; });
+                if (stopped_ || next_ >= count_) return;
+                k = next_++;
             }
-            changed.notify_one();
+            try {
+                SweepRow row = produce_(k);
+                std::lock_guard lock(mutex_);
+                Slot& slot = slots_[static_cast<std::size_t>(k % slots_.size())];
+                slot.row = std::move(row);
+                slot.ready = true;
+            } catch (...) {
+                stop(std::current_exception());
+                return;
+            }
+            changed_.notify_all();
         }
-    };
-    const unsigned thread_count = static_cast<unsigned>(std::min<std::uint64_t>(jobs, count));
-    std::vector<std::thread> threads;
-    threads.reserve(thread_count);
-    try {
-        for (unsigned t = 0; t < thread_count; ++t) threads.emplace_back(worker);
-    } catch (const std::system_error&) {
-        // No more threads to be had: the ones that started do the work; with none, this one does.
-        if (threads.empty()) return run_serially();
     }
 
-    std::uint64_t reported = 0;
-    {
-        std::unique_lock lock(mutex);
-        while (reported < count) {
-            changed.wait(lock, [&] { return completed > reported || stop.load(); });
-            if (stop.load()) break;
-            const std::uint64_t now = completed;
-            lock.unlock();
-            try {
-                if (progress)
-                    for (std::uint64_t done = reported + 1; done <= now; ++done) progress(done, count);
-            } catch (...) {
-                // The caller's callback threw: stop the workers before letting it through.
-                lock.lock();
-                if (!failure) failure = std::current_exception();
-                stop.store(true);
-                break;
+    // The calling thread: delivers the rows in order as they become ready.
+    void hand_over() {
+        while (delivered_ < count_) {
+            SweepRow row;
+            {
+                std::unique_lock lock(mutex_);
+                Slot& slot = slots_[static_cast<std::size_t>(delivered_ % slots_.size())];
+                changed_.wait(lock, [&] { return stopped_ || slot.ready; });
+                if (stopped_) return;
+                row = std::move(slot.row);
+                slot = Slot{};
             }
-            reported = now;
-            lock.lock();
+            deliver_(std::move(row));
+            {
+                std::lock_guard lock(mutex_);
+                ++delivered_;
+            }
+            changed_.notify_all();
+            if (progress_) progress_(delivered_, count_);
         }
     }
-    for (std::thread& thread : threads) thread.join();
-    if (failure) std::rethrow_exception(failure);
+
+    void stop(std::exception_ptr failure) {
+        {
+            std::lock_guard lock(mutex_);
+            if (!failure_) failure_ = std::move(failure);
+            stopped_ = true;
+        }
+        changed_.notify_all();
+    }
+
+    const std::uint64_t count_;
+    const unsigned jobs_;
+    Produce produce_;
+    Deliver deliver_;
+    const Progress& progress_;
+    std::uint64_t window_ = 1;
+
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::vector<Slot> slots_;        // row k waits in slots_[k % size] until delivered
+    std::uint64_t next_ = 0;         // the next problem a worker takes
+    std::uint64_t delivered_ = 0;    // rows handed over so far
+    bool stopped_ = false;
+    std::exception_ptr failure_;
+};
+
+// The shard's problems are n = shard_index, shard_index + shard_count, …, below `total`.
+std::uint64_t shard_size(std::uint64_t total, std::uint64_t shard_index, std::uint64_t shard_count) {
+    if (shard_index >= total) return 0;
+    return (total - shard_index - 1) / shard_count + 1;
 }
 
 }  // namespace
 
-SweepResult Domain::sweep(std::string_view name, const SweepOptions& options) const {
-    const auto started = std::chrono::steady_clock::now();
+SweepResult Domain::sweep_heading(std::string_view name, const SweepOptions& options) const {
     SweepResult result;
     const int index = impl_->sweep_index(name);
     if (index < 0) return result;  // unknown: an empty result without a name (see has_sweep)
@@ -233,14 +285,42 @@ SweepResult Domain::sweep(std::string_view name, const SweepOptions& options) co
     result.name = sweep.name;
     result.models = options.models;
     for (const ir::Dimension& dimension : sweep.dimensions) result.dimension_headers.push_back(dimension.header);
+    if (options.shard_count == 0) {
+        result.error = "invalid shard: the shard count must be at least 1";
+    } else if (options.shard_index >= options.shard_count) {
+        result.error = fmt::format("invalid shard: the shard index ({}) must be below the shard count ({})",
+                                   options.shard_index, options.shard_count);
+    } else {
+        result.problems = shard_size(sweep.problem_count(), options.shard_index, options.shard_count);
+    }
+    return result;
+}
 
-    const std::uint64_t count = sweep.problem_count();
-    result.rows.resize(static_cast<std::size_t>(count));
+SweepResult Domain::sweep(std::string_view name, const SweepOptions& options) const {
+    const auto started = std::chrono::steady_clock::now();
+    SweepResult result = sweep_heading(name, options);
+    if (result.name.empty() || !result.error.empty()) return result;
+    const ir::Sweep& sweep = impl_->ir->sweeps[static_cast<std::size_t>(impl_->sweep_index(name))];
+    const std::uint64_t count = result.problems;
     unsigned jobs = options.jobs;
     if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-    run_parallel(count, jobs, options.progress, [&](std::uint64_t n) {
-        result.rows[static_cast<std::size_t>(n)] = run_problem(*impl_, sweep, n, options);
-    });
+    auto produce = [&](std::uint64_t k) {
+        return run_problem(*impl_, sweep, options.shard_index + k * options.shard_count, options);
+    };
+    std::uint64_t delivered = 0;
+    auto deliver = [&](SweepRow&& row) {
+        ++delivered;
+        if (options.on_row)
+            options.on_row(row);
+        else
+            result.rows.push_back(std::move(row));
+    };
+    try {
+        OrderedRun(count, jobs, produce, deliver, options.progress).run();
+    } catch (const std::bad_alloc&) {
+        // The rows kept (without on_row) can outgrow memory; the planner reports its own.
+        result.error = out_of_memory_message(fmt::format("sweeping ({} of {} problems done)", delivered, count));
+    }
     result.millis = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
     return result;
 }
@@ -287,44 +367,70 @@ const std::vector<std::string>& failure_kinds() {
     return kinds;
 }
 
-ModelSummary summarise_model(const SweepResult& result, std::size_t model_index) {
-    ModelSummary summary;
-    summary.model = result.models[model_index];
-    const std::uint64_t total = result.rows.size();
-    std::vector<std::uint64_t> by_kind(failure_kinds().size(), 0);
+// One model's counts, accumulated row by row (a streamed sweep keeps these, not the rows).
+struct ModelCounts {
+    std::uint64_t solved = 0;
     std::uint64_t failed = 0;
-    for (const SweepRow& row : result.rows) {
-        if (model_index >= row.outcomes.size()) continue;
-        const SweepRow::Outcome& outcome = row.outcomes[model_index];
+    std::uint64_t communicates = 0;
+    std::uint64_t human_waits = 0;
+    std::vector<std::uint64_t> by_kind = std::vector<std::uint64_t>(failure_kinds().size(), 0);
+
+    void add(const SweepRow::Outcome& outcome) {
         if (outcome.result == "S") {
-            ++summary.solved.count;
+            ++solved;
         } else {
             ++failed;
             const auto& kinds = failure_kinds();
             const auto kind = std::find(kinds.begin(), kinds.end(), outcome.result);
             if (kind != kinds.end()) ++by_kind[static_cast<std::size_t>(kind - kinds.begin())];
         }
-        if (outcome.communicates) ++summary.communicates.count;
-        if (outcome.human_waits) ++summary.human_waits.count;
+        if (outcome.communicates) ++communicates;
+        if (outcome.human_waits) ++human_waits;
     }
+};
+
+// The figures of one model over `total` rows.
+ModelSummary summarise_model(BeliefModel model, const ModelCounts& counts, std::uint64_t total) {
+    ModelSummary summary;
+    summary.model = model;
+    summary.solved.count = counts.solved;
+    summary.communicates.count = counts.communicates;
+    summary.human_waits.count = counts.human_waits;
     summary.solved.total = summary.communicates.total = summary.human_waits.total = total;
     // The paper's omniscient column always shows NA and IDL; any other kind shows when it occurs.
     for (std::size_t k = 0; k < failure_kinds().size(); ++k) {
         const bool always = summary.model == BeliefModel::omniscient && k < 2;
-        if (always || by_kind[k] > 0) summary.failures.emplace_back(failure_kinds()[k], Ratio{by_kind[k], failed});
+        if (always || counts.by_kind[k] > 0)
+            summary.failures.emplace_back(failure_kinds()[k], Ratio{counts.by_kind[k], counts.failed});
     }
     return summary;
 }
 
-std::string render_table(const SweepResult& result) {
+// What the renderings need besides the rows: the heading, then the counts of the rows seen.
+struct SweepTotals {
+    std::string name;
+    std::vector<std::string> dimension_headers;
+    std::vector<BeliefModel> models;
+    std::uint64_t problems = 0;  // announced before the rows (JSON `problems`)
+    std::uint64_t rows = 0;      // rows seen
+    std::vector<ModelCounts> counts;  // per model
+
+    void add(const SweepRow& row) {
+        ++rows;
+        for (std::size_t m = 0; m < row.outcomes.size() && m < counts.size(); ++m) counts[m].add(row.outcomes[m]);
+    }
+    ModelSummary summary(std::size_t m) const { return summarise_model(models[m], counts[m], rows); }
+};
+
+std::string render_table(const SweepTotals& result) {
     struct Line {
         std::string label;
         Ratio ratio;
         bool of_failures = false;  // a share of the failed problems, not of all
     };
-    std::string out = fmt::format("sweep {}: {} problems\n", result.name, result.rows.size());
+    std::string out = fmt::format("sweep {}: {} problems\n", result.name, result.rows);
     for (std::size_t m = 0; m < result.models.size(); ++m) {
-        const ModelSummary summary = summarise_model(result, m);
+        const ModelSummary summary = result.summary(m);
         std::vector<Line> lines;
         lines.push_back({"S", summary.solved});
         for (const auto& [kind, ratio] : summary.failures) lines.push_back({kind, ratio, true});
@@ -351,7 +457,7 @@ std::string join_plans(const std::vector<std::string>& plans) {
     return joined;
 }
 
-std::string render_tsv(const SweepResult& result) {
+std::string tsv_header(const SweepTotals& result) {
     std::string out = "n";
     for (const std::string& header : result.dimension_headers) out += "\t" + header;
     for (BeliefModel model : result.models) {
@@ -359,33 +465,69 @@ std::string render_tsv(const SweepResult& result) {
         out += fmt::format("\t{0}\t{0}_com\t{0}_human_wait\t{0}_plans", m);
     }
     out += '\n';
-    for (const SweepRow& row : result.rows) {
-        out += std::to_string(row.index);
-        for (const std::string& value : row.dimension_values) out += "\t" + value;
-        for (const SweepRow::Outcome& outcome : row.outcomes)
-            out += fmt::format("\t{}\t{}\t{}\t{}", outcome.result, outcome.communicates ? 1 : 0,
-                               outcome.human_waits ? 1 : 0, join_plans(outcome.plans));
-        out += '\n';
+    return out;
+}
+
+std::string tsv_row(const SweepRow& row) {
+    std::string out = std::to_string(row.index);
+    for (const std::string& value : row.dimension_values) out += "\t" + value;
+    for (const SweepRow::Outcome& outcome : row.outcomes)
+        out += fmt::format("\t{}\t{}\t{}\t{}", outcome.result, outcome.communicates ? 1 : 0,
+                           outcome.human_waits ? 1 : 0, join_plans(outcome.plans));
+    out += '\n';
+    return out;
+}
+
+// The JSON object is written in pieces (heading, rows, summary), each dumped on its own and
+// indented to its depth, so that a streamed sweep writes exactly what `dump(2)` of the whole
+// object would: `{"sweep", "problems", "dimensions", "models", "rows": […], "summary", "millis"}`.
+using json = nlohmann::ordered_json;
+
+// `value` dumped with indent 2, as it reads `depth` levels deep.
+std::string json_at_depth(const json& value, int depth) {
+    const std::string text = value.dump(2);
+    const std::string indent(static_cast<std::size_t>(depth) * 2, ' ');
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        out += c;
+        if (c == '\n') out += indent;  // dump escapes newlines inside strings: these are layout
     }
     return out;
 }
 
-std::string render_json(const SweepResult& result) {
-    using json = nlohmann::ordered_json;
-    json out;
-    out["sweep"] = result.name;
-    out["problems"] = result.rows.size();
-    out["dimensions"] = result.dimension_headers;
+std::string json_heading(const SweepTotals& result) {
     json models = json::array();
     for (BeliefModel model : result.models) models.push_back(to_string(model));
-    out["models"] = models;
+    return fmt::format("{{\n  \"sweep\": {},\n  \"problems\": {},\n  \"dimensions\": {},\n  \"models\": {},\n  \"rows\": [",
+                       json(result.name).dump(), result.problems, json_at_depth(json(result.dimension_headers), 1),
+                       json_at_depth(models, 1));
+}
 
+std::string json_row(const SweepTotals& result, const SweepRow& row, bool first) {
+    json entry;
+    entry["n"] = row.index;
+    json values = json::object();
+    for (std::size_t d = 0; d < row.dimension_values.size() && d < result.dimension_headers.size(); ++d)
+        values[result.dimension_headers[d]] = row.dimension_values[d];
+    entry["values"] = values;
+    for (std::size_t m = 0; m < row.outcomes.size() && m < result.models.size(); ++m) {
+        const SweepRow::Outcome& outcome = row.outcomes[m];
+        entry[to_string(result.models[m])] = json{{"result", outcome.result},
+                                                  {"com", outcome.communicates},
+                                                  {"human_wait", outcome.human_waits},
+                                                  {"plans", outcome.plans}};
+    }
+    return std::string(first ? "" : ",") + "\n    " + json_at_depth(entry, 2);
+}
+
+std::string json_ending(const SweepTotals& result, double millis) {
     auto ratio_json = [](const Ratio& ratio) {
         return json{{"count", ratio.count}, {"of", ratio.total}, {"percent", ratio.percent_value()}};
     };
     json summary = json::object();
     for (std::size_t m = 0; m < result.models.size(); ++m) {
-        const ModelSummary model = summarise_model(result, m);
+        const ModelSummary model = result.summary(m);
         json figures;
         figures["S"] = ratio_json(model.solved);
         for (const auto& [kind, ratio] : model.failures) figures[kind] = ratio_json(ratio);
@@ -393,39 +535,65 @@ std::string render_json(const SweepResult& result) {
         figures["HWait"] = ratio_json(model.human_waits);
         summary[to_string(model.model)] = figures;
     }
-    out["summary"] = summary;
-
-    json rows = json::array();
-    for (const SweepRow& row : result.rows) {
-        json entry;
-        entry["n"] = row.index;
-        json values = json::object();
-        for (std::size_t d = 0; d < row.dimension_values.size() && d < result.dimension_headers.size(); ++d)
-            values[result.dimension_headers[d]] = row.dimension_values[d];
-        entry["values"] = values;
-        for (std::size_t m = 0; m < row.outcomes.size() && m < result.models.size(); ++m) {
-            const SweepRow::Outcome& outcome = row.outcomes[m];
-            entry[to_string(result.models[m])] = json{{"result", outcome.result},
-                                                      {"com", outcome.communicates},
-                                                      {"human_wait", outcome.human_waits},
-                                                      {"plans", outcome.plans}};
-        }
-        rows.push_back(entry);
-    }
-    out["rows"] = rows;
-    out["millis"] = result.millis;
-    return out.dump(2) + "\n";
+    return fmt::format("{}],\n  \"summary\": {},\n  \"millis\": {}\n}}\n", result.rows > 0 ? "\n  " : "",
+                       json_at_depth(summary, 1), json(millis).dump());
 }
 
 }  // namespace
 
-std::string render_sweep(const SweepResult& result, SweepFormat format) {
-    switch (format) {
-    case SweepFormat::table: return render_table(result);
-    case SweepFormat::tsv: return render_tsv(result);
-    case SweepFormat::json: return render_json(result);
+struct SweepWriter::State {
+    SweepFormat format = SweepFormat::table;
+    SweepTotals totals;
+};
+
+SweepWriter::SweepWriter(SweepFormat format, const SweepResult& heading) : state_(std::make_unique<State>()) {
+    state_->format = format;
+    SweepTotals& totals = state_->totals;
+    totals.name = heading.name;
+    totals.dimension_headers = heading.dimension_headers;
+    totals.models = heading.models;
+    totals.problems = heading.rows.empty() ? heading.problems : heading.rows.size();
+    totals.counts.resize(heading.models.size());
+}
+
+SweepWriter::~SweepWriter() = default;
+
+std::string SweepWriter::begin() {
+    switch (state_->format) {
+    case SweepFormat::table: return {};
+    case SweepFormat::tsv: return tsv_header(state_->totals);
+    case SweepFormat::json: return json_heading(state_->totals);
     }
     return {};
+}
+
+std::string SweepWriter::row(const SweepRow& row) {
+    SweepTotals& totals = state_->totals;
+    const bool first = totals.rows == 0;
+    totals.add(row);
+    switch (state_->format) {
+    case SweepFormat::table: return {};
+    case SweepFormat::tsv: return tsv_row(row);
+    case SweepFormat::json: return json_row(totals, row, first);
+    }
+    return {};
+}
+
+std::string SweepWriter::end(double millis) {
+    switch (state_->format) {
+    case SweepFormat::table: return render_table(state_->totals);
+    case SweepFormat::tsv: return {};
+    case SweepFormat::json: return json_ending(state_->totals, millis);
+    }
+    return {};
+}
+
+std::string render_sweep(const SweepResult& result, SweepFormat format) {
+    SweepWriter writer(format, result);
+    std::string out = writer.begin();
+    for (const SweepRow& row : result.rows) out += writer.row(row);
+    out += writer.end(result.millis);
+    return out;
 }
 
 }  // namespace hatp

@@ -202,12 +202,37 @@ struct SweepResult {
     std::string name;
     std::vector<std::string> dimension_headers;
     std::vector<BeliefModel> models;
-    std::vector<SweepRow> rows;
+    std::vector<SweepRow> rows;    // empty when the rows were streamed (SweepOptions::on_row)
+    std::uint64_t problems = 0;    // the problems planned (this shard's), streamed or not
     double millis = 0;
+    // Non-empty: the sweep was not run, or stopped, and why (invalid shard options, out of
+    // memory); the rows before the stop are kept.
+    std::string error;
 };
 
 enum class SweepFormat : std::uint8_t { table, tsv, json };
 std::string render_sweep(const SweepResult& result, SweepFormat format);
+
+// The same rendering written as the rows come (with SweepOptions::on_row): `begin` before the
+// first row, `row` for each row in index order, `end` after the last. Their concatenation is
+// exactly `render_sweep` of the whole result; the writer keeps per-model counts, never rows.
+// `heading` gives the name, dimension headers, models and `problems` (its rows are not read
+// when empty, counted otherwise).
+class SweepWriter {
+public:
+    SweepWriter(SweepFormat format, const SweepResult& heading);
+    ~SweepWriter();
+    SweepWriter(const SweepWriter&) = delete;
+    SweepWriter& operator=(const SweepWriter&) = delete;
+
+    std::string begin();                    // table: nothing; tsv: the header; json: up to `"rows": [`
+    std::string row(const SweepRow& row);   // table: nothing; tsv, json: the row
+    std::string end(double millis);         // table: everything; tsv: nothing; json: the summary
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
 
 struct SweepOptions {
     std::vector<BeliefModel> models = {BeliefModel::omniscient, BeliefModel::observed};
@@ -215,12 +240,16 @@ struct SweepOptions {
     bool delay = false;  // only with Semantics::v2023
     // Sharding: run only the problems whose index n has n % shard_count == shard_index, so that a
     // sweep can be split across processes or machines; the shards' rows together are exactly the
-    // unsharded result.
+    // unsharded result. shard_count 0, or shard_index >= shard_count, is an error
+    // (SweepResult::error); a shard with no problem (shard_index >= the number of problems) is
+    // an empty result.
     std::uint64_t shard_index = 0;
     std::uint64_t shard_count = 1;
     // Streaming: when set, each row is handed to this callback in index order (from the calling
     // thread) as soon as it and every row before it are planned, and SweepResult::rows stays
     // empty, so that memory is bounded by what is being planned, not by the number of problems.
+    // With jobs > 1 at most a few rows per job are planned ahead of the next row to hand over.
+    // An exception thrown by on_row or progress stops the sweep and reaches the caller.
     std::function<void(const SweepRow&)> on_row;
     unsigned jobs = 1;  // 0: one per hardware thread
     std::uint64_t max_nodes = 0;
@@ -275,6 +304,9 @@ public:
 
     Policy plan(std::string_view problem, const PlanOptions& options = {}) const;
     SweepResult sweep(std::string_view sweep, const SweepOptions& options = {}) const;
+    // What `sweep` returns before it plans anything (name, dimension headers, models, the
+    // shard's number of problems, or the error of invalid options), for a SweepWriter.
+    SweepResult sweep_heading(std::string_view sweep, const SweepOptions& options = {}) const;
 
     std::string dump_ir() const;
 
