@@ -1,6 +1,8 @@
 #include "planner/evaluator.hpp"
 
 #include <algorithm>
+#include <exception>
+#include <new>
 #include <string>
 
 namespace hatp::planner {
@@ -67,6 +69,7 @@ Value Evaluator::eval(ir::ExprId expr, const Value* state, Value* slots, ir::Con
 Value Evaluator::eval_at(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
     const Expr& e = domain_.exprs[static_cast<std::size_t>(id)];
     if (depth > max_nesting) fail_at(e, "expression nested too deeply");
+    count_step();
     auto child = [&](std::int32_t k) {
         return domain_.expr_children[static_cast<std::size_t>(e.first_child + k)];
     };
@@ -101,7 +104,17 @@ Value Evaluator::eval_at(ir::ExprId id, const Value* state, Value* slots, ir::Co
                                value_text(args[static_cast<std::size_t>(k)]) + ", outside its type `" +
                                type_text(fn.params[static_cast<std::size_t>(k)].type) + "`");
         }
-        const Value result = functions_[index](args);
+        Value result = 0;
+        try {
+            result = functions_[index](args);
+        } catch (const std::bad_alloc&) {
+            throw;
+        } catch (const std::exception& host_error) {
+            // The host's function failed: a run-time error of this branch, not of the planner.
+            fail_at(e, "extern function `" + fn.name + "` failed: " + host_error.what());
+        } catch (...) {
+            fail_at(e, "extern function `" + fn.name + "` failed with an exception that is not a std::exception");
+        }
         if (!value_in_type(fn.result, result))
             fail_at(e, "extern function `" + fn.name + "` returned " + value_text(result) + ", outside its type `" +
                            type_text(fn.result) + "`");
@@ -162,6 +175,7 @@ void Evaluator::collect_effect(std::int32_t index, const Value* from, Value* slo
                                std::vector<Write>& out, int depth) {
     const ir::Effect& effect = domain_.effects[static_cast<std::size_t>(index)];
     if (depth > max_nesting) throw RuntimeError{"effects nested too deeply"};
+    count_step();
     switch (effect.kind) {
     case ir::Effect::Kind::assign:
     case ir::Effect::Kind::add:

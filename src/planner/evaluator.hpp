@@ -9,21 +9,25 @@
 // assignments to one instance, an extern function without implementation, nesting too deep) are
 // thrown as `RuntimeError`; the planner catches them where a branch is computed and ends that
 // branch with failure ERROR.
+//
+// Every expression node evaluated and every effect collected is one evaluation step. One
+// expression can take very many (nested quantifiers multiply their domains), so the evaluator
+// counts them and calls the planner's limit check every `steps_per_check` steps: the planner's
+// node, time and memory limits hold inside a single evaluation too (the check throws
+// `LimitReached`, which nothing here catches).
 #pragma once
 
+#include "common/errors.hpp"
 #include "semantics/ir.hpp"
 
 #include <hatp/hatp.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace hatp::planner {
-
-struct RuntimeError {
-    std::string message;
-};
 
 // One assignment an action makes, computed from the state the action is computed *from*.
 struct Write {
@@ -53,6 +57,13 @@ public:
     // outside its parameter's type).
     ir::InstanceId instance_of(ir::AttrId attribute, const ir::Value* args, std::size_t count) const;
 
+    // Evaluation steps since construction or the last `reset_steps`; `on_steps` is called every
+    // `steps_per_check` steps (it may throw to stop the evaluation).
+    static constexpr std::uint64_t steps_per_check = 4096;
+    void set_step_check(std::function<void()> on_steps) { on_steps_ = std::move(on_steps); }
+    std::uint64_t steps() const { return steps_; }
+    void reset_steps() { steps_ = 0; }
+
     bool value_in_type(const ir::Type& type, ir::Value value) const;
     std::string type_text(const ir::Type& type) const;
     std::string value_text(ir::Value value) const;  // best effort, for messages
@@ -62,12 +73,17 @@ private:
     void collect_effect(std::int32_t effect, const ir::Value* from, ir::Value* slots, ir::ConstId self,
                         std::vector<Write>& out, int depth);
     [[noreturn]] void fail_at(const ir::Expr& expr, const std::string& what) const;
+    void count_step() {
+        if ((++steps_ % steps_per_check) == 0 && on_steps_) on_steps_();
+    }
 
     const ir::Domain& domain_;
     const std::vector<HostFunction>& functions_;
     std::vector<std::uint32_t> write_stamp_;  // per instance: the collect_writes call that wrote it
     std::uint32_t write_generation_ = 0;
     std::vector<std::int64_t> call_args_;     // scratch for extern calls
+    std::uint64_t steps_ = 0;
+    std::function<void()> on_steps_;
 };
 
 } // namespace hatp::planner

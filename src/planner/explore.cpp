@@ -10,17 +10,11 @@
 #include "planner/search.hpp"
 
 #include <limits>
+#include <new>
 
 namespace hatp::planner {
 
 using ir::Value;
-
-namespace {
-
-constexpr const char* limit_message =
-    "a limit was reached while searching (--max-nodes, --timeout or the search's memory budget)";
-
-} // namespace
 
 std::uint32_t Search::explore_root(std::optional<Failure>& error) {
     // The root state: the problem's truth and belief after the initial situation assessment.
@@ -35,6 +29,8 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
             situation_assessment(truth, belief);
         } catch (const RuntimeError& e) {
             error = Failure{FailureKind::ERROR, "", e.message};
+        } catch (const LimitReached& e) {
+            error = Failure{FailureKind::LIMIT, "", e.message};
         }
     }
     Key key{};
@@ -60,6 +56,9 @@ std::uint32_t Search::explore_replace(std::uint32_t state, const std::vector<Val
             situation_assessment(truth, belief);
         } catch (const RuntimeError& e) {
             error = Failure{FailureKind::ERROR, "", e.message};
+            return state;
+        } catch (const LimitReached& e) {
+            error = Failure{FailureKind::LIMIT, "", e.message};
             return state;
         }
     }
@@ -106,6 +105,7 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
     // Every limit counts from this request, not from the stepper's creation.
     started_ = std::chrono::steady_clock::now();
     nodes_ = 0;
+    eval_.reset_steps();
     const std::size_t edges_before = edge_stack_.size();
     try {
         if (status_[state] != Status::shared) search_from(state);
@@ -173,32 +173,52 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
             out.alternatives.push_back(std::move(alternative));
         }
         return true;
-    } catch (...) {
-        // A limit (the planner's own exception type is private to search.cpp; run-time errors
-        // never escape a search). Leave the search reusable: the states that were on the
-        // depth-first path are unevaluated again.
-        for (const Frame& frame : frames_) status_[frame.state] = Status::fresh;
-        frames_.clear();
-        edge_stack_.resize(edges_before);
-        head_stack_.clear();
-        error = limit_message;
+    } catch (const LimitReached& limit) {
+        // Run-time errors never escape a search; a limit does. Leave the search reusable.
+        abandon_turn(edges_before);
+        error = limit.message;
+        return false;
+    } catch (const std::bad_alloc&) {
+        abandon_turn(edges_before);
+        error = out_of_memory_message("searching from this state");
         return false;
     }
 }
 
+void Search::abandon_turn(std::size_t edges_before) {
+    // The states that were on the depth-first path are unevaluated again.
+    for (const Frame& frame : frames_) status_[frame.state] = Status::fresh;
+    frames_.clear();
+    edge_stack_.resize(edges_before);
+    head_stack_.clear();
+}
+
+namespace {
+
+Policy limit_policy(const std::string& message) {
+    Policy policy;
+    policy.status = PlanStatus::limit;
+    policy.failure = Failure{FailureKind::LIMIT, "", message};
+    PolicyNode node;
+    node.failure = policy.failure;
+    policy.nodes.push_back(std::move(node));
+    return policy;
+}
+
+} // namespace
+
 Policy Search::explore_policy(std::uint32_t state) {
     ExploreTurn turn;
     std::string error;
-    if (!explore_turn(state, turn, error)) {
-        Policy policy;
-        policy.status = PlanStatus::limit;
-        policy.failure = Failure{FailureKind::LIMIT, "", error};
-        PolicyNode node;
-        node.failure = policy.failure;
-        policy.nodes.push_back(std::move(node));
-        return policy;
+    if (!explore_turn(state, turn, error)) return limit_policy(error);
+    Policy policy;
+    try {
+        policy = build_policy(result_[state], state);
+    } catch (const LimitReached& limit) {
+        return limit_policy(limit.message);
+    } catch (const std::bad_alloc&) {
+        return limit_policy(out_of_memory_message("building the policy"));
     }
-    Policy policy = build_policy(result_[state], state);
     policy.stats.nodes = nodes_;
     policy.stats.states = states_.size();
     policy.stats.millis =

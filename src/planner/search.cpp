@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <new>
 #include <unordered_map>
 #include <utility>
 
@@ -12,11 +13,6 @@ namespace hatp::planner {
 using ir::Value;
 
 namespace {
-
-// Thrown from anywhere in the search when a limit is reached; caught once, in `run`.
-struct LimitReached {
-    std::string message;
-};
 
 // A refinement that expands more tasks than this on one path ends in ERROR (planning.md §3.5).
 constexpr std::uint32_t max_expansions = 10000;
@@ -29,6 +25,13 @@ constexpr std::size_t memory_budget = std::size_t{1} << 30;
 // Steps, divergences and payload entries the returned policy may hold (each one costs about a
 // hundred bytes of strings): beyond this the policy is not materialised and the result is LIMIT.
 constexpr std::size_t policy_budget = 8'000'000;
+// The node limit bounds the search's work, and evaluating expressions is work too: this many
+// evaluation steps (expression nodes evaluated, effects collected) count as one more node, so a
+// single huge evaluation cannot run past --max-nodes. Ordinary domains take a few hundred steps
+// per node, far below it.
+constexpr std::uint64_t evaluation_steps_per_node = 100'000;
+// Policy nodes built between two checks of the time and memory limits.
+constexpr std::size_t policy_nodes_per_check = 1024;
 
 } // namespace
 
@@ -64,6 +67,7 @@ Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanO
     for (const auto& t : domain.triggers) slots = std::max(slots, static_cast<std::size_t>(t.slot_count));
     for (const auto& a : domain.attributes) slots = std::max(slots, a.params.size());
     slots_.assign(slots + 1, 0);
+    eval_.set_step_check([this] { check_limits(); });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -74,6 +78,9 @@ void Search::tick() {
 }
 
 void Search::check_limits() {
+    if (options_.max_nodes > 0 && nodes_ + eval_.steps() / evaluation_steps_per_node > options_.max_nodes)
+        throw LimitReached{"node limit of " + std::to_string(options_.max_nodes) + " reached (" +
+                           std::to_string(evaluation_steps_per_node) + " evaluation steps count as one node)"};
     if (options_.timeout_seconds > 0) {
         const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
         if (elapsed.count() > options_.timeout_seconds)
@@ -879,7 +886,9 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
     };
     policy.root = node_for(root_link);
     std::size_t materialised = 0;
+    std::size_t built = 0;
     while (!pending.empty()) {
+        if (++built % policy_nodes_per_check == 0) check_limits();
         const auto [head_link, index] = pending.back();
         pending.pop_back();
         std::uint32_t l = head_link;
@@ -964,8 +973,19 @@ Policy Search::run() {
 
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
             const std::vector<HostFunction>& functions) {
-    Search search(domain, problem, options, functions);
-    return search.run();
+    try {
+        Search search(domain, problem, options, functions);
+        return search.run();
+    } catch (const std::bad_alloc&) {
+        // The search is gone with its memory, so there is room to say what happened.
+        Policy policy;
+        policy.status = PlanStatus::limit;
+        policy.failure = Failure{FailureKind::LIMIT, "", out_of_memory_message("planning `" + problem.name + "`")};
+        PolicyNode node;
+        node.failure = policy.failure;
+        policy.nodes.push_back(std::move(node));
+        return policy;
+    }
 }
 
 } // namespace hatp::planner

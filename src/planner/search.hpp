@@ -67,7 +67,8 @@ public:
                                   std::vector<ir::Value> belief, bool assess, std::optional<Failure>& error);
     // The same state as `other`'s `state`, interned here (a search with other options).
     std::uint32_t explore_import(const Search& other, std::uint32_t state);
-    // The turn at `state`; false (with a message) when a limit stopped the search.
+    // The turn at `state`; false (with the limit's message) when a limit stopped the search or
+    // memory ran out; the search stays usable.
     bool explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error);
     // The policy from `state` (searched when needed); a LIMIT policy when a limit stopped it.
     Policy explore_policy(std::uint32_t state);
@@ -208,6 +209,7 @@ private:
     template <class Push>
     std::uint32_t search_loop(Push& push, std::uint32_t root);
     Policy build_policy(std::uint32_t root_link, std::uint32_t root_state);
+    void abandon_turn(std::size_t edges_before);  // after a limit in explore_turn
     Step make_step(const StepRec& step) const;
 
     // ---- limits

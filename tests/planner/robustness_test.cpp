@@ -2,8 +2,6 @@
 // limits, never with a crash, a hang or a stack overflow (planning.md §3.5, §6).
 #include "planner_support.hpp"
 
-#include <chrono>
-
 using namespace planner_test;
 using hatp::FailureKind;
 using hatp::PlanStatus;
@@ -43,14 +41,12 @@ TEST_CASE("a trigger that always fires is stopped by the node limit") {
 }
 
 TEST_CASE("a trigger that always fires is stopped by the timeout") {
-    const auto started = std::chrono::steady_clock::now();
+    // No time is asserted: without the timeout this search runs until its memory budget.
     const auto policy = plan_with(domain_with(ever_growing), "p", 0, 0.2);
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
     CHECK(policy.status == PlanStatus::limit);
     REQUIRE(policy.failure);
     CHECK(policy.failure->kind == FailureKind::LIMIT);
     CHECK(policy.failure->message.find("timeout") != std::string::npos);
-    CHECK(elapsed.count() < 5);
 }
 
 TEST_CASE("tens of millions of branches over a few shared states") {
