@@ -7,6 +7,8 @@
 // is compatible with everything, so one mistake yields one diagnostic.
 #include "semantics/check.hpp"
 
+#include "semantics/limits.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -118,6 +120,11 @@ struct Scope {
     const char* self_context = nullptr;  // for the message when `self` is not allowed
     std::int32_t next_slot = 0;
     std::int32_t max_slot = 0;
+    // The quantifiers (`exists`, `forall`, effect `forall`) around the expression being compiled:
+    // how many, and the product of their domains' sizes (saturated), which bounds how many times
+    // the innermost body is evaluated in one evaluation (limits.hpp).
+    int quantifier_depth = 0;
+    std::uint64_t quantifier_product = 1;
 };
 
 struct Typed {
@@ -253,6 +260,9 @@ private:
     std::vector<std::int32_t> compile_effects(const std::vector<syntax::Effect>& effects, Scope& scope);
     std::optional<ir::Subtask> compile_subtask(const syntax::SubtaskCall& call, int role, Scope& scope, const char* where);
     std::int32_t push_quantifier_domain(const syntax::Name& type_name, std::int32_t& symbol_out, ir::Type& type_out);
+    // Counts a quantifier over `domain` into the scope, reporting E0602/E0603 where the nesting
+    // or the product of the domains first goes past its limit.
+    void enter_quantifier(Scope& scope, std::int32_t domain, Span span);
 
     // ---- pass 2 and 3 --------------------------------------------------------------------
     void lower_attributes();
@@ -617,6 +627,22 @@ std::int32_t Checker::push_quantifier_domain(const syntax::Name& type_name, std:
     return static_cast<std::int32_t>(ir_->domains.size() - 1);
 }
 
+void Checker::enter_quantifier(Scope& scope, std::int32_t domain, Span span) {
+    ++scope.quantifier_depth;
+    if (scope.quantifier_depth == limits::max_quantifier_nesting + 1)
+        error("E0602", "quantifiers nested " + std::to_string(scope.quantifier_depth) + " deep; at most " +
+                           std::to_string(limits::max_quantifier_nesting) + " are supported",
+              span);
+    const std::uint64_t before = scope.quantifier_product;
+    const std::uint64_t size = ir_->domains[static_cast<std::size_t>(domain)].size();
+    scope.quantifier_product = limits::saturating_product(before, size);
+    if (before <= limits::max_quantifier_product && scope.quantifier_product > limits::max_quantifier_product)
+        error("E0603", "nested quantifiers range over " + limits::count_text(scope.quantifier_product) +
+                           " combinations; at most " + std::to_string(limits::max_quantifier_product) +
+                           " are supported in one expression or effect",
+              span);
+}
+
 // Compiles an expression tree bottom-up with an explicit stack (the parser bounds nesting, but
 // the checker does not rely on it).
 Typed Checker::compile_expr(const syntax::Expr& root, Scope& scope) {
@@ -625,6 +651,7 @@ Typed Checker::compile_expr(const syntax::Expr& root, Scope& scope) {
         std::size_t next_child = 0;
         std::vector<Typed> kids;
         bool scoped = false;  // a quantifier variable was pushed for this frame
+        std::uint64_t saved_product = 1;  // the scope's quantifier product outside this quantifier
     };
     std::vector<Frame> stack;
     stack.push_back({&root, 0, {}, false});
@@ -640,6 +667,8 @@ Typed Checker::compile_expr(const syntax::Expr& root, Scope& scope) {
             scope.max_slot = std::max(scope.max_slot, scope.next_slot);
             std::int32_t dummy;
             std::int32_t dom = push_quantifier_domain(f.e->type_name, dummy, v.type);
+            f.saved_product = scope.quantifier_product;
+            enter_quantifier(scope, dom, f.e->span);
             v.symbol = add_symbol(SymbolKind::parameter, f.e->name, f.e->span, v.name + " : " + type_text(v.type), {});
             symbol_used_[static_cast<std::size_t>(v.symbol)] = true;
             scope.variables.push_back(v);
@@ -660,6 +689,8 @@ Typed Checker::compile_expr(const syntax::Expr& root, Scope& scope) {
         if (f.scoped) {
             scope.variables.pop_back();
             --scope.next_slot;
+            --scope.quantifier_depth;
+            scope.quantifier_product = f.saved_product;
         }
         stack.pop_back();
         if (stack.empty()) result = t;
@@ -736,6 +767,8 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
                       e.span);
                 return error_result();
             }
+            // No instances: its type or its size was refused (already reported).
+            if (attr.instance_count == 0) return error_result();
             ir::Expr node;
             node.op = Op::read;
             node.value = attr.first_instance;
@@ -760,6 +793,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
                       e.span);
                 return error_result();
             }
+            if (attr.instance_count == 0) return error_result();  // refused, already reported
             bool all_constant = true;
             ir::InstanceId instance = attr.first_instance;
             std::int32_t stride = attr.instance_count;
@@ -1058,6 +1092,8 @@ std::int32_t Checker::compile_effect(const syntax::Effect& e, Scope& scope) {
         scope.max_slot = std::max(scope.max_slot, scope.next_slot);
         std::int32_t dummy;
         effect.quantifier_domain = push_quantifier_domain(e.variable_type, dummy, v.type);
+        const std::uint64_t saved_product = scope.quantifier_product;
+        enter_quantifier(scope, effect.quantifier_domain, e.span);
         effect.slot = v.slot;
         v.symbol = add_symbol(SymbolKind::parameter, e.variable, e.span, v.name + " : " + type_text(v.type), {});
         symbol_used_[static_cast<std::size_t>(v.symbol)] = true;
@@ -1065,6 +1101,8 @@ std::int32_t Checker::compile_effect(const syntax::Effect& e, Scope& scope) {
         effect.then_effects = compile_effects(e.then_effects, scope);
         scope.variables.pop_back();
         --scope.next_slot;
+        --scope.quantifier_depth;
+        scope.quantifier_product = saved_product;
         break;
     }
     }
@@ -1133,7 +1171,13 @@ void Checker::lower_attributes() {
     for (auto& [_, a] : attributes_) ordered.push_back(&a);
     std::sort(ordered.begin(), ordered.end(), [](auto* a, auto* b) { return a->decl->name.span.begin < b->decl->name.span.begin; });
     const syntax::AttributeDecl* position = nullptr;
-    // Types and instances first, so that locations and defaults may read any attribute.
+    // The sizes first: every attribute's instance count (saturated: 16 parameters over 16
+    // constants do not wrap around) and their total, so that a domain past the total limit is
+    // refused before a single instance is built (E0601, reported once, where the total crosses).
+    std::vector<ir::Attribute> resolved;
+    std::vector<std::uint64_t> counts;
+    std::uint64_t total = 0;
+    bool too_many_in_all = false;
     for (auto* info : ordered) {
         const auto& decl = *info->decl;
         ir::Attribute attr;
@@ -1142,13 +1186,31 @@ void Checker::lower_attributes() {
         attr.params = resolve_params(decl.params, "attribute", scope, false);
         attr.type = resolve_type(decl.type, true);
         attr.observability = static_cast<ir::Observability>(decl.observability);
-        attr.first_instance = static_cast<ir::InstanceId>(ir_->instances.size());
-        std::int64_t count = 1;
-        for (auto& p : attr.params) count *= static_cast<std::int64_t>(p.domain.size());  // 0 when a type failed
-        if (count > 1'000'000) {
-            error("E0305", "attribute `" + attr.name + "` would have " + std::to_string(count) + " instances; at most 1000000 are supported", decl.name.span);
-            count = 0;
+        std::uint64_t product = 1;
+        for (auto& p : attr.params) product = limits::saturating_product(product, p.domain.size());  // 0 when a type failed
+        if (product > limits::max_instances) {
+            error("E0305", "attribute `" + attr.name + "` would have " + limits::count_text(product) +
+                               " instances; at most " + std::to_string(limits::max_instances) + " are supported",
+                  decl.name.span);
+            product = 0;
+        } else if (!too_many_in_all && total + product > limits::max_instances) {
+            error("E0601", "attribute `" + attr.name + "` brings the domain to " + std::to_string(total + product) +
+                               " attribute instances; at most " + std::to_string(limits::max_instances) +
+                               " are supported in all",
+                  decl.name.span);
+            too_many_in_all = true;
         }
+        total += product;
+        resolved.push_back(std::move(attr));
+        counts.push_back(product);
+    }
+    // Types and instances, so that locations and defaults may read any attribute.
+    for (std::size_t a = 0; a < ordered.size(); ++a) {
+        AttributeInfo* info = ordered[a];
+        const auto& decl = *info->decl;
+        ir::Attribute attr = std::move(resolved[a]);
+        attr.first_instance = static_cast<ir::InstanceId>(ir_->instances.size());
+        const std::int64_t count = too_many_in_all ? 0 : static_cast<std::int64_t>(counts[a]);
         attr.instance_count = static_cast<std::int32_t>(count);
         for (auto& p : attr.params) {
             std::vector<std::int32_t> pos(ir_->constants.size(), -1);
@@ -1430,6 +1492,7 @@ std::optional<ir::InstanceId> Checker::constant_instance(const syntax::LValue& l
     const AttributeInfo* info = target_attribute(lv);
     if (!info) return std::nullopt;
     const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info->id)];
+    if (attr.instance_count == 0) return std::nullopt;  // refused, already reported
     ir::InstanceId instance = attr.first_instance;
     std::int32_t stride = attr.instance_count;
     for (std::size_t k = 0; k < lv.args.size(); ++k) {

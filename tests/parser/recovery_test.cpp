@@ -5,7 +5,6 @@
 
 #include <parser/ast.hpp>
 
-#include <chrono>
 #include <random>
 #include <string>
 
@@ -224,10 +223,7 @@ TEST_CASE("hostile input: binary garbage", "[hostile]") {
     std::mt19937 random(12345);
     std::string text(200000, '\0');
     for (char& c : text) c = static_cast<char>(random() & 0xFF);
-    const auto start = std::chrono::steady_clock::now();
-    const Parsed p = parse_text(text);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    CHECK(seconds < 5.0);
+    const Parsed p = parse_text(text);  // its time is measured by bench/hostile_inputs.cpp
     REQUIRE_FALSE(p.diagnostics.empty());
     CHECK(p.diagnostics.size() <= 102);  // the encoding error, at most 100 syntax errors, then E0119
     CHECK(p.diagnostics.front().code == "E0111");
@@ -291,17 +287,15 @@ TEST_CASE("hostile input: an unterminated block comment", "[hostile]") {
     CHECK(codes(p.diagnostics) == "E0112");
 }
 
-TEST_CASE("hostile input: a 10 MB file", "[hostile]") {
+TEST_CASE("hostile input: a 1 MB file parses without a diagnostic", "[hostile]") {
+    // The 10 MB version, with its time, is bench/hostile_inputs.cpp: no test measures time.
     std::string text = "domain big;\nplace kitchen, room;\nagent robot controllable;\n";
-    for (int i = 0; text.size() < 10 * 1024 * 1024; ++i) {
+    for (int i = 0; text.size() < 1024 * 1024; ++i) {
         const std::string n = std::to_string(i);
         text += "action a" + n + "(p: place) by robot {\n  pre at(self) != p and x" + n +
                 " >= 2 * (y + 1);\n  effect { at(self) = p; x" + n + " += 1; }\n  cost 1;\n}\n";
     }
-    const auto start = std::chrono::steady_clock::now();
     const Parsed p = parse_text(text);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK(p.diagnostics.empty());
-    CHECK(p.module.decls.size() > 50000);
-    CHECK(seconds < 30.0);  // generous: sanitizer builds are slow; the benchmark measures the real figure
+    CHECK(p.module.decls.size() > 5000);
 }

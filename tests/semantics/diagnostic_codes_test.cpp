@@ -27,7 +27,7 @@ std::set<std::string> codes_in(const std::string& text, const std::string& prefi
         std::string code = text.substr(start, 5);
         bool shaped = (code[0] == 'E' || code[0] == 'W') && code[1] == '0' &&
                       std::all_of(code.begin() + 1, code.end(), [](char c) { return c >= '0' && c <= '9'; });
-        if (code[0] == 'E' && (code[2] < '1' || code[2] > '5')) shaped = false;
+        if (code[0] == 'E' && (code[2] < '1' || code[2] > '6')) shaped = false;  // E01xx–E06xx
         if (shaped && text[start + 5] == suffix) codes.insert(code);
     }
     return codes;
