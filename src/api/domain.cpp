@@ -2,6 +2,7 @@
 // `hatp::Domain`.
 #include "api/domain_impl.hpp"
 #include "api/pipeline.hpp"
+#include "common/errors.hpp"
 #include "parser/ast.hpp"
 #include "planner/planner.hpp"
 #include "semantics/check.hpp"
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <sstream>
 
 namespace hatp {
@@ -34,9 +36,7 @@ bool is_consequence_of_missing_declarations(const Diagnostic& d) {
     return false;
 }
 
-} // namespace
-
-sema::CompileResult parse_and_check(std::string_view text, std::vector<Diagnostic>& diagnostics) {
+sema::CompileResult parse_and_check_unguarded(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     syntax::Module module = syntax::parse(text, diagnostics);
     bool syntax_errors = std::any_of(diagnostics.begin(), diagnostics.end(),
                                      [](const Diagnostic& d) { return d.severity == Severity::error; });
@@ -50,6 +50,24 @@ sema::CompileResult parse_and_check(std::string_view text, std::vector<Diagnosti
     }
     sort_diagnostics(diagnostics);
     return compiled;
+}
+
+} // namespace
+
+sema::CompileResult parse_and_check(std::string_view text, std::vector<Diagnostic>& diagnostics) {
+    try {
+        return parse_and_check_unguarded(text, diagnostics);
+    } catch (const std::bad_alloc&) {
+        // The checker's limits (docs/limits.md) keep ordinary and hostile files far from this;
+        // what was built is gone by now, so there is room to say it.
+        sema::CompileResult failed;
+        Diagnostic d;
+        d.code = "E0604";
+        d.message = out_of_memory_message("checking the file");
+        diagnostics.push_back(std::move(d));
+        sort_diagnostics(diagnostics);
+        return failed;
+    }
 }
 
 LoadResult load_string(std::string text) {

@@ -7,11 +7,14 @@
 // is compatible with everything, so one mistake yields one diagnostic.
 #include "semantics/check.hpp"
 
+#include "semantics/components.hpp"
 #include "semantics/limits.hpp"
+#include "semantics/suggest.hpp"
 
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <unordered_map>
@@ -44,35 +47,6 @@ namespace {
 
 using syntax::BinaryOp;
 using syntax::UnaryOp;
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
-// The closest candidate within a third of the name's length (at least one edit), if any.
-std::optional<std::string> closest(std::string_view name, const std::vector<std::string>& candidates) {
-    std::optional<std::string> best;
-    std::size_t best_distance = std::max<std::size_t>(1, name.size() / 3) + 1;
-    for (const auto& c : candidates) {
-        std::size_t dist = edit_distance(name, c);
-        if (dist < best_distance) {
-            best_distance = dist;
-            best = c;
-        }
-    }
-    return best;
-}
 
 bool checked_add(ir::Value a, ir::Value b, ir::Value& out) { return !__builtin_add_overflow(a, b, &out); }
 bool checked_sub(ir::Value a, ir::Value b, ir::Value& out) { return !__builtin_sub_overflow(a, b, &out); }
@@ -183,8 +157,44 @@ private:
         return report(Severity::error, std::move(code), std::move(message), span);
     }
     void suggest(Diagnostic& d, std::string_view name, const std::vector<std::string>& candidates) {
-        if (auto best = closest(name, candidates)) d.notes.push_back({"did you mean `" + *best + "`?", std::nullopt});
+        if (auto best = closest_of(name, candidates, suggestion_budget_)) add_suggestion(d, best->name);
     }
+    void add_suggestion(Diagnostic& d, const std::string& name) {
+        d.notes.push_back({"did you mean `" + name + "`?", std::nullopt});
+    }
+    // The candidate sets looked up for every unknown name of the bodies, built once (after the
+    // declarations are collected, so they no longer change) and indexed (suggest.hpp).
+    enum class NameSet : std::uint8_t { values, attributes, attributes_and_functions, actions_and_tasks };
+    SuggestionIndex& names_index(NameSet set) {
+        auto& slot = name_indexes_[static_cast<std::size_t>(set)];
+        if (!slot) {
+            std::vector<std::string> names;
+            switch (set) {
+            case NameSet::values:
+                names = names_of_constants();
+                for (auto& [n, _] : attributes_) names.push_back(n);
+                break;
+            case NameSet::attributes:
+                for (auto& [n, _] : attributes_) names.push_back(n);
+                break;
+            case NameSet::attributes_and_functions:
+                for (auto& [n, _] : attributes_) names.push_back(n);
+                for (auto& [n, _] : functions_) names.push_back(n);
+                break;
+            case NameSet::actions_and_tasks:
+                for (auto& [n, _] : actions_) names.push_back(n);
+                for (auto& [n, _] : task_symbol_by_name_) names.push_back(n);
+                break;
+            }
+            slot = std::make_unique<SuggestionIndex>(std::move(names));
+        }
+        return *slot;
+    }
+    void suggest_from(Diagnostic& d, std::string_view name, NameSet set) {
+        if (auto best = names_index(set).closest(name, suggestion_budget_)) add_suggestion(d, best->name);
+    }
+    SuggestionBudget suggestion_budget_;
+    std::unique_ptr<SuggestionIndex> name_indexes_[4];
 
     // ---- symbols -----------------------------------------------------------------------
     std::int32_t add_symbol(SymbolKind kind, const syntax::Name& name, Span decl_span, std::string detail,
@@ -776,11 +786,14 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             out.type = attr.type;
             return out;
         }
-        std::vector<std::string> candidates = names_of_constants();
-        for (auto& v : scope.variables) candidates.push_back(v.name);
-        for (auto& [n, _] : attributes_) candidates.push_back(n);
         auto& d = error("E0201", "unknown name `" + e.name.text + "`", e.name.span);
-        suggest(d, e.name.text, candidates);
+        std::vector<std::string> variables;
+        for (auto& v : scope.variables) variables.push_back(v.name);
+        auto best = names_index(NameSet::values).closest(e.name.text, suggestion_budget_);
+        if (auto variable = closest_of(e.name.text, variables, suggestion_budget_);
+            variable && (!best || variable->distance < best->distance))
+            best = variable;
+        if (best) add_suggestion(d, best->name);
         return error_result();
     }
     case K::call: {
@@ -861,11 +874,8 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             error("E0308", "`" + e.name.text + "` is a value, not an attribute or a function: it takes no arguments", e.name.span);
             return error_result();
         }
-        std::vector<std::string> candidates;
-        for (auto& [n, _] : attributes_) candidates.push_back(n);
-        for (auto& [n, _] : functions_) candidates.push_back(n);
         auto& d = error("E0206", "unknown attribute or function `" + e.name.text + "`", e.name.span);
-        suggest(d, e.name.text, candidates);
+        suggest_from(d, e.name.text, NameSet::attributes_and_functions);
         return error_result();
     }
     case K::unary: {
@@ -999,10 +1009,8 @@ Typed Checker::expect_bool(const syntax::Expr& e, Scope& scope, const char* wher
 const AttributeInfo* Checker::target_attribute(const syntax::LValue& lv) {
     auto a = attributes_.find(lv.attribute.text);
     if (a == attributes_.end()) {
-        std::vector<std::string> candidates;
-        for (auto& [n, _] : attributes_) candidates.push_back(n);
         auto& d = error("E0206", "unknown attribute `" + lv.attribute.text + "`", lv.attribute.span);
-        suggest(d, lv.attribute.text, candidates);
+        suggest_from(d, lv.attribute.text, NameSet::attributes);
         return nullptr;
     }
     reference(lv.attribute.span, a->second.symbol);
@@ -1135,11 +1143,8 @@ std::optional<ir::Subtask> Checker::compile_subtask(const syntax::SubtaskCall& c
         for (auto& arg : call.args) compile_expr(arg, scope);
         return std::nullopt;
     } else {
-        std::vector<std::string> candidates;
-        for (auto& [n, _] : actions_) candidates.push_back(n);
-        for (auto& [n, _] : task_symbol_by_name_) candidates.push_back(n);
         auto& d = error("E0204", "unknown action or task `" + call.name.text + "`", call.name.span);
-        suggest(d, call.name.text, candidates);
+        suggest_from(d, call.name.text, NameSet::actions_and_tasks);
         for (auto& arg : call.args) compile_expr(arg, scope);
         return std::nullopt;
     }
@@ -1539,10 +1544,8 @@ void Checker::lower_problems() {
                 for (const auto& name : c->about) {
                     auto a = attributes_.find(name.text);
                     if (a == attributes_.end()) {
-                        std::vector<std::string> candidates;
-                        for (auto& [n, _] : attributes_) candidates.push_back(n);
                         auto& d = error("E0206", "`communicate … about` an unknown attribute `" + name.text + "`", name.span);
-                        suggest(d, name.text, candidates);
+                        suggest_from(d, name.text, NameSet::attributes);
                         continue;
                     }
                     reference(name.span, a->second.symbol);
@@ -1840,38 +1843,70 @@ std::optional<ir::Value> Checker::partial_eval(ir::ExprId id, const std::vector<
 // constants (`prepare(box1)` → `prepare(box2)` → …) is not reported.
 void Checker::warn_recursion() {
     const auto& tasks = ir_->tasks;
-    using Ground = std::pair<std::int32_t, std::vector<ir::Value>>;
-    std::map<Ground, std::int32_t> ids;
+    auto may_vanish = [&](const ir::Task& t) {
+        return t.done != ir::no_expr || std::any_of(t.methods.begin(), t.methods.end(), [](auto& m) { return m.body.empty(); });
+    };
+    // First without arguments: t -> u when a method of t can reach u before any action. A ground
+    // cycle (task and arguments) lies inside one strongly connected component of this graph, so
+    // only the tasks of cyclic components are explored with their arguments, and only along
+    // calls that stay in the component.
+    std::vector<std::vector<std::int32_t>> calls(tasks.size());
+    for (std::size_t t = 0; t < tasks.size(); ++t)
+        for (const auto& m : tasks[t].methods)
+            for (const auto& st : m.body) {
+                if (st.is_action) break;
+                calls[t].push_back(st.target);
+                if (!may_vanish(tasks[static_cast<std::size_t>(st.target)])) break;
+            }
+    const Components components = strongly_connected_components(calls);
+    auto component_of = [&](std::int32_t task) { return components.of[static_cast<std::size_t>(task)]; };
+
+    // A ground node is a task with argument values, interned as [task, args…].
+    using Ground = std::vector<ir::Value>;
+    struct GroundHash {
+        std::size_t operator()(const Ground& g) const {
+            std::size_t h = 1469598103934665603ull;
+            for (const ir::Value v : g) h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
+            return h;
+        }
+    };
+    std::unordered_map<Ground, std::int32_t, GroundHash> ids;
     std::vector<Ground> nodes;
     constexpr std::size_t max_nodes = 100000;
     constexpr std::size_t max_tuples = 256;
+    // Argument tuples generated in all: past this the lint stops (it may then miss a warning,
+    // never invent one), so that a small file of wide tasks cannot take minutes.
+    constexpr std::size_t max_work = 500'000;
+    std::size_t work = 0;
     auto intern = [&](Ground g) -> std::int32_t {
         auto [it, fresh] = ids.emplace(g, static_cast<std::int32_t>(nodes.size()));
         if (fresh) nodes.push_back(std::move(g));
         return it->second;
     };
-    auto tuples = [&](const ir::Task& callee, const std::vector<std::vector<ir::Value>>& options) {
-        std::vector<std::vector<ir::Value>> out{{}};
+    // Every combination of the options (at most max_tuples), each prefixed with the task.
+    auto tuples = [&](std::int32_t task, const std::vector<std::vector<ir::Value>>& options) {
+        std::vector<Ground> out{{task}};
         for (const auto& opts : options) {
-            std::vector<std::vector<ir::Value>> next;
-            for (const auto& prefix : out)
+            std::vector<Ground> next;
+            for (const auto& prefix : out) {
                 for (auto v : opts) {
                     if (next.size() >= max_tuples) break;
                     auto t = prefix;
                     t.push_back(v);
                     next.push_back(std::move(t));
                 }
+                if (next.size() >= max_tuples) break;
+            }
             out = std::move(next);
         }
-        (void)callee;
+        work += out.size();
         return out;
-    };
-    auto may_vanish = [&](const ir::Task& t) {
-        return t.done != ir::no_expr || std::any_of(t.methods.begin(), t.methods.end(), [](auto& m) { return m.body.empty(); });
     };
     auto successors = [&](std::int32_t node) {
         std::vector<std::int32_t> out;
-        const auto [task, args] = nodes[static_cast<std::size_t>(node)];
+        const Ground ground = nodes[static_cast<std::size_t>(node)];
+        const std::int32_t task = static_cast<std::int32_t>(ground[0]);
+        const std::vector<ir::Value> args(ground.begin() + 1, ground.end());
         const ir::Task& caller = tasks[static_cast<std::size_t>(task)];
         for (const auto& m : caller.methods) {
             if (m.guard != ir::no_expr) {
@@ -1881,30 +1916,33 @@ void Checker::warn_recursion() {
             for (const auto& st : m.body) {
                 if (st.is_action) break;
                 const ir::Task& callee = tasks[static_cast<std::size_t>(st.target)];
-                std::vector<std::vector<ir::Value>> options;
-                for (std::size_t k = 0; k < st.args.size(); ++k) {
-                    const ir::Expr& e = ir_->exprs[static_cast<std::size_t>(st.args[k])];
-                    if (e.op == ir::Expr::Op::constant) options.push_back({e.value});
-                    else if (e.op == ir::Expr::Op::variable && static_cast<std::size_t>(e.slot) < args.size())
-                        options.push_back({args[static_cast<std::size_t>(e.slot)]});
-                    else {
-                        const auto& dom = k < callee.params.size() ? callee.params[k].domain : std::vector<ir::ConstId>{};
-                        options.push_back(dom.empty() ? std::vector<ir::Value>{0} : std::vector<ir::Value>(dom.begin(), dom.end()));
+                if (component_of(st.target) == component_of(task) && work <= max_work) {
+                    std::vector<std::vector<ir::Value>> options;
+                    for (std::size_t k = 0; k < st.args.size(); ++k) {
+                        const ir::Expr& e = ir_->exprs[static_cast<std::size_t>(st.args[k])];
+                        if (e.op == ir::Expr::Op::constant) options.push_back({e.value});
+                        else if (e.op == ir::Expr::Op::variable && static_cast<std::size_t>(e.slot) < args.size())
+                            options.push_back({args[static_cast<std::size_t>(e.slot)]});
+                        else {
+                            const auto& dom = k < callee.params.size() ? callee.params[k].domain : std::vector<ir::ConstId>{};
+                            options.push_back(dom.empty() ? std::vector<ir::Value>{0} : std::vector<ir::Value>(dom.begin(), dom.end()));
+                        }
                     }
+                    for (auto& t : tuples(st.target, options))
+                        if (nodes.size() < max_nodes) out.push_back(intern(std::move(t)));
                 }
-                for (auto& t : tuples(callee, options))
-                    if (nodes.size() < max_nodes) out.push_back(intern({st.target, std::move(t)}));
                 if (!may_vanish(callee)) break;
             }
         }
         return out;
     };
     std::vector<std::int32_t> roots;
-    for (std::size_t t = 0; t < tasks.size(); ++t) {
+    for (std::size_t t = 0; t < tasks.size() && work <= max_work; ++t) {
+        if (!components.cyclic[static_cast<std::size_t>(component_of(static_cast<std::int32_t>(t)))]) continue;
         std::vector<std::vector<ir::Value>> options;
         for (const auto& p : tasks[t].params)
             options.push_back(p.domain.empty() ? std::vector<ir::Value>{0} : std::vector<ir::Value>(p.domain.begin(), p.domain.end()));
-        for (auto& tuple : tuples(tasks[t], options)) roots.push_back(intern({static_cast<std::int32_t>(t), std::move(tuple)}));
+        for (auto& tuple : tuples(static_cast<std::int32_t>(t), options)) roots.push_back(intern(std::move(tuple)));
     }
     std::vector<std::uint8_t> colour;  // 0 new, 1 on the path, 2 done
     std::set<std::int32_t> reported;
@@ -1929,7 +1967,7 @@ void Checker::warn_recursion() {
             std::int32_t n = f.next[f.pos++];
             colour.resize(nodes.size(), 0);
             if (colour[static_cast<std::size_t>(n)] == 1) {
-                std::int32_t task = nodes[static_cast<std::size_t>(n)].first;
+                const auto task = static_cast<std::int32_t>(nodes[static_cast<std::size_t>(n)][0]);
                 if (reported.insert(task).second) {
                     const ir::Task& t = tasks[static_cast<std::size_t>(task)];
                     auto it = tasks_.find({t.name, t.agent});
@@ -1950,6 +1988,51 @@ void Checker::warn_recursion() {
 // A trigger fires after every step while its condition holds; warn when nothing it can lead
 // to writes anything its condition reads.
 void Checker::warn_triggers() {
+    // What each action writes, and what each task can lead to writing through any method at
+    // any depth, computed once for all triggers: per component of the task-call graph, in an
+    // order where every component comes after those it calls. Attribute sets are bit sets.
+    const auto& tasks = ir_->tasks;
+    const std::size_t words = (ir_->attributes.size() + 63) / 64;
+    using Bits = std::vector<std::uint64_t>;
+    auto set_bit = [](Bits& bits, ir::AttrId a) { bits[static_cast<std::size_t>(a) / 64] |= std::uint64_t{1} << (a % 64); };
+    auto has_bit = [](const Bits& bits, ir::AttrId a) { return (bits[static_cast<std::size_t>(a) / 64] >> (a % 64)) & 1; };
+    auto merge = [](Bits& into, const Bits& from) {
+        for (std::size_t w = 0; w < into.size(); ++w) into[w] |= from[w];
+    };
+    std::vector<Bits> action_writes(ir_->actions.size(), Bits(words, 0));
+    for (std::size_t a = 0; a < ir_->actions.size(); ++a) {
+        std::vector<std::int32_t> effects(ir_->actions[a].effects.begin(), ir_->actions[a].effects.end());
+        while (!effects.empty()) {
+            const ir::Effect& e = ir_->effects[static_cast<std::size_t>(effects.back())];
+            effects.pop_back();
+            if (e.kind == ir::Effect::Kind::if_else || e.kind == ir::Effect::Kind::forall) {
+                effects.insert(effects.end(), e.then_effects.begin(), e.then_effects.end());
+                effects.insert(effects.end(), e.else_effects.begin(), e.else_effects.end());
+            } else {
+                set_bit(action_writes[a], e.attribute);
+            }
+        }
+    }
+    std::vector<std::vector<std::int32_t>> calls(tasks.size());
+    for (std::size_t t = 0; t < tasks.size(); ++t)
+        for (const auto& m : tasks[t].methods)
+            for (const auto& st : m.body)
+                if (!st.is_action) calls[t].push_back(st.target);
+    const Components components = strongly_connected_components(calls);
+    std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(components.count));
+    for (std::size_t t = 0; t < tasks.size(); ++t) members[static_cast<std::size_t>(components.of[t])].push_back(static_cast<std::int32_t>(t));
+    std::vector<Bits> component_writes(static_cast<std::size_t>(components.count), Bits(words, 0));
+    for (std::size_t c = 0; c < members.size(); ++c) {
+        Bits& writes = component_writes[c];
+        for (const std::int32_t t : members[c])
+            for (const auto& m : tasks[static_cast<std::size_t>(t)].methods)
+                for (const auto& st : m.body) {
+                    if (st.is_action) merge(writes, action_writes[static_cast<std::size_t>(st.target)]);
+                    else if (static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)]) != c)
+                        merge(writes, component_writes[static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)])]);
+                }
+    }
+
     std::size_t k = 0;
     for (const auto& decl : module_.decls) {
         const auto* trig = std::get_if<syntax::TriggerDecl>(&decl.body);
@@ -1966,32 +2049,11 @@ void Checker::warn_triggers() {
             if (e.op == ir::Expr::Op::read_indexed) read.insert(static_cast<ir::AttrId>(e.value));
             for (std::int32_t c = 0; c < e.child_count; ++c) work.push_back(ir_->expr_children[static_cast<std::size_t>(e.first_child + c)]);
         }
-        std::set<ir::AttrId> written;
-        std::set<std::int32_t> seen_tasks;
-        std::vector<const ir::Subtask*> calls;
-        for (const auto& st : t.body) calls.push_back(&st);
-        std::vector<std::int32_t> effects;
-        while (!calls.empty()) {
-            const ir::Subtask* st = calls.back();
-            calls.pop_back();
-            if (st->is_action) {
-                for (auto e : ir_->actions[static_cast<std::size_t>(st->target)].effects) effects.push_back(e);
-            } else if (seen_tasks.insert(st->target).second) {
-                for (const auto& m : ir_->tasks[static_cast<std::size_t>(st->target)].methods)
-                    for (const auto& sub : m.body) calls.push_back(&sub);
-            }
-        }
-        while (!effects.empty()) {
-            const ir::Effect& e = ir_->effects[static_cast<std::size_t>(effects.back())];
-            effects.pop_back();
-            if (e.kind == ir::Effect::Kind::if_else || e.kind == ir::Effect::Kind::forall) {
-                effects.insert(effects.end(), e.then_effects.begin(), e.then_effects.end());
-                effects.insert(effects.end(), e.else_effects.begin(), e.else_effects.end());
-            } else {
-                written.insert(e.attribute);
-            }
-        }
-        bool can_stop = std::any_of(read.begin(), read.end(), [&](ir::AttrId a) { return written.count(a) > 0; });
+        Bits written(words, 0);
+        for (const auto& st : t.body)
+            merge(written, st.is_action ? action_writes[static_cast<std::size_t>(st.target)]
+                                        : component_writes[static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)])]);
+        bool can_stop = std::any_of(read.begin(), read.end(), [&](ir::AttrId a) { return has_bit(written, a) != 0; });
         if (!can_stop)
             report(Severity::warning, "W0004", "trigger `" + trig->name.text + "` can fire forever: nothing it does changes what its condition reads",
                    trig->name.span);
