@@ -105,6 +105,7 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
     // Every limit counts from this request, not from the stepper's creation.
     started_ = std::chrono::steady_clock::now();
     nodes_ = 0;
+    work_ = 0;
     eval_.reset_steps();
     const std::size_t edges_before = edge_stack_.size();
     try {

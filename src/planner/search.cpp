@@ -25,11 +25,12 @@ constexpr std::size_t memory_budget = std::size_t{1} << 30;
 // Steps, divergences and payload entries the returned policy may hold (each one costs about a
 // hundred bytes of strings): beyond this the policy is not materialised and the result is LIMIT.
 constexpr std::size_t policy_budget = 8'000'000;
-// The node limit bounds the search's work, and evaluating expressions is work too: this many
-// evaluation steps (expression nodes evaluated, effects collected) count as one more node, so a
-// single huge evaluation cannot run past --max-nodes. Ordinary domains take a few hundred steps
-// per node, far below it.
-constexpr std::uint64_t evaluation_steps_per_node = 100'000;
+// The node limit bounds the search's work, and evaluating, refining and looking for a
+// communication are work too: this many steps (expression nodes evaluated, effects collected,
+// refinement steps, communication sets tried) count as one more node, so no single huge
+// evaluation, refinement or communication search can run past --max-nodes. Ordinary domains take
+// far fewer per node (each example problem, fewer than this for its whole plan).
+constexpr std::uint64_t steps_per_node = 100'000;
 // Policy nodes built between two checks of the time and memory limits.
 constexpr std::size_t policy_nodes_per_check = 1024;
 
@@ -78,9 +79,9 @@ void Search::tick() {
 }
 
 void Search::check_limits() {
-    if (options_.max_nodes > 0 && nodes_ + eval_.steps() / evaluation_steps_per_node > options_.max_nodes)
+    if (options_.max_nodes > 0 && nodes_ + (eval_.steps() + work_) / steps_per_node > options_.max_nodes)
         throw LimitReached{"node limit of " + std::to_string(options_.max_nodes) + " reached (" +
-                           std::to_string(evaluation_steps_per_node) + " evaluation steps count as one node)"};
+                           std::to_string(steps_per_node) + " steps of evaluation or refinement count as one node)"};
     if (options_.timeout_seconds > 0) {
         const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
         if (elapsed.count() > options_.timeout_seconds)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace {
@@ -281,4 +282,56 @@ TEST_CASE("a sweep of 2^29 problems plans its first rows without allocating the 
         };
         CHECK_THROWS_WITH(loaded.domain->sweep("all", kept_options), "enough");
     }
+}
+
+TEST_CASE("with several jobs, at most four rows per job are planned ahead of the next row handed over",
+          "[sweep][stream]") {
+    // Every problem calls a host function a fixed number of times, so the calls made so far tell
+    // how many problems were started.
+    std::string text = R"(
+domain counted;
+place a, b;
+type thing;
+object t0, t1, t2, t3, t4, t5 : thing;
+agent r controllable;
+agent h uncontrollable;
+attribute at(x: agent) : place observable position;
+attribute flag(t: thing) : bool hidden = false;
+extern function count() : bool;
+action go(p: place) by h { pre count(); done at(self) == p; effect at(self) = p; }
+problem base { init { at(r) = a; at(h) = a; } agenda h { go(b); } }
+sweep all of base {
+)";
+    for (int t = 0; t < 6; ++t) text += "  vary flag(t" + std::to_string(t) + ") : false, true;\n";
+    text += "}\n";
+    hatp::LoadResult loaded = hatp::load_string(text);
+    REQUIRE(loaded.domain);
+    std::atomic<std::uint64_t> calls{0};
+    REQUIRE(loaded.domain->register_function("count", [&](const std::vector<std::int64_t>&) -> std::int64_t {
+                ++calls;
+                return 1;
+            }).empty());
+
+    // Serially: the calls made by the first n problems.
+    std::vector<std::uint64_t> calls_after{0};
+    hatp::SweepOptions serial;
+    serial.on_row = [&](const hatp::SweepRow&) { calls_after.push_back(calls.load()); };
+    REQUIRE(loaded.domain->sweep("all", serial).error.empty());
+    REQUIRE(calls_after.size() == 65);
+    REQUIRE(calls_after.back() > 64);
+
+    const unsigned jobs = 2;
+    const std::size_t window = 4 * jobs;
+    calls = 0;
+    hatp::SweepOptions parallel;
+    parallel.jobs = jobs;
+    std::uint64_t delivered = 0;
+    parallel.on_row = [&](const hatp::SweepRow& row) {
+        CHECK(row.index == delivered);
+        // Problems started so far are below delivered + window.
+        CHECK(calls.load() <= calls_after[std::min<std::size_t>(delivered + window, 64)]);
+        ++delivered;
+    };
+    REQUIRE(loaded.domain->sweep("all", parallel).error.empty());
+    CHECK(delivered == 64);
 }
