@@ -6,11 +6,13 @@
 // provides the turns, the policy's picks and the policies; this file keeps the path and turns
 // instance and value texts into the IR's numbers and back.
 #include "api/domain_impl.hpp"
+#include "common/errors.hpp"
 #include "planner/search.hpp"
 
 #include <hatp/hatp.hpp>
 
 #include <charconv>
+#include <new>
 #include <unordered_set>
 
 namespace hatp {
@@ -315,7 +317,13 @@ StepperOptions Stepper::options() {
 
 std::optional<std::size_t> Stepper::default_alternative() { return impl_->default_alternative(); }
 
-StepperStatus Stepper::step(std::size_t alternative) { return impl_->step(alternative); }
+StepperStatus Stepper::step(std::size_t alternative) {
+    try {
+        return impl_->step(alternative);
+    } catch (const std::bad_alloc&) {
+        return {out_of_memory_message("taking the step")};
+    }
+}
 const std::vector<Step>& Stepper::last_steps() const { return impl_->here().steps; }
 
 StepperStatus Stepper::back() {
@@ -384,8 +392,12 @@ StepperExplanation Stepper::why() {
             }
             PlanOptions silent = impl_->options;
             silent.communicate = false;
-            Search counterfactual(impl_->ir, impl_->problem, silent, impl_->domain->impl().functions);
-            out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
+            try {
+                Search counterfactual(impl_->ir, impl_->problem, silent, impl_->domain->impl().functions);
+                out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
+            } catch (const std::bad_alloc&) {
+                out.status.message = out_of_memory_message("replanning without the communication");
+            }
             return out;
         }
     }
@@ -394,7 +406,11 @@ StepperExplanation Stepper::why() {
 }
 
 StepperStatus Stepper::set(std::string_view instance, std::string_view value, bool in_belief) {
-    return impl_->set(instance, value, in_belief);
+    try {
+        return impl_->set(instance, value, in_belief);
+    } catch (const std::bad_alloc&) {
+        return {out_of_memory_message("setting `" + std::string(instance) + "`")};
+    }
 }
 
 std::vector<StepperMove> Stepper::moves() const {
