@@ -56,6 +56,7 @@ struct AttributeInfo {
     const syntax::AttributeDecl* decl = nullptr;
     ir::AttrId id = 0;
     std::int32_t symbol = -1;
+    bool refused = false;  // too many instances (E0305, E0601): none built, uses not looked up
 };
 
 struct ActionInfo {
@@ -777,8 +778,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
                       e.span);
                 return error_result();
             }
-            // No instances: its type or its size was refused (already reported).
-            if (attr.instance_count == 0) return error_result();
+            if (a->second.refused) return error_result();  // too large, already reported
             ir::Expr node;
             node.op = Op::read;
             node.value = attr.first_instance;
@@ -806,7 +806,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
                       e.span);
                 return error_result();
             }
-            if (attr.instance_count == 0) return error_result();  // refused, already reported
+            if (a->second.refused) return error_result();  // too large, already reported
             bool all_constant = true;
             ir::InstanceId instance = attr.first_instance;
             std::int32_t stride = attr.instance_count;
@@ -823,7 +823,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
                     continue;
                 }
                 auto v = kids[k].constant_value;
-                std::int32_t pos = (v >= 0 && static_cast<std::size_t>(v) < ir_->constants.size())
+                std::int32_t pos = (v >= 0 && static_cast<std::size_t>(v) < attr.domain_position[k].size())
                                        ? attr.domain_position[k][static_cast<std::size_t>(v)] : -1;
                 if (pos < 0) {
                     error("E0301", "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
@@ -1198,6 +1198,7 @@ void Checker::lower_attributes() {
                                " instances; at most " + std::to_string(limits::max_instances) + " are supported",
                   decl.name.span);
             product = 0;
+            info->refused = true;
         } else if (!too_many_in_all && total + product > limits::max_instances) {
             error("E0601", "attribute `" + attr.name + "` brings the domain to " + std::to_string(total + product) +
                                " attribute instances; at most " + std::to_string(limits::max_instances) +
@@ -1215,11 +1216,19 @@ void Checker::lower_attributes() {
         const auto& decl = *info->decl;
         ir::Attribute attr = std::move(resolved[a]);
         attr.first_instance = static_cast<ir::InstanceId>(ir_->instances.size());
-        const std::int64_t count = too_many_in_all ? 0 : static_cast<std::int64_t>(counts[a]);
+        if (too_many_in_all) info->refused = true;
+        const std::int64_t count = info->refused ? 0 : static_cast<std::int64_t>(counts[a]);
         attr.instance_count = static_cast<std::int32_t>(count);
+        // Each parameter's table from constant id to position in its domain, as long as its
+        // largest id needs (ids beyond it are outside the type); none for a refused attribute.
         for (auto& p : attr.params) {
-            std::vector<std::int32_t> pos(ir_->constants.size(), -1);
-            for (std::size_t k = 0; k < p.domain.size(); ++k) pos[static_cast<std::size_t>(p.domain[k])] = static_cast<std::int32_t>(k);
+            std::vector<std::int32_t> pos;
+            if (!info->refused) {
+                std::size_t size = 0;
+                for (const auto c : p.domain) size = std::max(size, static_cast<std::size_t>(c) + 1);
+                pos.assign(size, -1);
+                for (std::size_t k = 0; k < p.domain.size(); ++k) pos[static_cast<std::size_t>(p.domain[k])] = static_cast<std::int32_t>(k);
+            }
             attr.domain_position.push_back(std::move(pos));
         }
         info->id = static_cast<ir::AttrId>(ir_->attributes.size());
@@ -1497,14 +1506,14 @@ std::optional<ir::InstanceId> Checker::constant_instance(const syntax::LValue& l
     const AttributeInfo* info = target_attribute(lv);
     if (!info) return std::nullopt;
     const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info->id)];
-    if (attr.instance_count == 0) return std::nullopt;  // refused, already reported
+    if (info->refused) return std::nullopt;  // too large, already reported
     ir::InstanceId instance = attr.first_instance;
     std::int32_t stride = attr.instance_count;
     for (std::size_t k = 0; k < lv.args.size(); ++k) {
         auto v = constant_value(lv.args[k]);
         if (!v) return std::nullopt;
         stride /= std::max<std::int32_t>(1, static_cast<std::int32_t>(attr.params[k].domain.size()));
-        std::int32_t pos = (v->first >= 0 && static_cast<std::size_t>(v->first) < ir_->constants.size() && !v->second.is_bool() && !v->second.is_int())
+        std::int32_t pos = (v->first >= 0 && static_cast<std::size_t>(v->first) < attr.domain_position[k].size() && !v->second.is_bool() && !v->second.is_int())
                                ? attr.domain_position[k][static_cast<std::size_t>(v->first)] : -1;
         if (pos < 0) {
             error("E0301", "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +

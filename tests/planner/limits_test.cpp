@@ -128,3 +128,13 @@ TEST_CASE("running out of memory is reported as that, from the planner and the s
     REQUIRE(stepper);
     CHECK(stepper->options().error == "out of memory (std::bad_alloc) while searching from this state");
 }
+
+TEST_CASE("an attribute over a type without constants has no instances, and is not refused", "[planner][limits]") {
+    const auto domain = load(domain_with(R"(
+        type tool;
+        attribute held(t: tool) : bool hidden;
+        action check_tools() by robot { pre forall t: tool (held(t)); }
+        problem p { init { at(robot) = here; at(human) = here; } agenda robot { check_tools(); } }
+    )"));
+    CHECK(domain->plan("p").status == PlanStatus::solved);
+}
