@@ -948,6 +948,7 @@ Policy Search::run() {
     try {
         std::optional<Failure> initial_error;
         const std::uint32_t root = explore_root(initial_error);
+        if (initial_error && initial_error->kind == FailureKind::LIMIT) throw LimitReached{initial_error->message};
         std::uint32_t root_link = 0;
         if (initial_error) {
             failures_.push_back(FailureRec{initial_error->kind, initial_error->step, initial_error->message});
