@@ -117,7 +117,7 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
 
         std::uint32_t link = result_[state];
         out.solved = links_[link].solved;
-        out.value = links_[link].value;
+        out.value = links_[link].value.to_double();
         if (links_[link].first_failure >= 0) {
             const FailureRec& f = failures_[static_cast<std::size_t>(links_[link].first_failure)];
             out.first_failure = Failure{f.kind, f.step, f.message};
@@ -168,7 +168,7 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
             }
             if (k < heads.size()) {
                 alternative.solved = links_[heads[k]].solved;
-                alternative.value = links_[heads[k]].value;
+                alternative.value = links_[heads[k]].value.to_double();
             }
             out.alternatives.push_back(std::move(alternative));
         }

@@ -5,6 +5,8 @@
 
 #include <hatp/hatp.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -102,12 +104,12 @@ std::vector<std::string> Policy::plans() const {
 
 namespace render {
 
+// X7: the shortest text that reads back as the same double, with no exponent below 10^15
+// (fmt's shortest round-trip form; whole numbers print without a fraction).
 std::string number(double value) {
     if (std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15)
         return std::to_string(static_cast<long long>(value));
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", value);
-    return buffer;
+    return fmt::format("{}", value);
 }
 
 const char* status_name(PlanStatus status) {

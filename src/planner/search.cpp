@@ -14,7 +14,9 @@ using ir::Value;
 namespace {
 
 // Thrown from anywhere in the search when a limit is reached; caught once, in `run`.
-struct LimitReached {
+struct LimitReached : std::exception {
+    explicit LimitReached(std::string text) : message(std::move(text)) {}
+    const char* what() const noexcept override { return message.c_str(); }
     std::string message;
 };
 
@@ -84,7 +86,8 @@ void Search::check_limits() {
                               frames_.capacity() * sizeof(Frame) + edge_stack_.capacity() * sizeof(Edge) +
                               head_stack_.capacity() * sizeof(Head) + payloads_.capacity() * sizeof(payloads_[0]) +
                               choices_.capacity() * sizeof(ChoiceRec) + failures_.capacity() * sizeof(FailureRec) +
-                              status_.capacity() * (sizeof(Status) + 2 * sizeof(std::uint32_t));
+                              status_.capacity() * (sizeof(Status) + 4 * sizeof(std::uint32_t)) +
+                              (visited_pool_.capacity() + visited_stack_.capacity()) * sizeof(std::uint32_t);
     if (bytes > memory_budget) throw LimitReached{"memory budget of the search exhausted"};
 }
 
@@ -183,19 +186,19 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
     out.clear();
     ancestors_.clear();
     refine_stack_.clear();
-    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1});
+    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1, agenda});
     const ir::ConstId self = domain_.agent_constant[agent];
     while (!refine_stack_.empty()) {
         RefineFrame frame = refine_stack_.back();
         refine_stack_.pop_back();
         if (frame.error >= 0) {
-            out.push_back(Alt{AltKind::error, frame.list, frame.error});
+            out.push_back(Alt{AltKind::error, frame.list, frame.error, frame.base});
             continue;
         }
         for (;;) {
             tick();
             if (frame.list == empty_list_) {
-                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1});
+                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1, frame.base});
                 break;
             }
             // Leave the expansions the list has used up.
@@ -208,14 +211,16 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                 if (is_action) {
                     const auto& action = domain_.actions[static_cast<std::size_t>(target)];
                     if (action.done != ir::no_expr && eval_.holds(action.done, state.data(), slots_.data(), self)) {
+                        if (frame.base == frame.list) frame.base = tail(frame.list);
                         frame.list = tail(frame.list);
                         continue;
                     }
-                    out.push_back(Alt{AltKind::action, frame.list, -1});
+                    out.push_back(Alt{AltKind::action, frame.list, -1, frame.base});
                     break;
                 }
                 const auto& task = domain_.tasks[static_cast<std::size_t>(target)];
                 if (task.done != ir::no_expr && eval_.holds(task.done, state.data(), slots_.data(), self)) {
+                    if (frame.base == frame.list) frame.base = tail(frame.list);
                     frame.list = tail(frame.list);
                     continue;
                 }
@@ -230,7 +235,9 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                 method_frames_.clear();
                 for (const auto& method : task.methods) {
                     load_call(call);
-                    RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1};
+                    // A task taken from the agenda itself: its expansion ends where the agenda goes on.
+                    RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
+                                     frame.base == frame.list ? rest : frame.base};
                     try {
                         if (!eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
                         if (!method.body.empty()) {
@@ -240,12 +247,12 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                         }
                     } catch (const RuntimeError& e) {
                         messages_.push_back(e.message);
-                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1)};
+                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base};
                     }
                     method_frames_.push_back(next);
                 }
                 if (method_frames_.empty()) {
-                    out.push_back(Alt{AltKind::no_method, frame.list, -1});
+                    out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base});
                     break;
                 }
                 // Depth first, first method first: push in reverse.
@@ -253,7 +260,7 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                 break;
             } catch (const RuntimeError& e) {
                 messages_.push_back(e.message);
-                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1)});
+                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1), frame.base});
                 break;
             }
         }
@@ -290,11 +297,27 @@ bool Search::effects_differ(std::uint32_t call, const std::vector<Value>& truth,
     return false;
 }
 
+// "The refined lists" (planning.md §5, X8.3): the first call and the rest of the expansion it
+// came from, not the agenda beyond that expansion (which is the same in belief and truth). A call
+// taken straight from the agenda is compared alone.
+bool Search::refined_lists_differ(const Alt& a, const Alt& b) const {
+    if (a.list == empty_list_ || b.list == empty_list_) return a.list != b.list;
+    const auto part = [&](const Alt& alt) {
+        const std::uint32_t produced = list_length_[alt.list] - list_length_[alt.base];
+        return produced == 0 ? 1u : produced;
+    };
+    std::uint32_t count = part(a);
+    if (count != part(b)) return true;
+    for (std::uint32_t x = a.list, y = b.list; count-- > 0; x = tail(x), y = tail(y))
+        if (head(x) != head(y)) return true;
+    return false;
+}
+
 bool Search::refinements_differ(const std::vector<Alt>& believed, const std::vector<Alt>& truthful,
                                 const std::vector<Value>& truth, const std::vector<Value>& belief) {
     if (believed.size() != truthful.size()) return true;
     for (std::size_t k = 0; k < believed.size(); ++k)
-        if (believed[k].kind != truthful[k].kind || believed[k].list != truthful[k].list) return true;
+        if (believed[k].kind != truthful[k].kind || refined_lists_differ(believed[k], truthful[k])) return true;
     for (const auto& alt : believed)
         if (alt.kind == AltKind::action && effects_differ(head(alt.list), truth, belief)) return true;
     return false;
@@ -404,6 +427,7 @@ std::uint32_t Search::intern_state(const Key& key) {
         status_.push_back(Status::fresh);
         depth_.push_back(0);
         result_.push_back(0);
+        visited_of_.emplace_back(0, 0);
     }
     return id;
 }
@@ -663,7 +687,7 @@ std::uint32_t Search::step_link(const StepRec& step, std::uint32_t next) {
     link.kind = Link::Kind::step;
     link.next = next;
     link.ref = static_cast<std::uint32_t>(steps_.size() - 1);
-    link.value = static_cast<double>(step.cost) + links_[next].value;
+    link.value = Rational(step.cost) + links_[next].value;
     link.solved = links_[next].solved;
     link.first_failure = links_[next].first_failure;
     links_.push_back(link);
@@ -718,13 +742,13 @@ std::uint32_t Search::finish_frame(Frame& frame) {
             link.solved = best >= 0;
             link.value = links_[heads[best >= 0 ? best : cheapest].link].value;
         } else {
-            double sum = 0;
+            Rational sum;
             link.solved = true;
             for (std::size_t k = 0; k < count; ++k) {
                 sum += links_[heads[k].link].value;
                 link.solved = link.solved && links_[heads[k].link].solved;
             }
-            link.value = sum / static_cast<double>(count);
+            link.value = sum.divided_by(static_cast<std::int64_t>(count));
         }
         if (!link.solved) {
             // A failure on an alternative's own first step comes first, in alternative order; then
@@ -753,6 +777,7 @@ std::uint32_t Search::search_from(std::uint32_t root) {
         frame.state = state;
         frame.min_loop = std::numeric_limits<std::uint32_t>::max();
         frame.heads_begin = static_cast<std::uint32_t>(head_stack_.size());
+        frame.visited_begin = static_cast<std::uint32_t>(visited_stack_.size());
         expand(state, frame.expansion);
         status_[state] = Status::on_stack;
         depth_[state] = static_cast<std::uint32_t>(frames_.size());
@@ -763,12 +788,15 @@ std::uint32_t Search::search_from(std::uint32_t root) {
     const std::size_t edges_base = edge_stack_.size();
     const std::size_t heads_base = head_stack_.size();
     try {
-        return search_loop(push, root);
+        const std::uint32_t result = search_loop(push, root);
+        visited_stack_.clear();
+        return result;
     } catch (...) {
         for (const Frame& frame : frames_) status_[frame.state] = Status::fresh;
         frames_.clear();
         edge_stack_.resize(edges_base);
         head_stack_.resize(heads_base);
+        visited_stack_.clear();
         throw;
     }
 }
@@ -794,8 +822,11 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
                         terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
                     head_stack_.push_back(Head{edge_chain(edge, leaf), true});
                     frame.min_loop = std::min(frame.min_loop, depth_[child]);
+                    visited_stack_.push_back(child);
                     ++frame.next;
-                } else if (status_[child] == Status::shared) {
+                } else if (status_[child] == Status::shared && reusable_here(child)) {
+                    const auto [begin, end] = visited_of_[child];
+                    visited_stack_.insert(visited_stack_.end(), visited_pool_.begin() + begin, visited_pool_.begin() + end);
                     head_stack_.push_back(Head{edge_chain(edge, result_[child]), false});
                     ++frame.next;
                 } else {
@@ -818,6 +849,20 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         result_[state] = result;
         // A result that depended on a LOOP to a state above this one holds on this path only.
         status_[state] = min_loop < depth ? Status::path_dependent : Status::shared;
+        visited_of_[state] = {0, 0};
+        if (visited_stack_.size() > frame.visited_begin) {
+            // A LOOP was met below: this state is cyclic. Its cyclic states stay on the stack for
+            // the parent's set; a shared result keeps its own copy to be checked where reused.
+            visited_stack_.push_back(state);
+            const auto first = visited_stack_.begin() + frame.visited_begin;
+            std::sort(first, visited_stack_.end());
+            visited_stack_.erase(std::unique(first, visited_stack_.end()), visited_stack_.end());
+            if (status_[state] == Status::shared) {
+                const auto begin = static_cast<std::uint32_t>(visited_pool_.size());
+                visited_pool_.insert(visited_pool_.end(), first, visited_stack_.end());
+                visited_of_[state] = {begin, static_cast<std::uint32_t>(visited_pool_.size())};
+            }
+        }
         head_stack_.resize(frame.heads_begin);
         edge_stack_.resize(expansion.edges_begin);
         frames_.pop_back();
@@ -831,6 +876,13 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         }
     }
     return finished;
+}
+
+bool Search::reusable_here(std::uint32_t state) const {
+    const auto [begin, end] = visited_of_[state];
+    for (auto k = begin; k < end; ++k)
+        if (status_[visited_pool_[k]] == Status::on_stack) return false;
+    return true;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -913,10 +965,10 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
         node.selected = selected;
         node.failure = std::move(failure);
         node.solved = links_[head_link].solved;
-        node.value = links_[head_link].value;
+        node.value = links_[head_link].value.to_double();
     }
     const Link& root = links_[root_link];
-    policy.cost = root.value;
+    policy.cost = root.value.to_double();
     policy.status = root.solved ? PlanStatus::solved : PlanStatus::unsolved;
     if (!root.solved && root.first_failure >= 0) {
         const FailureRec& f = failures_[static_cast<std::size_t>(root.first_failure)];
@@ -946,10 +998,11 @@ Policy Search::run() {
             root_link = search_from(root);
         }
         policy = build_policy(root_link, root);
-    } catch (const LimitReached& limit) {
+    } catch (const std::exception& stopped) {
+        if (!dynamic_cast<const LimitReached*>(&stopped) && !dynamic_cast<const RationalOverflow*>(&stopped)) throw;
         policy = Policy{};
         policy.status = PlanStatus::limit;
-        policy.failure = Failure{FailureKind::LIMIT, "", limit.message};
+        policy.failure = Failure{FailureKind::LIMIT, "", stopped.what()};
         PolicyNode node;
         node.failure = policy.failure;
         policy.nodes.push_back(std::move(node));

@@ -15,6 +15,7 @@
 
 #include "planner/evaluator.hpp"
 #include "planner/interner.hpp"
+#include "planner/rational.hpp"
 #include "semantics/ir.hpp"
 
 #include <hatp/hatp.hpp>
@@ -85,12 +86,16 @@ private:
         AltKind kind = AltKind::empty;
         std::uint32_t list = 0;   // the agenda as refined (for `action`: the action in front)
         std::int32_t error = -1;  // index into messages_ for `error`
+        // The part of the agenda no expansion produced (a suffix of `list`): what follows the
+        // expansion the first action came from (X8.3).
+        std::uint32_t base = 0;
     };
     struct RefineFrame {
         std::uint32_t list = 0;
         std::int32_t ancestry = -1;  // innermost task expansion still in progress, or -1
         std::uint32_t expansions = 0;
         std::int32_t error = -1;     // a pending error alternative (a method whose guard failed to evaluate)
+        std::uint32_t base = 0;      // see Alt::base
     };
     struct Ancestor {
         std::uint32_t call = 0;
@@ -101,6 +106,7 @@ private:
                 std::vector<Alt>& out);
     bool refinements_differ(const std::vector<Alt>& believed, const std::vector<Alt>& truthful,
                             const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
+    bool refined_lists_differ(const Alt& a, const Alt& b) const;
     bool effects_differ(std::uint32_t call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
     // The smallest set of communicable divergences (increasing size, then lexicographic) whose
     // alignment makes `still_differs` false; false when there is none.
@@ -174,7 +180,7 @@ private:
         std::uint32_t next = 0;
         std::uint32_t ref = 0;  // step: index into steps_; failure: failures_; choice: choices_
         std::int32_t first_failure = -1;
-        double value = 0;
+        Rational value;  // exact (X8.2): ties are ties
     };
     struct ChoiceRec {
         ChoiceKind kind = ChoiceKind::none;
@@ -194,6 +200,7 @@ private:
         std::uint32_t next = 0;      // the next edge to evaluate, relative to edges_begin
         std::uint32_t min_loop = 0;  // the shallowest stack depth a LOOP below here went back to
         std::uint32_t heads_begin = 0;
+        std::uint32_t visited_begin = 0;  // where its cyclic states start on `visited_stack_`
         Expansion expansion;
     };
     struct Head {
@@ -235,6 +242,18 @@ private:
     std::vector<Frame> frames_;
     std::vector<Edge> edge_stack_;
     std::vector<Head> head_stack_;
+
+    // Sharing that never changes an answer (X8.1, docs/planning.md §6). A shared result equals the
+    // plain tree search's when no state it visited is on the path where it is reused. States whose
+    // own search met no LOOP anywhere below them can never be on such a path (they would lie on a
+    // cycle through themselves), so only the *cyclic* states are recorded: for each shared result,
+    // the sorted cyclic states it visited (`visited_of_`, a range of `visited_pool_`; empty for a
+    // loop-free result, which is shared everywhere as before). While a state is searched its
+    // frame collects them on `visited_stack_`.
+    bool reusable_here(std::uint32_t state) const;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> visited_of_;
+    std::vector<std::uint32_t> visited_pool_;
+    std::vector<std::uint32_t> visited_stack_;
 
     std::vector<Link> links_;
     std::vector<StepRec> steps_;
