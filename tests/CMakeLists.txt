@@ -17,7 +17,7 @@ function(hatp_test_program name)
   catch_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${name}: ")
   set_property(GLOBAL APPEND PROPERTY hatp_test_programs "$<TARGET_FILE:test_${name}>")
 endfunction()
-foreach(group parser semantics planner sweep cli repl lsp)
+foreach(group parser semantics planner sweep cli repl lsp differential)
   hatp_test_program(${group})
 endforeach()
 

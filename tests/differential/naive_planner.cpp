@@ -393,8 +393,9 @@ private:
         switch (alt.kind) {
         case Kind::both_empty: branch.end = Branch::End::success; return branch;
         case Kind::error: fail(branch, FailureKind::ERROR); return branch;
-        case Kind::empty:
+        case Kind::empty:  // the agenda is what the refinement left: nothing
             add_step(branch, "H:IDLE", d_.idle_cost[1]);
+            next.agenda[1].clear();
             after_step(branch, next, 1, true);
             return branch;
         case Kind::no_method:
@@ -438,8 +439,9 @@ private:
         switch (alt.kind) {
         case Kind::both_empty: branch.end = Branch::End::success; return branch;
         case Kind::error: fail(branch, FailureKind::ERROR); return branch;
-        case Kind::empty:
+        case Kind::empty:  // the agenda is what the refinement left: nothing
             add_step(branch, "R:IDLE", d_.idle_cost[0]);
+            next.agenda[0].clear();
             after_step(branch, next, 0, true);
             return branch;
         case Kind::no_method:
@@ -503,7 +505,7 @@ private:
     }
 
     Node search(const State& s) {
-        if (++nodes_ > budget_) throw OutOfBudget{};
+        if (++nodes_ > budget_ || path_.size() > max_depth) throw OutOfBudget{};
         path_.push_back(s);
         Node node = turn(s);
         path_.pop_back();
@@ -608,6 +610,7 @@ private:
     bool observed_;
     std::uint64_t budget_;
     std::uint64_t nodes_ = 0;
+    static constexpr std::size_t max_depth = 300;  // recursion on the C++ stack
     std::vector<Value> slots_;
     std::vector<State> path_;
 };
