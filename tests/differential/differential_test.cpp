@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -110,5 +112,35 @@ TEST_CASE("differential: the planner agrees with a naive tree search on generate
         CHECK(with_loop > 0);
         CHECK(solved > 0);
         CHECK(skipped * 4 < runs);
+    }
+}
+
+TEST_CASE("differential: the naive planner gives the cases' answers (its independence check)") {
+    struct Expected {
+        const char* file;
+        double cost;
+        std::vector<std::string> plans;
+    };
+    const std::vector<Expected> cases = {
+        {"shared_result_hides_loop", 3.75,
+         {"H:a() R:go() H:x() R:finish()", "H:a() R:go() H:y()", "H:b() R:finish()"}},
+        {"tie_floating_point", 7.0 / 3.0, {"R:ra() H:h0()", "R:ra() H:h0()", "R:ra() H:h1()"}},
+        {"refinement_rest_of_agenda", 1, {"H:a()"}},
+    };
+    for (const auto& c : cases) {
+        std::ifstream in(std::string(HATP_SOURCE_DIR) + "/tests/planner/cases/" + c.file + ".hatp");
+        std::stringstream text;
+        text << in.rdbuf();
+        const auto loaded = hatp::load_string(text.str());
+        REQUIRE_FALSE(loaded.has_errors());
+        const auto& ir = *loaded.domain->impl().ir;
+        for (auto model : {hatp::BeliefModel::omniscient, hatp::BeliefModel::observed}) {
+            INFO(c.file << ", " << hatp::to_string(model));
+            const auto naive = differential::naive_plan(ir, ir.problems.front(), model, 10'000);
+            REQUIRE(naive.finished);
+            CHECK(naive.solved);
+            CHECK(naive.value == c.cost);
+            CHECK(naive.plans == c.plans);
+        }
     }
 }
