@@ -60,6 +60,13 @@ int run_sweep(const SweepCommandOptions& options) {
     std::string text = render_sweep(result, format);
     if (!text.empty() && text.back() != '\n') text += '\n';
     std::fputs(text.c_str(), stdout);
+    // X8.5: like `plan`, a sweep in which any problem stopped at a limit exits 4.
+    for (const auto& row : result.rows)
+        for (const auto& outcome : row.outcomes)
+            if (outcome.result == "LIMIT") {
+                std::fputs("hatp: a limit stopped at least one problem of the sweep (LIMIT in its results)\n", stderr);
+                return exit_limit;
+            }
     return exit_success;
 }
 

@@ -215,7 +215,7 @@ void Evaluator::perform(const std::vector<Write>& writes, std::vector<Value>& ta
                                " -= " + std::to_string(w.value) + "`"};
         if (!value_in_type(domain_.instance_type(w.instance), result))
             throw RuntimeError{"`" + domain_.instances[static_cast<std::size_t>(w.instance)].text + "` cannot be " +
-                               value_text(result) + ", outside its type `" +
+                               domain_.value_text(w.instance, result) + ", outside its type `" +
                                type_text(domain_.instance_type(w.instance)) + "`"};
         slot = result;
     }

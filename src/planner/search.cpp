@@ -273,7 +273,18 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
 // ---------------------------------------------------------------------------------------------
 // Divergence (planning.md §5)
 
+// X8.8: a run-time error while comparing an action's effects (a value outside an attribute's
+// type) is that action's error: the branch's failure names the action's step.
 bool Search::effects_differ(std::uint32_t call, const std::vector<Value>& truth, const std::vector<Value>& belief) {
+    try {
+        return effects_differ_unchecked(call, truth, belief);
+    } catch (const RuntimeError& e) {
+        throw ActionError{call, e.message};
+    }
+}
+
+bool Search::effects_differ_unchecked(std::uint32_t call, const std::vector<Value>& truth,
+                                      const std::vector<Value>& belief) {
     const auto [is_action, target] = load_call(call);
     const auto& action = domain_.actions[static_cast<std::size_t>(target)];
     const ir::ConstId self = domain_.agent_constant[action.agent];
@@ -484,6 +495,10 @@ void Search::human_turn(const Key& key, Expansion& out) {
         failures_.push_back(FailureRec{FailureKind::ERROR, "H", e.message});
         out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
+    } catch (const ActionError& e) {
+        failures_.push_back(FailureRec{FailureKind::ERROR, step_text(ir::human, e.call), e.message});
+        out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+        return;
     }
     // Taking an alternative never refines, so the buffer stays valid; the edges are reserved
     // first so that references into the stack stay valid too.
@@ -636,6 +651,9 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
         step.cost = action.cost;
         finish_step(key, ir::robot, step, false, next_truth_, next_belief_, tail(alt.list), communicated, edge);
     } catch (const RuntimeError& e) {
+        edge.step_count = 0;
+        fail_edge(edge, FailureKind::ERROR, step_text(ir::robot, call), e.message);
+    } catch (const ActionError& e) {
         edge.step_count = 0;
         fail_edge(edge, FailureKind::ERROR, step_text(ir::robot, call), e.message);
     }

@@ -107,6 +107,11 @@ private:
     bool refinements_differ(const std::vector<Alt>& believed, const std::vector<Alt>& truthful,
                             const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
     bool refined_lists_differ(const Alt& a, const Alt& b) const;
+    struct ActionError {  // a RuntimeError while computing `call`'s effects
+        std::uint32_t call;
+        std::string message;
+    };
+    bool effects_differ_unchecked(std::uint32_t call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
     bool effects_differ(std::uint32_t call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
     // The smallest set of communicable divergences (increasing size, then lexicographic) whose
     // alignment makes `still_differs` false; false when there is none.

@@ -606,6 +606,12 @@ ir::ExprId Checker::emit(ir::Expr e, const std::vector<ir::ExprId>& children, Sp
 
 std::int32_t Checker::push_quantifier_domain(const syntax::Name& type_name, std::int32_t& symbol_out, ir::Type& type_out) {
     symbol_out = -1;
+    // X8.6: any finite type, `bool` included (false, then true); `int` is not finite.
+    if (type_name.text == "bool") {
+        type_out = single(ir::type_bool);
+        ir_->domains.push_back({0, 1});
+        return static_cast<std::int32_t>(ir_->domains.size() - 1);
+    }
     auto b = resolve_base_type(type_name, false);
     if (!b) {
         type_out = {};
@@ -1217,9 +1223,13 @@ void Checker::lower_attributes() {
             scope.next_slot = scope.max_slot = static_cast<std::int32_t>(decl.params.size());
             Typed loc = compile_expr(*decl.location, scope);
             if (!loc.type.bases.empty() && !loc.type.contains(ir::type_place) && !loc.type.contains(ir::type_agent)) {
-                if (decl.observability == syntax::Observability::observable)
-                    report(Severity::warning, "W0002", "the location of observable attribute `" + attr.name + "` is " +
-                               a_type(loc.type) + ", which can never be an agent's position: no one will ever see it",
+                // X8.7: an `inferable at` location is checked like an observable one.
+                const bool inferable = decl.observability == syntax::Observability::inferable;
+                if (decl.observability == syntax::Observability::observable || inferable)
+                    report(Severity::warning, "W0002", "the location of " + std::string(inferable ? "inferable" : "observable") +
+                               " attribute `" + attr.name + "` is " + a_type(loc.type) +
+                               ", which can never be an agent's position" +
+                               (inferable ? "" : ": no one will ever see it"),
                            decl.location->span);
                 else
                     error("E0301", "a location must be a `place` or an `agent`, found `" + type_text(loc.type) + "`", decl.location->span);
@@ -1456,22 +1466,32 @@ void Checker::lower_problems() {
         if (const auto* c = std::get_if<syntax::CommunicateDecl>(&decl.body)) {
             int from = resolve_agent(c->from);
             int to = resolve_agent(c->to);
-            if (channel_decl) {
-                auto& d = error("E0410", "a second `communicate` declaration: one channel, from the robot to the human, is supported", decl.keyword_span);
-                d.notes.push_back({"the channel is declared here", channel_decl->span});
-                continue;
+            // X8.4: the human-to-robot direction is accepted and checked, but the planner has no
+            // use for it (the robot knows the truth); it is not the channel.
+            const bool to_robot = from == ir::human && to == ir::robot;
+            ir::Channel unused_channel;
+            unused_channel.about_instance.assign(ir_->instances.size(), false);
+            ir::Channel& channel = to_robot ? unused_channel : ir_->channel;
+            if (to_robot) {
+                report(Severity::warning, "W0005", "the planner only uses the robot-to-human channel: `communicate human -> robot` has no effect", decl.span);
+            } else {
+                if (channel_decl) {
+                    auto& d = error("E0410", "a second `communicate` declaration: one channel, from the robot to the human, is supported", decl.keyword_span);
+                    d.notes.push_back({"the channel is declared here", channel_decl->span});
+                    continue;
+                }
+                channel_decl = &decl;
+                if (from >= 0 && to >= 0 && !(from == ir::robot && to == ir::human))
+                    error("E0409", "communication goes from the controllable agent to the uncontrollable one (`communicate ROBOT -> HUMAN`)", decl.span);
+                channel.exists = true;
             }
-            channel_decl = &decl;
-            if (from >= 0 && to >= 0 && !(from == ir::robot && to == ir::human))
-                error("E0409", "communication goes from the controllable agent to the uncontrollable one (`communicate ROBOT -> HUMAN`)", decl.span);
-            ir_->channel.exists = true;
             if (c->cost.size() > 1) error("E0408", "`cost` is given twice in `communicate`", c->cost[1].span);
             if (!c->cost.empty()) {
                 if (c->cost[0].value < 0) error("E0307", "a cost must be 0 or more, found " + std::to_string(c->cost[0].value), c->cost[0].span);
-                else ir_->channel.cost = c->cost[0].value;
+                else channel.cost = c->cost[0].value;
             }
             if (!c->has_about) {
-                ir_->channel.about_instance.assign(ir_->instances.size(), true);
+                channel.about_instance.assign(ir_->instances.size(), true);
             } else {
                 for (const auto& name : c->about) {
                     auto a = attributes_.find(name.text);
@@ -1485,7 +1505,7 @@ void Checker::lower_problems() {
                     reference(name.span, a->second.symbol);
                     const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
                     for (std::int32_t n = 0; n < attr.instance_count; ++n)
-                        ir_->channel.about_instance[static_cast<std::size_t>(attr.first_instance + n)] = true;
+                        channel.about_instance[static_cast<std::size_t>(attr.first_instance + n)] = true;
                 }
             }
         } else if (const auto* c = std::get_if<syntax::CostDecl>(&decl.body)) {

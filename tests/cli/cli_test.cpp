@@ -459,6 +459,17 @@ TEST_CASE("sweep: table and json formats, one belief model") {
     CHECK_FALSE(contains(json.out, "omniscient"));
 }
 
+TEST_CASE("sweep: a problem stopped at a limit makes the sweep exit 4, figures still printed (X8.5)") {
+    TempDir dir;
+    const std::string file = dir.write("tiny.hatp", tiny_domain);
+    const auto limited = run_hatp({"sweep", file, "--format", "tsv", "--max-nodes", "1"});
+    CHECK(limited.exit_code == 4);
+    CHECK(contains(limited.out, "LIMIT"));
+    CHECK(lines_of(limited.out).size() == 5);
+    CHECK(contains(limited.err, "limit"));
+    CHECK(run_hatp({"sweep", file, "--format", "tsv", "--max-nodes", "1000"}).exit_code == 0);
+}
+
 TEST_CASE("sweep: an unknown sweep exits 2 naming the sweeps") {
     TempDir dir;
     const auto r = run_hatp({"sweep", dir.write("tiny.hatp", tiny_domain), "--sweep", "nope"});

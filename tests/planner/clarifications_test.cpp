@@ -96,3 +96,50 @@ TEST_CASE("X8.3: a difference inside the expansion still is relevant") {
     CHECK(policy.status == hatp::PlanStatus::solved);
     CHECK(joined(policy) == "R:COM(d=false) H:a() R:IDLE H:c()");
 }
+
+TEST_CASE("X8.6: quantifiers range over bool") {
+    const std::string text = planner_test::domain_with(
+        "attribute lit : bool observable at here = false;\n"
+        "action flip() by robot { pre exists v : bool (v == lit and not v); effect forall v : bool { if v { lit = v; } } }\n"
+        "action check() by robot { pre forall v : bool (v == lit or v != lit); cost 0; }\n"
+        "task t() by robot { method m { flip(); check(); } }\n"
+        "problem pr { init { at(robot) = here; at(human) = here; } agenda robot { t(); } }\n");
+    const auto policy = plan(text, "pr", BeliefModel::observed);
+    CHECK(policy.status == hatp::PlanStatus::solved);
+    CHECK(joined(policy) == "R:flip() H:IDLE R:check()");
+}
+
+TEST_CASE("X8.8: an assignment whose value leaves the attribute's type ends the branch naming the action") {
+    // `spot : place | agent` may hold an agent; `seat : place` may not. The checker accepts the
+    // assignment (the types overlap); the run-time value decides.
+    const std::string text = planner_test::domain_with(
+        "attribute spot : place | agent inferable = here;\n"
+        "attribute seat : place inferable = here;\n"
+        "action grab() by human { effect spot = self; cost 1; }\n"
+        "action sit() by human { effect seat = spot; cost 1; }\n"
+        "task t() by human { method m { grab(); sit(); } }\n"
+        "problem pr { init { at(robot) = here; at(human) = here; } agenda human { t(); } first human; }\n");
+    for (auto model : {BeliefModel::omniscient, BeliefModel::observed}) {
+        INFO(hatp::to_string(model));
+        const auto policy = plan(text, "pr", model);
+        CHECK(policy.status == hatp::PlanStatus::unsolved);
+        REQUIRE(policy.failure);
+        CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+        CHECK(policy.failure->step == "H:sit()");
+        CHECK(policy.failure->message.find("`seat` cannot be human") != std::string::npos);
+    }
+    SECTION("also when the error is met while the robot compares the human's belief and the truth") {
+        // The human believes `spot` is `there` (a place), the truth is the human itself: the
+        // relevance check computes `sit()` from both and meets the bad value first.
+        std::string diverging = text;
+        diverging.replace(diverging.find("first human; }"), 14,
+                          "belief human { spot = there; } first human; }");
+        diverging.replace(diverging.find("method m { grab(); sit(); }"), 27, "method m { sit(); }");
+        diverging.replace(diverging.find("init { at(robot) = here;"), 24, "init { spot = human; at(robot) = here;");
+        diverging += "communicate robot -> human;\n";
+        const auto policy = plan(diverging, "pr", BeliefModel::observed);
+        REQUIRE(policy.failure);
+        CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+        CHECK(policy.failure->step == "H:sit()");
+    }
+}
