@@ -86,7 +86,7 @@ void Search::check_limits() {
                               frames_.capacity() * sizeof(Frame) + edge_stack_.capacity() * sizeof(Edge) +
                               head_stack_.capacity() * sizeof(Head) + payloads_.capacity() * sizeof(payloads_[0]) +
                               choices_.capacity() * sizeof(ChoiceRec) + failures_.capacity() * sizeof(FailureRec) +
-                              status_.capacity() * (sizeof(Status) + 4 * sizeof(std::uint32_t)) +
+                              status_.capacity() * (sizeof(Status) + 6 * sizeof(std::uint32_t)) +
                               (visited_pool_.capacity() + visited_stack_.capacity()) * sizeof(std::uint32_t);
     if (bytes > memory_budget) throw LimitReached{"memory budget of the search exhausted"};
 }
@@ -439,6 +439,7 @@ std::uint32_t Search::intern_state(const Key& key) {
         depth_.push_back(0);
         result_.push_back(0);
         visited_of_.emplace_back(0, 0);
+        above_of_.emplace_back(0, 0);
     }
     return id;
 }
@@ -842,9 +843,13 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
                     frame.min_loop = std::min(frame.min_loop, depth_[child]);
                     visited_stack_.push_back(child);
                     ++frame.next;
-                } else if (status_[child] == Status::shared && reusable_here(child)) {
+                } else if ((status_[child] == Status::shared || status_[child] == Status::path_dependent) &&
+                           reusable_here(child)) {
                     const auto [begin, end] = visited_of_[child];
                     visited_stack_.insert(visited_stack_.end(), visited_pool_.begin() + begin, visited_pool_.begin() + end);
+                    // It depends on the same states above as where it was computed: so does this frame.
+                    for (auto k = above_of_[child].first; k < above_of_[child].second; ++k)
+                        frame.min_loop = std::min(frame.min_loop, depth_[visited_pool_[k]]);
                     head_stack_.push_back(Head{edge_chain(edge, result_[child]), false});
                     ++frame.next;
                 } else {
@@ -867,19 +872,24 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         result_[state] = result;
         // A result that depended on a LOOP to a state above this one holds on this path only.
         status_[state] = min_loop < depth ? Status::path_dependent : Status::shared;
-        visited_of_[state] = {0, 0};
+        visited_of_[state] = above_of_[state] = {0, 0};
         if (visited_stack_.size() > frame.visited_begin) {
             // A LOOP was met below: this state is cyclic. Its cyclic states stay on the stack for
-            // the parent's set; a shared result keeps its own copy to be checked where reused.
+            // the parent's set; the result keeps its own copy, and the subset that was above it
+            // on this path, to be checked where it is reused.
             visited_stack_.push_back(state);
             const auto first = visited_stack_.begin() + frame.visited_begin;
             std::sort(first, visited_stack_.end());
             visited_stack_.erase(std::unique(first, visited_stack_.end()), visited_stack_.end());
-            if (status_[state] == Status::shared) {
-                const auto begin = static_cast<std::uint32_t>(visited_pool_.size());
-                visited_pool_.insert(visited_pool_.end(), first, visited_stack_.end());
-                visited_of_[state] = {begin, static_cast<std::uint32_t>(visited_pool_.size())};
+            const auto begin = static_cast<std::uint32_t>(visited_pool_.size());
+            visited_pool_.insert(visited_pool_.end(), first, visited_stack_.end());
+            const auto end = static_cast<std::uint32_t>(visited_pool_.size());
+            visited_of_[state] = {begin, end};
+            for (auto k = begin; k < end; ++k) {
+                const std::uint32_t v = visited_pool_[k];
+                if (status_[v] == Status::on_stack && depth_[v] < depth) visited_pool_.push_back(v);
             }
+            above_of_[state] = {end, static_cast<std::uint32_t>(visited_pool_.size())};
         }
         head_stack_.resize(frame.heads_begin);
         edge_stack_.resize(expansion.edges_begin);
@@ -896,10 +906,20 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
     return finished;
 }
 
+// The tree search from `state` decides every LOOP by whether a state it meets is on the path
+// above. Of the states it meets, only the recorded cyclic ones can be there; so the stored result
+// is the tree search's exactly when the recorded states on the path now are the ones that were
+// on the path when it was computed (none, for a shared result).
 bool Search::reusable_here(std::uint32_t state) const {
     const auto [begin, end] = visited_of_[state];
-    for (auto k = begin; k < end; ++k)
-        if (status_[visited_pool_[k]] == Status::on_stack) return false;
+    auto above = above_of_[state].first;
+    const auto above_end = above_of_[state].second;
+    for (auto k = begin; k < end; ++k) {
+        const std::uint32_t v = visited_pool_[k];
+        const bool was_above = above < above_end && visited_pool_[above] == v;
+        if (was_above) ++above;
+        if ((status_[v] == Status::on_stack) != was_above) return false;
+    }
     return true;
 }
 

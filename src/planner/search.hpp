@@ -248,15 +248,16 @@ private:
     std::vector<Edge> edge_stack_;
     std::vector<Head> head_stack_;
 
-    // Sharing that never changes an answer (X8.1, docs/planning.md §6). A shared result equals the
-    // plain tree search's when no state it visited is on the path where it is reused. States whose
-    // own search met no LOOP anywhere below them can never be on such a path (they would lie on a
-    // cycle through themselves), so only the *cyclic* states are recorded: for each shared result,
-    // the sorted cyclic states it visited (`visited_of_`, a range of `visited_pool_`; empty for a
-    // loop-free result, which is shared everywhere as before). While a state is searched its
-    // frame collects them on `visited_stack_`.
+    // Sharing that never changes an answer (X8.1, docs/planning.md §6). A stored result equals the
+    // plain tree search's wherever the states it visited that are on the path are the same as
+    // when it was computed (for a shared result: none). States whose own search met no LOOP
+    // anywhere below them can never be on such a path (they would lie on a cycle through
+    // themselves), so only the *cyclic* states are recorded: for each result, the sorted cyclic
+    // states it visited (`visited_of_`, a range of `visited_pool_`; empty for a loop-free result,
+    // which is shared everywhere as before) and the sorted subset of them that was above it
+    // (`above_of_`). While a state is searched its frame collects them on `visited_stack_`.
     bool reusable_here(std::uint32_t state) const;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> visited_of_;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> visited_of_, above_of_;
     std::vector<std::uint32_t> visited_pool_;
     std::vector<std::uint32_t> visited_stack_;
 

@@ -44,6 +44,7 @@ std::string describe(const std::vector<std::string>& plans) {
 
 TEST_CASE("differential: the planner agrees with a naive tree search on generated domains") {
     const Range range = seeds();
+    std::uint64_t real_nodes = 0;
     std::uint64_t domains = 0, runs = 0, compared = 0, skipped = 0, with_loop = 0, solved = 0, disagreements = 0;
     for (std::uint64_t seed = range.first; seed < range.first + range.count; ++seed) {
         const auto generated = differential::generate_domain(seed);
@@ -69,6 +70,7 @@ TEST_CASE("differential: the planner agrees with a naive tree search on generate
                 options.beliefs = model;
                 options.max_nodes = 4'000'000;
                 const auto real = loaded.domain->plan(name, options);
+                real_nodes += real.stats.nodes;
                 ++compared;
                 auto real_plans = real.plans();
                 auto naive_plans = naive.plans;
@@ -97,13 +99,13 @@ TEST_CASE("differential: the planner agrees with a naive tree search on generate
         }
     }
     std::printf("differential: seeds %llu..%llu: %llu domains, %llu runs (problem x model), %llu compared "
-                "(%llu solved, %llu with a LOOP branch), %llu skipped (naive search too large), %llu disagreements\n",
+                "(%llu solved, %llu with a LOOP branch), %llu skipped (naive search too large), %llu disagreements; the planner expanded %llu nodes\n",
                 static_cast<unsigned long long>(range.first),
                 static_cast<unsigned long long>(range.first + range.count - 1),
                 static_cast<unsigned long long>(domains), static_cast<unsigned long long>(runs),
                 static_cast<unsigned long long>(compared), static_cast<unsigned long long>(solved),
                 static_cast<unsigned long long>(with_loop), static_cast<unsigned long long>(skipped),
-                static_cast<unsigned long long>(disagreements));
+                static_cast<unsigned long long>(disagreements), static_cast<unsigned long long>(real_nodes));
     CHECK(disagreements == 0);
     CHECK(domains >= std::min<std::uint64_t>(range.count, 200));
     // The generated set must exercise what the test is for: cycles and solved problems, and
