@@ -75,6 +75,9 @@ public:
 
     double to_double() const {
         if (den_ == 1) return static_cast<double>(num_);
+        // Both exact as doubles: one correctly rounded division.
+        constexpr Int exact = Int{1} << 53;
+        if (num_ < exact && -num_ < exact && den_ < exact) return static_cast<double>(num_) / static_cast<double>(den_);
         // Integer part plus the remainder, so large numerators keep their precision.
         const Int whole = num_ / den_;
         const Int rest = num_ % den_;

@@ -338,6 +338,37 @@ TEST_CASE("plan: a solved problem exits 0 with the policy on stdout") {
     CHECK(contains(dot.out, "digraph"));
 }
 
+TEST_CASE("plan: values print as the shortest text that reads back as the same double (X7, X8.2)") {
+    // Two robot alternatives worth 2 + 1/3 and 1 + 4/3: a tie, the first wins.
+    TempDir dir;
+    const std::string file = dir.write("tie.hatp", R"(domain tie;
+place p0;
+agent robot controllable;
+agent human uncontrollable;
+attribute at(a: agent) : place observable position;
+attribute x : bool observable at p0 = false;
+action ra() by robot { effect x = true; cost 2; }
+action rb() by robot { effect x = false; cost 1; }
+action h0() by human { cost 0; }
+action h1() by human { cost 1; }
+action h3() by human { cost 3; }
+task r() by robot { method m_a { ra(); } method m_b { rb(); } }
+task h() by human {
+  method a1 when x { h0(); } method a2 when x { h0(); } method a3 when x { h1(); }
+  method b1 when not x { h0(); } method b2 when not x { h1(); } method b3 when not x { h3(); }
+}
+problem pr { init { at(robot) = p0; at(human) = p0; } agenda robot { r(); } agenda human { h(); } }
+)");
+    const auto json = run_hatp({"plan", file, "--format", "json"});
+    CHECK(json.exit_code == 0);
+    CHECK(contains(json.out, "\"cost\":2.3333333333333335"));
+    CHECK(nlohmann::json::parse(json.out)["cost"].get<double>() == 7.0 / 3.0);
+    const auto tree = run_hatp({"plan", file});
+    CHECK(contains(tree.out, "cost 2.3333333333333335"));
+    const auto plans = run_hatp({"plan", file, "--format", "plans"});
+    CHECK(lines_of(plans.out) == std::vector<std::string>{"R:ra() H:h0()", "R:ra() H:h0()", "R:ra() H:h1()"});
+}
+
 TEST_CASE("plan: the default problem is the only one, and several without --problem exit 2 naming them") {
     TempDir dir;
     const auto single = run_hatp({"plan", dir.write("one.hatp", single_problem_domain()), "--format", "plans"});
