@@ -189,10 +189,8 @@ std::string tree(const Policy& policy) {
             continue;
         }
         // The node's value includes its own steps; the choice is worth what follows them.
-        double own_steps = 0;
-        for (const auto& step : node.steps) own_steps += static_cast<double>(step.cost);
         out += body + (node.choice == ChoiceKind::robot ? "robot choice" : "human choice") + ", value " +
-               number(node.value - own_steps) + (node.solved ? "" : ", unsolved") + ":\n";
+               number(node.choice_value) + (node.solved ? "" : ", unsolved") + ":\n";
         ++lines;
         for (std::size_t k = node.children.size(); k-- > 0;) {
             const PolicyNode& child = policy.nodes[node.children[k]];

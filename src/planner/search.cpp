@@ -1004,6 +1004,7 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
         node.failure = std::move(failure);
         node.solved = links_[head_link].solved;
         node.value = links_[head_link].value.to_double();
+        if (kind != ChoiceKind::none) node.choice_value = terminal.value.to_double();
     }
     const Link& root = links_[root_link];
     policy.cost = root.value.to_double();

@@ -365,6 +365,7 @@ problem pr { init { at(robot) = p0; at(human) = p0; } agenda robot { r(); } agen
     CHECK(nlohmann::json::parse(json.out)["cost"].get<double>() == 7.0 / 3.0);
     const auto tree = run_hatp({"plan", file});
     CHECK(contains(tree.out, "cost 2.3333333333333335"));
+    CHECK(contains(tree.out, "human choice, value 0.3333333333333333:"));  // 1/3 itself, not 7/3 - 2 in doubles
     const auto plans = run_hatp({"plan", file, "--format", "plans"});
     CHECK(lines_of(plans.out) == std::vector<std::string>{"R:ra() H:h0()", "R:ra() H:h0()", "R:ra() H:h1()"});
 }

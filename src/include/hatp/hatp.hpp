@@ -128,6 +128,7 @@ struct PolicyNode {
     std::optional<Failure> failure;         // a leaf that fails
     bool solved = false;
     double value = 0;  // cost of the steps of this node plus the value of what follows
+    double choice_value = 0;  // a choice: its own value, what follows the steps (each converted from the exact value)
     std::optional<Metrics> metrics;  // 2023 rules only: the metrics of the branch(es) through this node
 };
 
