@@ -92,7 +92,12 @@ int run_sweep(const SweepCommandOptions& options) {
         std::fputs(text.c_str(), stdout);
     };
     write(writer.begin());
-    sweep_options.on_row = [&](const SweepRow& row) { write(writer.row(row)); };
+    bool any_limit = false;
+    sweep_options.on_row = [&](const SweepRow& row) {
+        write(writer.row(row));
+        for (const auto& outcome : row.outcomes)
+            if (outcome.result == "LIMIT") any_limit = true;
+    };
 
     const SweepResult result = domain.sweep(*sweep, sweep_options);
     if (show_progress) erase_progress();
@@ -102,6 +107,12 @@ int run_sweep(const SweepCommandOptions& options) {
         return exit_limit;
     }
     write(writer.end(result.millis));
+    // X8.5: like `plan`, a sweep in which any problem stopped at a limit exits 4.
+    if (any_limit) {
+        std::fflush(stdout);
+        std::fputs("hatp: a limit stopped at least one problem of the sweep (LIMIT in its results)\n", stderr);
+        return exit_limit;
+    }
     return exit_success;
 }
 

@@ -5,6 +5,8 @@
 
 #include <hatp/hatp.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -102,12 +104,12 @@ std::vector<std::string> Policy::plans() const {
 
 namespace render {
 
+// X7: the shortest text that reads back as the same double, with no exponent below 10^15
+// (fmt's shortest round-trip form; whole numbers print without a fraction).
 std::string number(double value) {
     if (std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15)
         return std::to_string(static_cast<long long>(value));
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", value);
-    return buffer;
+    return fmt::format("{}", value);
 }
 
 const char* status_name(PlanStatus status) {
@@ -187,10 +189,8 @@ std::string tree(const Policy& policy) {
             continue;
         }
         // The node's value includes its own steps; the choice is worth what follows them.
-        double own_steps = 0;
-        for (const auto& step : node.steps) own_steps += static_cast<double>(step.cost);
         out += body + (node.choice == ChoiceKind::robot ? "robot choice" : "human choice") + ", value " +
-               number(node.value - own_steps) + (node.solved ? "" : ", unsolved") + ":\n";
+               number(node.choice_value) + (node.solved ? "" : ", unsolved") + ":\n";
         ++lines;
         for (std::size_t k = node.children.size(); k-- > 0;) {
             const PolicyNode& child = policy.nodes[node.children[k]];
