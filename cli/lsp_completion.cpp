@@ -228,7 +228,7 @@ private:
         if ((first == "agenda" || first == "belief" || first == "first") && size == 1) return agents();
         if (first == "communicate" && (size == 1 || last == "->")) return agents();
         if (first == "cost" && context_.blocks.empty()) {
-            if (size == 1) return items_.keywords({"wait", "idle"});
+            if (size == 1) return items_.keywords({"wait", "idle", "delay"});
             if (last == "(") return agents();
             return;
         }

@@ -156,7 +156,7 @@ template<> inline constexpr error_entry error_info< vary > = { "E0115", "expecte
 template<> inline constexpr error_entry error_info< vary_dimension > = { "E0115", "expected what to vary after `vary`: an attribute instance, `belief AGENT ...` or `first : ...`" };
 
 // E0116: top-level cost
-template<> inline constexpr error_entry error_info< cost_kind > = { "E0116", "expected `wait` or `idle` after a top-level `cost` (costs of actions go inside the action)" };
+template<> inline constexpr error_entry error_info< cost_kind > = { "E0116", "expected `wait`, `idle` or `delay` after a top-level `cost` (costs of actions go inside the action)" };
 
 // E0117: a required word or punctuation is missing
 template<> inline constexpr error_entry error_info< colon > = { "E0117", "expected `:`" };

@@ -41,7 +41,7 @@ inline constexpr std::array<std::string_view, 46> reserved_words = {
     "false", "bool", "int", "self", "problem", "init", "belief", "agenda", "first", "sweep", "of",
     "vary", "communicate", "about", "extern", "function", "exists", "forall"};
 
-// Keywords that open a top-level declaration (`cost` only when followed by `wait`/`idle`).
+// Keywords that open a top-level declaration (`cost` only when followed by `wait`/`idle`/`delay`).
 inline constexpr std::array<std::string_view, 15> declaration_words = {
     "domain", "place", "type", "object", "enum", "agent", "attribute", "action", "task",
     "trigger", "communicate", "cost", "extern", "problem", "sweep"};
@@ -112,7 +112,7 @@ inline bool declaration_at(const char* p, const char* end) {
     if (word != "cost") return true;
     const char* next = skip_separators(e, end);
     std::string_view after(next, static_cast<std::size_t>(token_end(next, end) - next));
-    return after == "wait" || after == "idle";
+    return after == "wait" || after == "idle" || after == "delay";
 }
 
 // Declaration keywords that cannot also be a type name inside a declaration (`place`, `agent`
@@ -294,6 +294,7 @@ struct kw_at : TAO_PEGTL_KEYWORD( "at" ) {};
 struct kw_position : TAO_PEGTL_KEYWORD( "position" ) {};
 struct kw_wait : TAO_PEGTL_KEYWORD( "wait" ) {};
 struct kw_idle : TAO_PEGTL_KEYWORD( "idle" ) {};
+struct kw_delay : TAO_PEGTL_KEYWORD( "delay" ) {};
 
 // A reserved word as a whole word (the keyword rules above spell each of `reserved_words`; a
 // parser test checks that the two agree). One table lookup instead of trying 46 keyword rules
@@ -537,7 +538,7 @@ struct communicate_block : pegtl::if_must< open_brace, sep, block_items< communi
 struct communicate_arrow : arrow {};
 struct communicate_decl : pegtl::if_must< kw_communicate, p< agent_ref >, p< communicate_arrow >, p< agent_ref >, pegtl::opt< p< communicate_block > >, pegtl::opt< p< semicolon > > > {};
 
-struct cost_kind : pegtl::sor< kw_wait, kw_idle > {};
+struct cost_kind : pegtl::sor< kw_wait, kw_idle, kw_delay > {};
 struct cost_open : open_paren {};
 struct cost_close : close_paren {};
 struct cost_decl_value : integer_literal {};
@@ -574,7 +575,7 @@ struct sweep_close : close_brace {};
 struct sweep_body : pegtl::if_must< sweep_open, sep, block_items< vary >, p< sweep_close > > {};
 struct sweep_decl : pegtl::if_must< kw_sweep, p< sweep_name >, p< sweep_of >, p< problem_ref >, p< sweep_body > > {};
 
-// `cost` opens a declaration only before `wait`/`idle`; that choice is made by `cost_decl`
+// `cost` opens a declaration only before `wait`/`idle`/`delay`; that choice is made by `cost_decl`
 // itself, which is tried last so no other declaration starts with `cost`.
 struct declaration : pegtl::sor< domain_decl, place_decl, type_decl, object_decl, enum_decl, agent_decl, attribute_decl, action_decl, task_decl, trigger_decl, communicate_decl, extern_decl, problem_decl, sweep_decl, cost_decl > {};
 

@@ -188,7 +188,7 @@ struct CommunicateDecl {
 };
 
 struct CostDecl {
-    enum class Kind : std::uint8_t { wait, idle };
+    enum class Kind : std::uint8_t { wait, idle, delay };  // delay: the 2023 rules' DELAY step
     Kind kind = Kind::wait;
     Name agent;
     IntLiteral value;

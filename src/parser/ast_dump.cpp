@@ -266,7 +266,8 @@ private:
                         if (body.has_about) line("about " + names(body.about));
                     });
                 } else if constexpr (std::is_same_v<T, CostDecl>) {
-                    line(std::string("cost ") + (body.kind == CostDecl::Kind::wait ? "wait" : "idle") + "(" +
+                    line(std::string("cost ") +
+                         (body.kind == CostDecl::Kind::wait ? "wait" : body.kind == CostDecl::Kind::idle ? "idle" : "delay") + "(" +
                          body.agent.text + ") " + std::to_string(body.value.value) + at);
                 } else if constexpr (std::is_same_v<T, ExternDecl>) {
                     line("extern function " + body.name.text + params(body.params) + " : " + type_text(body.result) + at);

@@ -408,7 +408,8 @@ private:
         }
         case NodeKind::cost_decl: {
             CostDecl d;
-            d.kind = text(c[0]) == "wait" ? CostDecl::Kind::wait : CostDecl::Kind::idle;
+            const auto kind = text(c[0]);
+            d.kind = kind == "wait" ? CostDecl::Kind::wait : kind == "idle" ? CostDecl::Kind::idle : CostDecl::Kind::delay;
             d.agent = name(c[1]);
             d.value = int_literal(c[2]);
             decl.body = std::move(d);

@@ -1495,6 +1495,17 @@ void Checker::lower_problems() {
                 error("E0307", "a cost must be 0 or more, found " + std::to_string(c->value.value), c->value.span);
                 continue;
             }
+            if (c->kind == syntax::CostDecl::Kind::delay) {
+                // Only the controllable agent delays (planning.md §9.4): a human DELAY cost would be dead text.
+                if (role != ir::robot) {
+                    error("E0412", "`cost delay` is for the controllable agent: `" + c->agent.text +
+                                       "` is uncontrollable and never delays",
+                          c->agent.span);
+                    continue;
+                }
+                ir_->delay_cost = c->value.value;
+                continue;
+            }
             (c->kind == syntax::CostDecl::Kind::wait ? ir_->wait_cost : ir_->idle_cost)[role] = c->value.value;
         }
     }

@@ -254,7 +254,9 @@ std::string dump(const Domain& d) {
     for (const ExternFunction& f : d.functions) out << "extern function " << f.name << print_params(f.params) << " : " << type_text(f.result) << "\n";
     out << "communication: " << (d.channel.exists ? "robot -> human, cost " + std::to_string(d.channel.cost) : std::string("none")) << "\n";
     out << "costs: wait robot " << d.wait_cost[robot] << ", human " << d.wait_cost[human] << "; idle robot "
-        << d.idle_cost[robot] << ", human " << d.idle_cost[human] << "\n";
+        << d.idle_cost[robot] << ", human " << d.idle_cost[human];
+    if (d.delay_cost != 0) out << "; delay robot " << d.delay_cost;  // shown only when set, so older dumps stay as they were
+    out << "\n";
     for (const Problem& p : d.problems) {
         out << "problem " << p.name << " (first " << role_name[p.first] << ")\n    truth:";
         for (std::size_t i = 0; i < p.truth.size(); ++i) out << " " << d.instances[i].text << "=" << d.value_text(static_cast<InstanceId>(i), p.truth[i]);

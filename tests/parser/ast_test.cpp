@@ -183,8 +183,9 @@ TEST_CASE("communication, costs and extern functions", "[ast]") {
         "communicate human -> robot;\n"
         "cost wait(human) 3;\n"
         "cost idle(robot) 0;\n"
-        "extern function dist(a: place, b: place) : int;\n");
-    REQUIRE(m.decls.size() == 5);
+        "extern function dist(a: place, b: place) : int;\n"
+        "cost delay(robot) 4;\n");
+    REQUIRE(m.decls.size() == 6);
     const auto& c = std::get<CommunicateDecl>(m.decls[0].body);
     CHECK(c.from.text == "robot");
     CHECK(c.to.text == "human");
@@ -200,6 +201,10 @@ TEST_CASE("communication, costs and extern functions", "[ast]") {
     CHECK(wait.agent.text == "human");
     CHECK(wait.value.value == 3);
     CHECK(std::get<CostDecl>(m.decls[3].body).kind == CostDecl::Kind::idle);
+    const auto& delay = std::get<CostDecl>(m.decls[5].body);
+    CHECK(delay.kind == CostDecl::Kind::delay);
+    CHECK(delay.agent.text == "robot");
+    CHECK(delay.value.value == 4);
     const auto& f = std::get<ExternDecl>(m.decls[4].body);
     CHECK(f.params.size() == 2);
     CHECK(f.result.alternatives[0].text == "int");

@@ -72,7 +72,7 @@ TEST_CASE("the reserved-word table agrees with the keyword rules", "[grammar]") 
         CHECK(match<keyword_rules>(std::string(word)) == ok);
         CHECK(match<g::reserved_word>(std::string(word)) == ok);
     }
-    for (const char* word : {"at", "position", "wait", "idle", "agents", "Domain", "selfish", "_"}) {
+    for (const char* word : {"at", "position", "wait", "idle", "delay", "agents", "Domain", "selfish", "_"}) {
         INFO(word);
         CHECK(match<g::reserved_word>(word) == no);
         CHECK(match<keyword_rules>(word) == no);
@@ -89,6 +89,7 @@ TEST_CASE("names: keywords are reserved, but only whole words", "[grammar]") {
         {"position", ok},
         {"wait", ok},
         {"idle", ok},
+        {"delay", ok},
         {"selfish", ok},
         {"self", no},
         {"done_", ok},
@@ -163,6 +164,8 @@ TEST_CASE("simple declarations", "[grammar]") {
         {"extern dist() : int;", error},
         {"cost wait(human) 2;", ok},
         {"cost idle(robot) 0;", ok},
+        {"cost delay(robot) 1;", ok},
+        {"cost delay robot 1;", error},
         {"cost 1;", error},
         {"communicate robot -> human;", ok},
         {"communicate robot -> human", ok},

@@ -188,3 +188,24 @@ TEST_CASE("the IR dump of a small domain matches its golden file", "[semantics][
     }
     CHECK(dump == read(dir + "small.ir"));
 }
+
+TEST_CASE("`cost delay(robot) N;` sets the DELAY step's cost, default 0", "[semantics][ir]") {
+    const std::string problem = "problem p { init { at(robot) = kitchen; at(human) = room; } }\n";
+    auto plain = hatp::load_string(std::string(prelude) + problem);
+    REQUIRE(plain.domain);
+    CHECK(ir_of(plain).delay_cost == 0);
+    CHECK(plain.domain->dump_ir().find("delay") == std::string::npos);  // dumps without it are as before
+
+    auto set = hatp::load_string(std::string(prelude) + "cost delay(robot) 5;\n" + problem);
+    INFO(hatp::render_diagnostics(set.diagnostics, "t", set.text, hatp::DiagnosticStyle::gnu));
+    REQUIRE(set.domain);
+    CHECK(ir_of(set).delay_cost == 5);
+    CHECK(ir_of(set).wait_cost[hatp::ir::human] == 2);  // the other costs keep their defaults
+    CHECK(set.domain->dump_ir().find("; delay robot 5\n") != std::string::npos);
+
+    auto human = hatp::load_string(std::string(prelude) + "cost delay(human) 5;\n" + problem);
+    REQUIRE(human.diagnostics.size() == 1);
+    CHECK(human.diagnostics[0].code == "E0412");
+    CHECK(human.diagnostics[0].message == "`cost delay` is for the controllable agent: `human` is uncontrollable and never delays");
+    CHECK(human.diagnostics[0].span.begin == human.text.find("human) 5"));
+}
