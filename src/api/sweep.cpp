@@ -4,6 +4,7 @@
 
 #include "api/domain_impl.hpp"
 #include "planner/planner.hpp"
+#include "planner/render.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -267,14 +268,27 @@ struct Ratio {
 };
 
 // The Table-1 figures of one belief model: `S` over all problems, failures by kind over all
-// failures, `Com` and `HWait` over all problems.
+// failures, `Com` and `HWait` over all problems. A model planned under the 2023 rules (its
+// outcomes carry metrics) has, instead, `Com`, `HWait`, `Delayed` and `NonRelDiv` over the solved
+// problems, and the mean of each root metric over the solved problems (planning.md §9.5).
 struct ModelSummary {
     BeliefModel model = BeliefModel::observed;
     Ratio solved;
     std::vector<std::pair<std::string, Ratio>> failures;  // the kinds shown, in a fixed order
     Ratio communicates;
     Ratio human_waits;
+    bool rules_2023 = false;
+    Ratio delayed;
+    Ratio non_rel_div;
+    Metrics mean;  // over the solved problems; all 0 when none is
 };
+
+// Whether the outcomes of model `m` come from the 2023 rules: the planner reports metrics then.
+bool has_2023_results(const SweepResult& result, std::size_t model_index) {
+    for (const SweepRow& row : result.rows)
+        if (model_index < row.outcomes.size() && row.outcomes[model_index].metrics) return true;
+    return false;
+}
 
 const std::vector<std::string>& failure_kinds() {
     static const std::vector<std::string> kinds = [] {
@@ -290,6 +304,7 @@ const std::vector<std::string>& failure_kinds() {
 ModelSummary summarise_model(const SweepResult& result, std::size_t model_index) {
     ModelSummary summary;
     summary.model = result.models[model_index];
+    summary.rules_2023 = has_2023_results(result, model_index);
     const std::uint64_t total = result.rows.size();
     std::vector<std::uint64_t> by_kind(failure_kinds().size(), 0);
     std::uint64_t failed = 0;
@@ -304,10 +319,33 @@ ModelSummary summarise_model(const SweepResult& result, std::size_t model_index)
             const auto kind = std::find(kinds.begin(), kinds.end(), outcome.result);
             if (kind != kinds.end()) ++by_kind[static_cast<std::size_t>(kind - kinds.begin())];
         }
+        if (summary.rules_2023) {
+            if (outcome.result != "S") continue;
+            if (outcome.delayed) ++summary.delayed.count;
+            if (outcome.non_rel_div) ++summary.non_rel_div.count;
+            if (outcome.metrics) {
+                summary.mean.com += outcome.metrics->com;
+                summary.mean.human_wait += outcome.metrics->human_wait;
+                summary.mean.length += outcome.metrics->length;
+                summary.mean.delay += outcome.metrics->delay;
+            }
+        }
         if (outcome.communicates) ++summary.communicates.count;
         if (outcome.human_waits) ++summary.human_waits.count;
     }
     summary.solved.total = summary.communicates.total = summary.human_waits.total = total;
+    if (summary.rules_2023) {
+        // Shares of the solved problems; the means are sums in row order divided once, as the
+        // reference computes them.
+        const std::uint64_t solved = summary.solved.count;
+        summary.communicates.total = summary.human_waits.total = solved;
+        summary.delayed.total = summary.non_rel_div.total = solved;
+        if (solved > 0) {
+            const auto n = static_cast<double>(solved);
+            summary.mean = Metrics{summary.mean.com / n, summary.mean.human_wait / n, summary.mean.length / n,
+                                   summary.mean.delay / n};
+        }
+    }
     // The paper's omniscient column always shows NA and IDL; any other kind shows when it occurs.
     for (std::size_t k = 0; k < failure_kinds().size(); ++k) {
         const bool always = summary.model == BeliefModel::omniscient && k < 2;
@@ -328,16 +366,29 @@ std::string render_table(const SweepResult& result) {
         std::vector<Line> lines;
         lines.push_back({"S", summary.solved});
         for (const auto& [kind, ratio] : summary.failures) lines.push_back({kind, ratio, true});
-        if (summary.model == BeliefModel::observed) {
+        if (summary.model == BeliefModel::observed || summary.rules_2023) {
             lines.push_back({"Com", summary.communicates});
             lines.push_back({"HWait", summary.human_waits});
         }
-        out += fmt::format("\n{}\n", to_string(summary.model));
+        if (summary.rules_2023) {
+            lines.push_back({"Delayed", summary.delayed});
+            lines.push_back({"NonRelDiv", summary.non_rel_div});
+        }
+        out += fmt::format("\n{}{}\n", to_string(summary.model), summary.rules_2023 ? " (2023 rules)" : "");
+        // The 2022 layout is kept to the byte; the 2023 labels need a wider column.
+        const std::size_t label_width = summary.rules_2023 ? 10 : 6;
         for (const Line& line : lines) {
             const std::string fraction = fmt::format("{}/{}", line.ratio.count, line.ratio.total);
-            out += fmt::format("  {:<6}{:>10}  {:>6} %{}\n", line.label, fraction, line.ratio.percent(),
-                               line.of_failures ? "  (of the failures)" : "");
+            const bool of_solved = summary.rules_2023 && line.label != "S" && !line.of_failures;
+            out += fmt::format("  {:<{}}{:>10}  {:>6} %{}\n", line.label, label_width, fraction, line.ratio.percent(),
+                               line.of_failures ? "  (of the failures)"
+                               : of_solved      ? "  (of the solved)"
+                                                : "");
         }
+        if (summary.rules_2023)
+            out += fmt::format("  mean metrics of the solved: com {}, human_wait {}, length {}, delay {}\n",
+                               render::exact(summary.mean.com), render::exact(summary.mean.human_wait),
+                               render::exact(summary.mean.length), render::exact(summary.mean.delay));
     }
     return out;
 }
@@ -351,20 +402,32 @@ std::string join_plans(const std::vector<std::string>& plans) {
     return joined;
 }
 
+// Under the 2023 rules a model's columns gain `M_delayed`, `M_non_rel_div` (0/1) and `M_metrics`
+// (`(com, human_wait, length, delay)`, `-` when the planner gave none) after `M_human_wait`
+// (planning.md §9.8); a 2022 model's columns are as they always were.
 std::string render_tsv(const SweepResult& result) {
+    std::vector<bool> rules_2023;
+    for (std::size_t m = 0; m < result.models.size(); ++m) rules_2023.push_back(has_2023_results(result, m));
     std::string out = "n";
     for (const std::string& header : result.dimension_headers) out += "\t" + header;
-    for (BeliefModel model : result.models) {
-        const std::string m = to_string(model);
-        out += fmt::format("\t{0}\t{0}_com\t{0}_human_wait\t{0}_plans", m);
+    for (std::size_t m = 0; m < result.models.size(); ++m) {
+        const std::string name = to_string(result.models[m]);
+        out += fmt::format("\t{0}\t{0}_com\t{0}_human_wait", name);
+        if (rules_2023[m]) out += fmt::format("\t{0}_delayed\t{0}_non_rel_div\t{0}_metrics", name);
+        out += fmt::format("\t{}_plans", name);
     }
     out += '\n';
     for (const SweepRow& row : result.rows) {
         out += std::to_string(row.index);
         for (const std::string& value : row.dimension_values) out += "\t" + value;
-        for (const SweepRow::Outcome& outcome : row.outcomes)
-            out += fmt::format("\t{}\t{}\t{}\t{}", outcome.result, outcome.communicates ? 1 : 0,
-                               outcome.human_waits ? 1 : 0, join_plans(outcome.plans));
+        for (std::size_t m = 0; m < row.outcomes.size(); ++m) {
+            const SweepRow::Outcome& outcome = row.outcomes[m];
+            out += fmt::format("\t{}\t{}\t{}", outcome.result, outcome.communicates ? 1 : 0, outcome.human_waits ? 1 : 0);
+            if (m < rules_2023.size() && rules_2023[m])
+                out += fmt::format("\t{}\t{}\t{}", outcome.delayed ? 1 : 0, outcome.non_rel_div ? 1 : 0,
+                                   outcome.metrics ? render::metrics_tuple(*outcome.metrics) : std::string("-"));
+            out += "\t" + join_plans(outcome.plans);
+        }
         out += '\n';
     }
     return out;
@@ -380,6 +443,10 @@ std::string render_json(const SweepResult& result) {
     for (BeliefModel model : result.models) models.push_back(to_string(model));
     out["models"] = models;
 
+    auto metrics_json = [](const Metrics& metrics) {
+        return json{{"com", metrics.com}, {"human_wait", metrics.human_wait}, {"length", metrics.length},
+                    {"delay", metrics.delay}};
+    };
     auto ratio_json = [](const Ratio& ratio) {
         return json{{"count", ratio.count}, {"of", ratio.total}, {"percent", ratio.percent_value()}};
     };
@@ -391,6 +458,11 @@ std::string render_json(const SweepResult& result) {
         for (const auto& [kind, ratio] : model.failures) figures[kind] = ratio_json(ratio);
         figures["Com"] = ratio_json(model.communicates);
         figures["HWait"] = ratio_json(model.human_waits);
+        if (model.rules_2023) {
+            figures["Delayed"] = ratio_json(model.delayed);
+            figures["NonRelDiv"] = ratio_json(model.non_rel_div);
+            figures["mean_metrics"] = metrics_json(model.mean);
+        }
         summary[to_string(model.model)] = figures;
     }
     out["summary"] = summary;
@@ -405,10 +477,14 @@ std::string render_json(const SweepResult& result) {
         entry["values"] = values;
         for (std::size_t m = 0; m < row.outcomes.size() && m < result.models.size(); ++m) {
             const SweepRow::Outcome& outcome = row.outcomes[m];
-            entry[to_string(result.models[m])] = json{{"result", outcome.result},
-                                                      {"com", outcome.communicates},
-                                                      {"human_wait", outcome.human_waits},
-                                                      {"plans", outcome.plans}};
+            json cell = json{{"result", outcome.result}, {"com", outcome.communicates}, {"human_wait", outcome.human_waits}};
+            if (outcome.metrics) {
+                cell["delayed"] = outcome.delayed;
+                cell["non_rel_div"] = outcome.non_rel_div;
+                cell["metrics"] = metrics_json(*outcome.metrics);
+            }
+            cell["plans"] = outcome.plans;
+            entry[to_string(result.models[m])] = cell;
         }
         rows.push_back(entry);
     }

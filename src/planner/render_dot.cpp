@@ -1,6 +1,8 @@
 // The `dot` rendering of a policy (tools.md): a Graphviz digraph with one vertex per step, robot
-// and human steps in two colours, communications as notes, choices as diamonds, and leaves as
-// success or failure. Shared policy nodes are drawn once, so the graph stays as small as the DAG.
+// and human steps in two colours, communications as notes, DELAY steps dashed, choices as
+// diamonds, and leaves as success or failure; under the 2023 rules choices and the edges to
+// their alternatives carry the metrics. Shared policy nodes are drawn once, so the graph stays
+// as small as the DAG.
 #include "planner/render.hpp"
 
 #include <string>
@@ -51,6 +53,7 @@ std::string dot(const Policy& policy) {
             const Step& step = node.steps[k];
             std::string style;
             if (step.kind == StepKind::communicate) style = "shape=note, fillcolor=\"#ffe08a\"";
+            else if (step.kind == StepKind::delay) style = "shape=box, style=\"dashed,filled\", fillcolor=\"#e2d4f5\"";
             else if (step.agent == AgentRole::robot) style = "shape=box, fillcolor=\"#cfe2ff\"";
             else style = "shape=box, style=\"rounded,filled\", fillcolor=\"#d1f0d1\"";
             out += "  " + prefix + std::to_string(k) + " [label=\"" + escaped(step.text()) + "\\ncost " +
@@ -60,12 +63,17 @@ std::string dot(const Policy& policy) {
         }
         if (node.choice != ChoiceKind::none) {
             out += "  " + prefix + "end [label=\"" + std::string(node.choice == ChoiceKind::robot ? "robot" : "human") +
-                   " choice\\nvalue " + number(node.value) + "\", shape=diamond, fillcolor=\"" +
+                   " choice\\nvalue " + number(node.value) +
+                   (node.metrics ? "\\nmetrics " + metrics_tuple(*node.metrics) : std::string()) +
+                   "\", shape=diamond, fillcolor=\"" +
                    (node.choice == ChoiceKind::robot ? "#9ec5fe" : "#a3d9a5") + "\"];\n";
             for (std::size_t k = 0; k < node.children.size(); ++k) {
                 const std::uint32_t child = node.children[k];
                 const bool selected = node.selected && *node.selected == child;
-                out += "  " + prefix + "end -> " + first_vertex(child) + " [label=\"" + std::to_string(k + 1) + "\"" +
+                // Under 2023 each alternative's metrics label its edge: they decide a robot choice.
+                const auto& metrics = policy.nodes[child].metrics;
+                out += "  " + prefix + "end -> " + first_vertex(child) + " [label=\"" + std::to_string(k + 1) +
+                       (metrics ? " " + metrics_tuple(*metrics) : std::string()) + "\"" +
                        (selected ? ", penwidth=2.5" : "") + "];\n";
                 stack.push_back(child);
             }

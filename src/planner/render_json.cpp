@@ -1,5 +1,6 @@
 // The `json` rendering of a policy (tools.md): one object with status, failure, cost, stats,
-// root and plans. Nodes are runs of steps; a run that ends in a choice carries `choice`, `value`
+// root and plans; under the 2023 rules also the root's metrics and the reported flags (com,
+// human_wait, delayed, non_rel_div), and each node's metrics. Nodes are runs of steps; a run that ends in a choice carries `choice`, `value`
 // and `children`. Written by hand with an explicit stack (nlohmann's serialiser recurses, and a
 // policy may nest choices deeply); nlohmann is used for string escaping only.
 #include "planner/render.hpp"
@@ -55,6 +56,13 @@ void append_step(std::string& out, const Step& step) {
 
 const char* choice_name(ChoiceKind kind) { return kind == ChoiceKind::robot ? "robot" : "human"; }
 
+std::string metrics_object(const Metrics& metrics) {
+    return "{\"com\":" + exact(metrics.com) + ",\"human_wait\":" + exact(metrics.human_wait) +
+           ",\"length\":" + exact(metrics.length) + ",\"delay\":" + exact(metrics.delay) + "}";
+}
+
+const char* boolean(bool value) { return value ? "true" : "false"; }
+
 } // namespace
 
 std::string json(const Policy& policy) {
@@ -62,6 +70,13 @@ std::string json(const Policy& policy) {
     out += status_name(policy.status);
     out += "\",\"failure\":" + (policy.failure ? failure_object(*policy.failure) : std::string("null"));
     out += ",\"cost\":" + number(policy.cost);
+    if (policy.metrics) {
+        // The 2023 rules' reported results (planning.md §9.5); absent under 2022.
+        out += ",\"metrics\":" + metrics_object(*policy.metrics);
+        out += std::string(",\"com\":") + boolean(policy.communicates) + ",\"human_wait\":" +
+               boolean(policy.human_waits) + ",\"delayed\":" + boolean(policy.delayed) +
+               ",\"non_rel_div\":" + boolean(policy.non_rel_div);
+    }
     out += ",\"stats\":{\"nodes\":" + std::to_string(policy.stats.nodes) +
            ",\"states\":" + std::to_string(policy.stats.states) + ",\"millis\":" + number(policy.stats.millis) + "}";
     out += ",\"initial_divergences\":[";
@@ -105,6 +120,7 @@ std::string json(const Policy& policy) {
             out += "],\"solved\":";
             out += node.solved ? "true" : "false";
             out += ",\"value\":" + number(node.value);
+            if (node.metrics) out += ",\"metrics\":" + metrics_object(*node.metrics);
             if (node.failure) out += ",\"failure\":" + failure_object(*node.failure);
             if (node.choice == ChoiceKind::none) {
                 out += '}';

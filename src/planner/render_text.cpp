@@ -5,6 +5,8 @@
 
 #include <hatp/hatp.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -110,6 +112,16 @@ std::string number(double value) {
     return buffer;
 }
 
+std::string exact(double value) {
+    if (value == 0) return "0";  // not `-0`
+    return fmt::format("{}", value);
+}
+
+std::string metrics_tuple(const Metrics& metrics) {
+    return "(" + exact(metrics.com) + ", " + exact(metrics.human_wait) + ", " + exact(metrics.length) + ", " +
+           exact(metrics.delay) + ")";
+}
+
 const char* status_name(PlanStatus status) {
     switch (status) {
     case PlanStatus::solved: return "solved";
@@ -144,6 +156,13 @@ std::string tree(const Policy& policy) {
     out += ", cost " + number(policy.cost) + " (" + std::to_string(policy.stats.nodes) + " nodes, " +
            std::to_string(policy.stats.states) + " states)\n";
     if (policy.failure) out += "failure: " + failure_text(*policy.failure) + "\n";
+    if (policy.metrics) {
+        // The 2023 rules' figures (planning.md §9.5); absent under 2022, so those trees are unchanged.
+        out += "metrics (com, human_wait, length, delay): " + metrics_tuple(*policy.metrics) + "\n";
+        out += std::string("com ") + (policy.communicates ? "1" : "0") + ", human_wait " +
+               (policy.human_waits ? "1" : "0") + ", delayed " + (policy.delayed ? "1" : "0") + ", non_rel_div " +
+               (policy.non_rel_div ? "1" : "0") + "\n";
+    }
     out += "initial divergences: ";
     if (policy.initial_divergences.empty()) out += "none";
     for (std::size_t k = 0; k < policy.initial_divergences.size(); ++k) {
@@ -190,13 +209,17 @@ std::string tree(const Policy& policy) {
         double own_steps = 0;
         for (const auto& step : node.steps) own_steps += static_cast<double>(step.cost);
         out += body + (node.choice == ChoiceKind::robot ? "robot choice" : "human choice") + ", value " +
-               number(node.value - own_steps) + (node.solved ? "" : ", unsolved") + ":\n";
+               number(node.value - own_steps) + (node.metrics ? ", metrics " + metrics_tuple(*node.metrics) : "") +
+               (node.solved ? "" : ", unsolved") + ":\n";
         ++lines;
         for (std::size_t k = node.children.size(); k-- > 0;) {
             const PolicyNode& child = policy.nodes[node.children[k]];
             std::string heading = "alternative " + std::to_string(k + 1);
             if (node.selected && *node.selected == node.children[k]) heading += " (selected)";
-            heading += ", value " + number(child.value) + (child.solved ? "" : ", unsolved") + ":";
+            heading += ", value " + number(child.value);
+            // Under 2023 the metrics decide a robot choice (planning.md §9.3): show what each alternative had.
+            if (child.metrics) heading += ", metrics " + metrics_tuple(*child.metrics);
+            heading += std::string(child.solved ? "" : ", unsolved") + ":";
             stack.push_back(Item{node.children[k], body_depth + 1, std::move(heading)});
         }
     }
