@@ -103,6 +103,21 @@ CLI::Validator seconds() {
         "SECONDS");
 }
 
+void add_rules_options(CLI::App& command, RulesOptions& options) {
+    command.add_option("--semantics", options.semantics, "Planner rules: 2022 (AAAI23) or 2023 (metrics, delay)")
+        ->check(CLI::IsMember({"2022", "2023"}))
+        ->capture_default_str();
+    command.add_flag("--delay", options.delay, "Let the robot delay unseen actions (needs --semantics 2023)");
+}
+
+std::string rules_error(const RulesOptions& options, bool observed) {
+    if (options.delay && options.rules() != Semantics::v2023)
+        return "--delay needs --semantics 2023 (the 2022 rules never delay)";
+    if (options.rules() == Semantics::v2023 && !observed)
+        return "--semantics 2023 applies to the observed belief model only, not to --beliefs omniscient";
+    return {};
+}
+
 std::string quoted_list(const std::vector<std::string>& names) {
     std::string list;
     for (const std::string& name : names) {

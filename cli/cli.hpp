@@ -85,6 +85,19 @@ std::optional<std::string> choose(std::string_view kind, std::string_view option
 CLI::Validator whole_number();
 CLI::Validator seconds();
 
+// The planner rules of `plan`, `sweep` and `repl` (docs/cli.md, planning.md "The 2023 rules and
+// delay"): `--semantics 2022|2023` (default 2022) and `--delay` (2023 only).
+struct RulesOptions {
+    std::string semantics = "2022";
+    bool delay = false;
+    Semantics rules() const { return semantics == "2023" ? Semantics::v2023 : Semantics::v2022; }
+};
+void add_rules_options(CLI::App& command, RulesOptions& options);
+// The usage error of a combination that cannot run, empty when it can: `--delay` without
+// `--semantics 2023`, or the 2023 rules with no observed model to apply to (`observed` is false
+// for `--beliefs omniscient`).
+std::string rules_error(const RulesOptions& options, bool observed);
+
 // `a, b, c`, each name in backticks.
 std::string quoted_list(const std::vector<std::string>& names);
 

@@ -1,5 +1,5 @@
-// `hatp plan FILE [--problem NAME] [--beliefs observed|omniscient]
-//  [--format tree|plans|json|dot|svg] [--max-nodes N] [--timeout SECONDS]` (tools.md).
+// `hatp plan FILE [--problem NAME] [--beliefs observed|omniscient] [--semantics 2022|2023]
+//  [--delay] [--format tree|plans|json|dot|svg] [--max-nodes N] [--timeout SECONDS]` (tools.md).
 //
 // The policy goes to stdout in the chosen format; when the problem is not solved, or a limit
 // stopped the search, one line on stderr says so. Exit code: 0 solved, 3 not solved, 4 limit
@@ -29,6 +29,7 @@ struct PlanCommandOptions {
     std::string problem;
     std::string beliefs = "observed";
     std::string format = "tree";
+    RulesOptions rules;
     std::uint64_t max_nodes = 0;
     double timeout_seconds = 0;
 };
@@ -114,6 +115,10 @@ std::string failure_text(const Policy& policy) {
 }
 
 int run_plan(const PlanCommandOptions& options) {
+    if (const std::string error = rules_error(options.rules, options.beliefs == "observed"); !error.empty()) {
+        print_error(error);
+        return exit_usage;
+    }
     const Loaded loaded = load_and_report(options.file, default_diagnostic_style());
     if (!loaded.domain) return loaded.exit_code;
     const Domain& domain = *loaded.domain;
@@ -122,6 +127,8 @@ int run_plan(const PlanCommandOptions& options) {
 
     PlanOptions plan_options;
     plan_options.beliefs = options.beliefs == "omniscient" ? BeliefModel::omniscient : BeliefModel::observed;
+    plan_options.semantics = options.rules.rules();
+    plan_options.delay = options.rules.delay;
     plan_options.max_nodes = options.max_nodes;
     plan_options.timeout_seconds = options.timeout_seconds;
     const Policy policy = domain.plan(*problem, plan_options);
@@ -158,6 +165,7 @@ void register_plan(CLI::App& app, int& exit_code) {
     command->add_option("--beliefs", options->beliefs, "How the human's beliefs evolve: observed or omniscient")
         ->check(CLI::IsMember({"observed", "omniscient"}))
         ->capture_default_str();
+    add_rules_options(*command, options->rules);
     command->add_option("--format", options->format, "tree, plans, json, dot, or svg (needs Graphviz)")
         ->check(CLI::IsMember({"tree", "plans", "json", "dot", "svg"}))
         ->capture_default_str();

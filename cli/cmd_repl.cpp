@@ -1,4 +1,5 @@
-// `hatp repl FILE [--problem NAME] [--beliefs observed|omniscient] [--max-nodes N] [--timeout S]`:
+// `hatp repl FILE [--problem NAME] [--beliefs observed|omniscient] [--semantics 2022|2023] [--delay]
+//  [--max-nodes N] [--timeout S]`:
 // step through a problem's policy interactively (tools.md, docs/repl.md). The limits apply to
 // each search the session makes (the first `options`, a replan after `set`, `why`).
 //
@@ -22,11 +23,16 @@ struct ReplCommandOptions {
     std::string file;
     std::string problem;
     std::string beliefs = "observed";
+    RulesOptions rules;
     std::uint64_t max_nodes = 0;
     double timeout_seconds = 0;
 };
 
 int run_repl(const ReplCommandOptions& options) {
+    if (const std::string error = rules_error(options.rules, options.beliefs == "observed"); !error.empty()) {
+        print_error(error);
+        return exit_usage;
+    }
     const Loaded loaded = load_and_report(options.file, default_diagnostic_style());
     if (!loaded.domain) return loaded.exit_code;
     std::string problem = options.problem;
@@ -36,6 +42,8 @@ int run_repl(const ReplCommandOptions& options) {
     }
     PlanOptions plan_options;
     plan_options.beliefs = options.beliefs == "omniscient" ? BeliefModel::omniscient : BeliefModel::observed;
+    plan_options.semantics = options.rules.rules();
+    plan_options.delay = options.rules.delay;
     plan_options.max_nodes = options.max_nodes;
     plan_options.timeout_seconds = options.timeout_seconds;
     repl::Session session(options.file, loaded.domain, problem, plan_options);
@@ -52,6 +60,7 @@ void register_repl(CLI::App& app, int& exit_code) {
     command->add_option("--beliefs", options->beliefs, "How the human's beliefs evolve: observed or omniscient")
         ->check(CLI::IsMember({"observed", "omniscient"}))
         ->capture_default_str();
+    add_rules_options(*command, options->rules);
     command->add_option("--max-nodes", options->max_nodes, "Stop each search after N nodes (0: no limit)")
         ->check(whole_number());
     command->add_option("--timeout", options->timeout_seconds, "Stop each search after SECONDS (0: no limit)")

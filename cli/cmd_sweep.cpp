@@ -1,6 +1,7 @@
-// `hatp sweep FILE [--sweep NAME] [--beliefs observed|omniscient|both]
-//  [--format table|tsv|json] [--jobs N]` (tools.md): plan every problem of a sweep and print the
-// figures (table), one row per problem (tsv) or everything (json) on stdout.
+// `hatp sweep FILE [--sweep NAME] [--beliefs observed|omniscient|both] [--semantics 2022|2023]
+//  [--delay] [--format table|tsv|json] [--jobs N]` (tools.md): plan every problem of a sweep and
+// print the figures (table), one row per problem (tsv) or everything (json) on stdout. The 2023
+// rules apply to the observed model; with `--beliefs both` the omniscient column stays 2022's.
 //
 // A progress bar is drawn on stderr only when stderr is a terminal, so logs and pipes stay clean.
 #include "cli.hpp"
@@ -18,6 +19,7 @@ struct SweepCommandOptions {
     std::string sweep;
     std::string beliefs = "both";
     std::string format = "table";
+    RulesOptions rules;
     unsigned jobs = 1;
     std::uint64_t max_nodes = 0;
     double timeout_seconds = 0;
@@ -36,6 +38,10 @@ void draw_progress(std::uint64_t done, std::uint64_t total) {
 void erase_progress() { std::fputs("\r\x1b[K", stderr); }
 
 int run_sweep(const SweepCommandOptions& options) {
+    if (const std::string error = rules_error(options.rules, options.beliefs != "omniscient"); !error.empty()) {
+        print_error(error);
+        return exit_usage;
+    }
     const Loaded loaded = load_and_report(options.file, default_diagnostic_style());
     if (!loaded.domain) return loaded.exit_code;
     const Domain& domain = *loaded.domain;
@@ -45,6 +51,8 @@ int run_sweep(const SweepCommandOptions& options) {
     SweepOptions sweep_options;
     if (options.beliefs == "observed") sweep_options.models = {BeliefModel::observed};
     if (options.beliefs == "omniscient") sweep_options.models = {BeliefModel::omniscient};
+    sweep_options.semantics = options.rules.rules();
+    sweep_options.delay = options.rules.delay;
     sweep_options.jobs = options.jobs;
     sweep_options.max_nodes = options.max_nodes;
     sweep_options.timeout_seconds = options.timeout_seconds;
@@ -71,6 +79,7 @@ void register_sweep(CLI::App& app, int& exit_code) {
     command->add_option("--beliefs", options->beliefs, "Belief models to run: observed, omniscient or both")
         ->check(CLI::IsMember({"observed", "omniscient", "both"}))
         ->capture_default_str();
+    add_rules_options(*command, options->rules);
     command->add_option("--format", options->format, "table (Table-1 figures), tsv (one row per problem) or json")
         ->check(CLI::IsMember({"table", "tsv", "json"}))
         ->capture_default_str();
