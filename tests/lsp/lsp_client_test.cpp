@@ -361,6 +361,10 @@ TEST_CASE("completion offers what fits the position") {
         CHECK_FALSE(types.count("hall"));
         CHECK(complete_after("attribute lit : bool observable ") == std::set<std::string>{"at", "position"});
     }
+    SECTION("the kinds of a top-level cost, then the agents") {
+        CHECK(complete_after("cost ") == std::set<std::string>{"wait", "idle", "delay"});
+        CHECK(complete_after("cost delay(") == std::set<std::string>{"robot", "human"});
+    }
     SECTION("problem clauses, and attributes in init") {
         CHECK(complete_after("problem p2 {\n  ") == std::set<std::string>{"init", "belief", "agenda", "first"});
         CHECK(complete_after("problem p2 {\n  init { ") == std::set<std::string>{"at", "stove"});

@@ -26,8 +26,8 @@ syntax keyword hatpSelf self
 " `at` and `position` are keywords only right after an observability word.
 " (A lookbehind: a match starting at the keyword itself would lose to the keyword.)
 syntax match hatpStorageClass "\%(\<\%(observable\|inferable\)\s\+\)\@<=\%(at\|position\)\>"
-" After a top-level `cost`: `wait` and `idle`.
-syntax match hatpClause "\%(\<cost\s\+\)\@<=\%(wait\|idle\)\>"
+" After a top-level `cost`: `wait`, `idle` and `delay`.
+syntax match hatpClause "\%(\<cost\s\+\)\@<=\%(wait\|idle\|delay\)\>"
 
 " The name a declaration introduces.
 syntax match hatpDeclaredName "\%(\<\%(domain\|type\|enum\|attribute\|action\|task\|method\|trigger\|function\|problem\|sweep\)\s\+\)\@<=\h\w*"
