@@ -117,6 +117,13 @@ SweepRow::Outcome summarise(const Policy& policy) {
     scan.run();
     outcome.communicates = scan.communicates;
     outcome.human_waits = scan.human_waits;
+    if (policy.metrics) {  // the 2023 rules report their own figures (planning.md §9.5)
+        outcome.communicates = policy.communicates;
+        outcome.human_waits = policy.human_waits;
+        outcome.delayed = policy.delayed;
+        outcome.non_rel_div = policy.non_rel_div;
+        outcome.metrics = policy.metrics;
+    }
     outcome.plans = policy.plans();
     return outcome;
 }
@@ -139,6 +146,11 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
     for (BeliefModel model : options.models) {
         PlanOptions plan_options;
         plan_options.beliefs = model;
+        // The 2023 rules are those of the observed model; an omniscient column keeps §1–§8.
+        if (model == BeliefModel::observed) {
+            plan_options.semantics = options.semantics;
+            plan_options.delay = options.delay;
+        }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
         const Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions);

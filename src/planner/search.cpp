@@ -73,6 +73,13 @@ void Search::tick() {
     if ((++work_ & 1023) == 0) check_limits();
 }
 
+void Search::count_node() {
+    if (options_.max_nodes > 0 && nodes_ >= options_.max_nodes)
+        throw LimitReached{"node limit of " + std::to_string(options_.max_nodes) + " reached"};
+    ++nodes_;
+    if ((nodes_ & 1023) == 0) check_limits();
+}
+
 void Search::check_limits() {
     if (options_.timeout_seconds > 0) {
         const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
@@ -84,7 +91,7 @@ void Search::check_limits() {
                               frames_.capacity() * sizeof(Frame) + edge_stack_.capacity() * sizeof(Edge) +
                               head_stack_.capacity() * sizeof(Head) + payloads_.capacity() * sizeof(payloads_[0]) +
                               choices_.capacity() * sizeof(ChoiceRec) + failures_.capacity() * sizeof(FailureRec) +
-                              status_.capacity() * (sizeof(Status) + 2 * sizeof(std::uint32_t));
+                              status_.capacity() * (sizeof(Status) + 2 * sizeof(std::uint32_t)) + bytes_2023();
     if (bytes > memory_budget) throw LimitReached{"memory budget of the search exhausted"};
 }
 
@@ -335,6 +342,12 @@ bool Search::minimal_alignment(const std::vector<Value>& truth, const std::vecto
         }
     }
     return false;
+}
+
+bool Search::action_alignment(std::uint32_t call, const std::vector<Value>& truth, const std::vector<Value>& belief,
+                              std::vector<ir::InstanceId>& chosen) {
+    return minimal_alignment(
+        truth, belief, [&](const std::vector<Value>& aligned) { return effects_differ(call, truth, aligned); }, chosen);
 }
 
 Search::StepRec Search::communication(const std::vector<ir::InstanceId>& chosen, const std::vector<Value>& truth,
@@ -914,6 +927,10 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
         node.failure = std::move(failure);
         node.solved = links_[head_link].solved;
         node.value = links_[head_link].value;
+        if (l < terminal_extra_.size() && terminal_extra_[l].set) {  // the 2023 rules (search_2023.cpp)
+            node.metrics = terminal_extra_[l].metrics;
+            if (terminal.kind == Link::Kind::success && terminal_extra_[l].diverges) policy.non_rel_div = true;
+        }
     }
     const Link& root = links_[root_link];
     policy.cost = root.value;
@@ -935,6 +952,13 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
 
 Policy Search::run() {
     Policy policy;
+    if (const std::string invalid = invalid_2023_options(); !invalid.empty()) {
+        policy.failure = Failure{FailureKind::ERROR, "", invalid};
+        PolicyNode node;
+        node.failure = policy.failure;
+        policy.nodes.push_back(std::move(node));
+        return policy;
+    }
     try {
         std::optional<Failure> initial_error;
         const std::uint32_t root = explore_root(initial_error);
@@ -943,9 +967,10 @@ Policy Search::run() {
             failures_.push_back(FailureRec{initial_error->kind, initial_error->step, initial_error->message});
             root_link = terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
         } else {
-            root_link = search_from(root);
+            root_link = options_.semantics == Semantics::v2023 ? search_2023(root) : search_from(root);
         }
         policy = build_policy(root_link, root);
+        if (options_.semantics == Semantics::v2023) summarise_2023(policy);
     } catch (const LimitReached& limit) {
         policy = Policy{};
         policy.status = PlanStatus::limit;

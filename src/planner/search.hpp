@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace hatp::planner {
@@ -107,6 +108,9 @@ private:
     template <class StillDiffers>
     bool minimal_alignment(const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief,
                            StillDiffers still_differs, std::vector<ir::InstanceId>& chosen);
+    // The same for a robot action's effects (§5, "Robot turn").
+    bool action_alignment(std::uint32_t call, const std::vector<ir::Value>& truth,
+                          const std::vector<ir::Value>& belief, std::vector<ir::InstanceId>& chosen);
 
     // ---- steps (§4)
     struct StepRec {
@@ -210,9 +214,58 @@ private:
     Policy build_policy(std::uint32_t root_link, std::uint32_t root_state);
     Step make_step(const StepRec& step) const;
 
+    // ---- the 2023 rules (planning.md §9), in search_2023.cpp
+    // Branch counts from the root (§9.3.1).
+    struct Counts {
+        std::uint32_t com = 0, human_wait = 0, length = 0, delay = 0;
+        void add(const StepRec& step);
+        Metrics metrics() const;
+    };
+    // What a terminal link (success, failure, choice) carries under 2023: the metrics of the
+    // branch(es) through it, and for a success whether the human's belief still diverges there.
+    struct TerminalExtra {
+        bool set = false;
+        bool diverges = false;
+        Metrics metrics;
+    };
+    struct Head2023 {
+        std::uint32_t link = 0;
+        bool direct_failure = false;
+        Metrics metrics;
+    };
+    // One turn on the depth-first path of the 2023 search (a tree: see search_2023.cpp).
+    struct Frame2023 {
+        std::uint32_t state = 0;
+        bool delaying = false;           // §9.4 D4: the branch is postponing the robot's action
+        bool children_delaying = false;  // its own alternatives go on delaying (D5: not at a choice)
+        Key key{};                       // at the start of the turn
+        Key turn_key{};                  // after the turn's communications
+        std::uint32_t pre_begin = 0, pre_end = 0;      // the turn's communications, in pre_stack_
+        std::int32_t pre_failure = -1;
+        std::uint32_t edges_begin = 0, edges_end = 0;  // its own alternatives, in edge_stack_
+        std::vector<Edge> delay_edges;                 // D3: its DELAY alternatives, in request order
+        std::vector<std::uint32_t> delay_for;          // ... the own alternative each one postpones
+        std::vector<std::uint8_t> delay_abandoned;     // ... D6
+        std::size_t log_mark = 0;        // request_log_'s size when its current DELAY alternative began
+        std::uint32_t next = 0;
+        std::uint32_t heads_begin = 0;
+        Counts after_pre;                // counts from the root through the turn's communications
+    };
+    std::string invalid_2023_options() const;
+    std::uint32_t search_2023(std::uint32_t root);
+    bool push_2023(std::uint32_t state, bool delaying, const Counts& counts);
+    void robot_turn_2023(const Key& key, Frame2023& frame);
+    void request_delay_2023();
+    void abandon_delay_2023();
+    std::pair<std::uint32_t, Metrics> finish_frame_2023(Frame2023& frame);
+    std::uint32_t terminal_2023(Link::Kind kind, std::uint32_t ref, bool solved, const Metrics& metrics, bool diverges);
+    void summarise_2023(Policy& policy) const;
+    std::size_t bytes_2023() const;
+
     // ---- limits
     void tick();
     void check_limits();
+    void count_node();  // one more search node, within --max-nodes (and the other limits now and then)
 
     const ir::Domain& domain_;
     const ir::Problem& problem_;
@@ -253,6 +306,15 @@ private:
     std::vector<RefineFrame> method_frames_;
     std::vector<ir::InstanceId> chosen_;
     std::vector<std::uint32_t> subtask_calls_;
+
+    // The 2023 search's path and results (search_2023.cpp).
+    std::vector<Frame2023> frames_2023_;
+    std::vector<StepRec> pre_stack_;
+    std::vector<Head2023> heads_2023_;
+    std::unordered_set<std::uint64_t> on_path_2023_;  // (state << 1 | delaying) of the turns on the path
+    std::vector<std::uint32_t> request_log_;         // the frame each DELAY request went to, in order
+    std::vector<TerminalExtra> terminal_extra_;      // by link id
+    Key root_key_2023_{};
 
     std::uint64_t nodes_ = 0;
     std::uint64_t work_ = 0;

@@ -1,0 +1,454 @@
+// The 2023 rules of the search (planning.md §9): communication on the robot's turn before its
+// alternatives split, the choice kinds of §9.2, metric-based robot choices (§9.3) and delay
+// (§9.4), behind PlanOptions::semantics == Semantics::v2023.
+//
+// The 2022 search (search.cpp) shares the result of a state between every branch that reaches it
+// (a DAG). This one explores the joint tree as a tree, without sharing results, for two reasons:
+// the metrics of §9.3 are counted from the root, so a state's value depends on how it was
+// reached (and the human-kind means in binary64 must be taken over the whole branches, in child
+// order, to give the reference's numbers exactly), and under delay a turn's DELAY alternatives
+// and whether a branch is delaying depend on the branch's history (D1–D3 walk back along it).
+// States are still interned (ids), and a state met again on its own path is a LOOP as in §4.
+// The cost is a tree as large as the number of branches, which the node, time and memory limits
+// bound as in 2022.
+//
+// The tree reuses the 2022 machinery: the human's turn (`human_turn`, §5, unchanged), taking an
+// alternative (`take_*_alternative`), the chains of links and `build_policy`. What is new: the
+// robot's turn (`robot_turn_2023`), the path of `Frame2023`s with each turn's communications and
+// DELAY alternatives, and the metrics kept per head and per terminal link (`terminal_extra_`).
+#include "planner/search.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace hatp::planner {
+
+using ir::Value;
+
+namespace {
+
+std::uint64_t path_key(std::uint32_t state, bool delaying) {
+    return (static_cast<std::uint64_t>(state) << 1) | (delaying ? 1U : 0U);
+}
+
+// §9.3.3: `a` dominates `b` on (com, human_wait): no worse in both, better in one.
+bool dominates(const Metrics& a, const Metrics& b) {
+    return a.com <= b.com && a.human_wait <= b.human_wait && (a.com < b.com || a.human_wait < b.human_wait);
+}
+
+} // namespace
+
+void Search::Counts::add(const StepRec& step) {
+    if (step.kind == StepKind::communicate) {
+        ++com;
+        return;
+    }
+    ++length;  // actions, WAIT, IDLE and DELAY
+    if (step.kind == StepKind::wait && step.agent == ir::human) ++human_wait;
+    if (step.kind == StepKind::delay) ++delay;
+}
+
+Metrics Search::Counts::metrics() const {
+    return Metrics{static_cast<double>(com), static_cast<double>(human_wait), static_cast<double>(length),
+                   static_cast<double>(delay)};
+}
+
+std::string Search::invalid_2023_options() const {
+    if (options_.delay && options_.semantics != Semantics::v2023)
+        return "delay requires the 2023 rules (Semantics::v2023)";
+    if (options_.semantics == Semantics::v2023 && !observed_)
+        return "the 2023 rules apply to the observed belief model only";
+    return {};
+}
+
+std::size_t Search::bytes_2023() const {
+    return frames_2023_.capacity() * sizeof(Frame2023) + pre_stack_.capacity() * sizeof(StepRec) +
+           heads_2023_.capacity() * sizeof(Head2023) + on_path_2023_.size() * 4 * sizeof(std::uint64_t) +
+           request_log_.capacity() * sizeof(std::uint32_t) + terminal_extra_.capacity() * sizeof(TerminalExtra);
+}
+
+std::uint32_t Search::terminal_2023(Link::Kind kind, std::uint32_t ref, bool solved, const Metrics& metrics,
+                                    bool diverges) {
+    const std::uint32_t link = terminal_link(kind, ref, solved);
+    if (terminal_extra_.size() <= link) terminal_extra_.resize(link + 1);
+    terminal_extra_[link] = TerminalExtra{true, diverges, metrics};
+    return link;
+}
+
+// §9.1: the robot refines in the truth; while the action of some alternative has effects that
+// differ in the human's belief, the first such alternative's smallest communication is made, as
+// a step shared by every alternative of the turn (the frame's communications). The truth, and
+// with it the robot's refinement, does not change with a communication, so "starting the turn
+// again" re-checks the same alternatives against the aligned belief.
+void Search::robot_turn_2023(const Key& key, Frame2023& frame) {
+    load_vector(key.truth, truth_);
+    load_vector(key.belief, belief_);
+    Key current = key;
+    frame.turn_key = key;
+    try {
+        refine(ir::robot, truth_, key.agenda[ir::robot], key.agenda[ir::human] == empty_list_, alts_believed_);
+        if (observed_ && options_.communicate) {
+            for (;;) {
+                std::int64_t differing = -1;
+                for (const Alt& alt : alts_believed_)
+                    if (alt.kind == AltKind::action && effects_differ(head(alt.list), truth_, belief_)) {
+                        differing = head(alt.list);
+                        break;
+                    }
+                if (differing < 0) break;
+                const auto call = static_cast<std::uint32_t>(differing);
+                const bool found = action_alignment(call, truth_, belief_, chosen_);
+                if (!found) {
+                    failures_.push_back(FailureRec{FailureKind::UNRESOLVED, step_text(ir::robot, call),
+                                                   "the effects of `" + call_text(call) +
+                                                       "` differ in the human's belief, and no communication can "
+                                                       "align them"});
+                    frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+                    return;
+                }
+                pre_stack_.push_back(communication(chosen_, truth_, belief_));
+                current.belief = pre_stack_.back().belief;
+                current.inactive[ir::robot] = 0;  // a communication is a robot step that is neither WAIT nor IDLE
+            }
+        }
+    } catch (const RuntimeError& e) {
+        failures_.push_back(FailureRec{FailureKind::ERROR, "R", e.message});
+        frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+        return;
+    }
+    frame.turn_key = current;
+    // No alternative's effects differ any more: taking one never communicates.
+    edge_stack_.resize(frame.edges_begin + alts_believed_.size());
+    for (std::size_t k = 0; k < alts_believed_.size(); ++k)
+        take_robot_alternative(current, alts_believed_[k], edge_stack_[frame.edges_begin + k]);
+}
+
+// Expands a turn and puts it on the path; false when it is a delaying robot turn with nothing
+// left for the human to do (D4: the DELAY alternative is abandoned), in which case nothing was
+// pushed.
+bool Search::push_2023(std::uint32_t state, bool delaying, const Counts& counts) {
+    const Key key = decode(state);
+    if (delaying) {
+        load_vector(key.truth, truth_);
+        if (copresent(truth_)) delaying = false;  // D4
+    }
+    if (delaying && key.turn == ir::robot && key.agenda[ir::human] == empty_list_) return false;
+    count_node();
+
+    Frame2023 frame;
+    frame.state = state;
+    frame.delaying = delaying;
+    frame.key = key;
+    frame.turn_key = key;
+    frame.pre_begin = static_cast<std::uint32_t>(pre_stack_.size());
+    frame.edges_begin = static_cast<std::uint32_t>(edge_stack_.size());
+    frame.heads_begin = static_cast<std::uint32_t>(heads_2023_.size());
+    if (delaying && key.turn == ir::robot) {
+        // D4: another DELAY, then the human's turn, still delaying.
+        Edge edge;
+        StepRec& step = edge.steps[0];
+        step.agent = ir::robot;
+        step.kind = StepKind::delay;
+        step.cost = domain_.delay_cost;
+        step.truth = key.truth;
+        step.belief = key.belief;
+        edge.step_count = 1;
+        Key next = key;
+        next.turn = ir::human;
+        next.inactive[ir::robot] = 0;  // a DELAY is neither WAIT nor IDLE (§9.4 D3)
+        edge.outcome = Outcome::child;
+        edge.target = intern_state(next);
+        edge_stack_.push_back(edge);
+    } else if (key.turn == ir::human) {
+        Expansion expansion;
+        expansion.edges_begin = expansion.edges_end = frame.edges_begin;
+        human_turn(key, expansion);
+        if (expansion.pre_failure >= 0) {
+            frame.pre_failure = expansion.pre_failure;
+        } else if (expansion.has_pre_step) {
+            pre_stack_.push_back(expansion.pre_step);
+            frame.turn_key.belief = expansion.pre_step.belief;
+            frame.turn_key.inactive[ir::robot] = 0;
+        }
+    } else {
+        robot_turn_2023(key, frame);
+    }
+    frame.pre_end = static_cast<std::uint32_t>(pre_stack_.size());
+    frame.edges_end = static_cast<std::uint32_t>(edge_stack_.size());
+    frame.children_delaying = delaying && frame.edges_end - frame.edges_begin == 1;  // D5
+    frame.after_pre = counts;
+    for (auto p = frame.pre_begin; p < frame.pre_end; ++p) frame.after_pre.add(pre_stack_[p]);
+    frames_2023_.push_back(std::move(frame));
+    on_path_2023_.insert(path_key(state, delaying));
+    if (options_.delay) request_delay_2023();
+    return true;
+}
+
+// D1–D3, after the communications of the turn on top of the path.
+void Search::request_delay_2023() {
+    const std::size_t top = frames_2023_.size() - 1;
+    const Frame2023& turn = frames_2023_[top];
+    if (turn.pre_end == turn.pre_begin) return;
+    const StepRec& last = pre_stack_[turn.pre_end - 1];
+    if (last.payload_end - last.payload_begin != 1) return;
+    const auto instance = static_cast<std::size_t>(payloads_[last.payload_begin].first);
+    const auto& attribute = domain_.attributes[static_cast<std::size_t>(domain_.instances[instance].attribute)];
+    if (attribute.observability != ir::Observability::inferable) return;
+    // The pair (B[i], W[i]) just before that communication.
+    const bool first = turn.pre_end - 1 == turn.pre_begin;
+    const std::uint32_t before_truth = first ? turn.key.truth : pre_stack_[turn.pre_end - 2].truth;
+    const std::uint32_t before_belief = first ? turn.key.belief : pre_stack_[turn.pre_end - 2].belief;
+    const Value believed = vectors_.get(before_belief)[instance];
+    const Value true_value = vectors_.get(before_truth)[instance];
+    if (believed == true_value) return;
+    if (vectors_.get(root_key_2023_.belief)[instance] == believed &&
+        vectors_.get(root_key_2023_.truth)[instance] == true_value)
+        return;
+    auto pair_holds = [&](std::uint32_t truth, std::uint32_t belief) {
+        return vectors_.get(belief)[instance] == believed && vectors_.get(truth)[instance] == true_value;
+    };
+    // D2: walk back along the branch, turn by turn: each turn's communications, then the step of
+    // the alternative it is following (none for the top turn, whose last communication we start
+    // before). The state before a step is the one after the step before it, or the turn's start.
+    std::vector<const StepRec*> steps;
+    for (std::size_t f = top + 1; f-- > 0;) {
+        const Frame2023& frame = frames_2023_[f];
+        steps.clear();
+        const std::uint32_t pre_limit = f == top ? turn.pre_end - 1 : frame.pre_end;
+        for (auto p = frame.pre_begin; p < pre_limit; ++p) steps.push_back(&pre_stack_[p]);
+        const std::size_t own = frame.edges_end - frame.edges_begin;
+        const Edge* edge = nullptr;
+        if (f != top) {
+            edge = frame.next < own ? &edge_stack_[frame.edges_begin + frame.next] : &frame.delay_edges[frame.next - own];
+            for (std::size_t k = 0; k < edge->step_count; ++k) steps.push_back(&edge->steps[k]);
+        }
+        for (std::size_t k = steps.size(); k-- > 0;) {
+            const std::uint32_t truth = k == 0 ? frame.key.truth : steps[k - 1]->truth;
+            const std::uint32_t belief = k == 0 ? frame.key.belief : steps[k - 1]->belief;
+            if (pair_holds(truth, belief)) continue;
+            // The creating step: only a robot action, done as one of this turn's own alternatives,
+            // gets a DELAY alternative.
+            const StepRec& created = *steps[k];
+            if (created.kind != StepKind::action || created.agent != ir::robot || edge == nullptr ||
+                frame.next >= own || frame.key.turn != ir::robot)
+                return;
+            Frame2023& target = frames_2023_[f];
+            const std::uint32_t alternative = target.next;
+            if (std::find(target.delay_for.begin(), target.delay_for.end(), alternative) != target.delay_for.end())
+                return;  // D3: one DELAY alternative per alternative
+            // D3: from the state before the action (after the turn's communications), the human's
+            // agenda after it, the robot's agenda after it with the action put back in front.
+            const Key after = decode(edge->target);
+            Key next = target.turn_key;
+            next.agenda[ir::robot] = cons(created.call, after.agenda[ir::robot]);
+            next.agenda[ir::human] = after.agenda[ir::human];
+            next.turn = ir::human;
+            next.inactive[ir::robot] = 0;
+            Edge delay;
+            StepRec& step = delay.steps[0];
+            step.agent = ir::robot;
+            step.kind = StepKind::delay;
+            step.cost = domain_.delay_cost;
+            step.truth = target.turn_key.truth;
+            step.belief = target.turn_key.belief;
+            delay.step_count = 1;
+            delay.outcome = Outcome::child;
+            delay.target = intern_state(next);
+            target.delay_edges.push_back(delay);
+            target.delay_for.push_back(alternative);
+            target.delay_abandoned.push_back(0);
+            request_log_.push_back(static_cast<std::uint32_t>(f));
+            return;
+        }
+    }
+    // The pair has held since the start: no creating step.
+}
+
+// D6: the delaying branch met a robot turn with nothing left for the human to do. Its DELAY
+// alternative is removed as if it had never been added: the delaying turns above it are popped
+// (a delaying branch has no choice, so they hold no finished alternative), and the DELAY
+// requests made from inside it are withdrawn.
+void Search::abandon_delay_2023() {
+    std::size_t owner = frames_2023_.size();
+    while (owner-- > 0) {
+        const Frame2023& frame = frames_2023_[owner];
+        if (frame.next >= frame.edges_end - frame.edges_begin) break;
+    }
+    while (frames_2023_.size() > owner + 1) {
+        const Frame2023& frame = frames_2023_.back();
+        on_path_2023_.erase(path_key(frame.state, frame.delaying));
+        edge_stack_.resize(frame.edges_begin);
+        pre_stack_.resize(frame.pre_begin);
+        heads_2023_.resize(frame.heads_begin);
+        frames_2023_.pop_back();
+    }
+    Frame2023& turn = frames_2023_[owner];
+    while (request_log_.size() > turn.log_mark) {
+        const std::uint32_t f = request_log_.back();
+        request_log_.pop_back();
+        if (f > owner) continue;
+        Frame2023& requested = frames_2023_[f];
+        requested.delay_edges.pop_back();
+        requested.delay_for.pop_back();
+        requested.delay_abandoned.pop_back();
+    }
+    turn.delay_abandoned[turn.next - (turn.edges_end - turn.edges_begin)] = 1;
+    ++turn.next;
+}
+
+std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
+    const Head2023* heads = heads_2023_.data() + frame.heads_begin;
+    const std::size_t count = heads_2023_.size() - frame.heads_begin;
+    const std::size_t own = frame.edges_end - frame.edges_begin;
+    std::uint32_t head_link = 0;
+    Metrics metrics = frame.after_pre.metrics();
+    if (frame.pre_failure >= 0) {
+        head_link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(frame.pre_failure), false, metrics,
+                                  false);
+    } else if (count == 0) {
+        failures_.push_back(FailureRec{FailureKind::ERROR, "", "no alternative to refine"});
+        head_link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false,
+                                  metrics, false);
+    } else if (count == 1) {
+        head_link = heads[0].link;
+        metrics = heads[0].metrics;
+    } else {
+        // §9.2: a robot choice when the robot acts and the turn did not start with a
+        // communication, or when a single own alternative received DELAY alternatives (D7).
+        const bool robot_choice =
+            frame.key.turn == ir::robot && (frame.pre_end == frame.pre_begin || own == 1);
+        ChoiceRec choice;
+        choice.kind = robot_choice ? ChoiceKind::robot : ChoiceKind::human;
+        for (std::size_t k = 0; k < count; ++k) choice.heads.push_back(heads[k].link);
+        Link link;
+        link.kind = Link::Kind::choice;
+        if (robot_choice) {
+            // §9.3.3: the first solved child, replaced by each later solved child that dominates
+            // it; with none solved, the same over every child (and nothing is selected).
+            std::int32_t best = -1, fallback = 0;
+            for (std::size_t k = 0; k < count; ++k) {
+                if (k > 0 && dominates(heads[k].metrics, heads[fallback].metrics)) fallback = static_cast<std::int32_t>(k);
+                if (!links_[heads[k].link].solved) continue;
+                if (best < 0 || dominates(heads[k].metrics, heads[best].metrics)) best = static_cast<std::int32_t>(k);
+            }
+            choice.selected = best;
+            const std::size_t pick = static_cast<std::size_t>(best >= 0 ? best : fallback);
+            link.solved = best >= 0;
+            link.value = links_[heads[pick].link].value;
+            metrics = heads[pick].metrics;
+        } else {
+            // §9.3.2: means in child order, in binary64.
+            double value = 0;
+            Metrics sum;
+            link.solved = true;
+            for (std::size_t k = 0; k < count; ++k) {
+                value += links_[heads[k].link].value;
+                sum.com += heads[k].metrics.com;
+                sum.human_wait += heads[k].metrics.human_wait;
+                sum.length += heads[k].metrics.length;
+                sum.delay += heads[k].metrics.delay;
+                link.solved = link.solved && links_[heads[k].link].solved;
+            }
+            const auto n = static_cast<double>(count);
+            link.value = value / n;
+            metrics = Metrics{sum.com / n, sum.human_wait / n, sum.length / n, sum.delay / n};
+        }
+        if (!link.solved) {
+            // As in 2022: a failure on an alternative's own first step first, then deeper ones.
+            for (std::size_t k = 0; k < count && link.first_failure < 0; ++k)
+                if (heads[k].direct_failure) link.first_failure = links_[heads[k].link].first_failure;
+            for (std::size_t k = 0; k < count && link.first_failure < 0; ++k)
+                if (!links_[heads[k].link].solved) link.first_failure = links_[heads[k].link].first_failure;
+        }
+        choices_.push_back(std::move(choice));
+        link.ref = static_cast<std::uint32_t>(choices_.size() - 1);
+        links_.push_back(link);
+        head_link = static_cast<std::uint32_t>(links_.size() - 1);
+        if (terminal_extra_.size() <= head_link) terminal_extra_.resize(head_link + 1);
+        terminal_extra_[head_link] = TerminalExtra{true, false, metrics};
+    }
+    for (auto p = frame.pre_end; p-- > frame.pre_begin;) head_link = step_link(pre_stack_[p], head_link);
+    return {head_link, metrics};
+}
+
+std::uint32_t Search::search_2023(std::uint32_t root) {
+    root_key_2023_ = decode(root);
+    const std::size_t edges_base = edge_stack_.size();
+    try {
+        push_2023(root, false, Counts{});
+        std::uint32_t finished = 0;
+        while (!frames_2023_.empty()) {
+            Frame2023& frame = frames_2023_.back();
+            const std::size_t own = frame.edges_end - frame.edges_begin;
+            const std::size_t total = own + frame.delay_edges.size();
+            if (frame.pre_failure < 0 && frame.next < total) {
+                const bool is_delay = frame.next >= own;
+                if (is_delay) frame.log_mark = request_log_.size();
+                // A copy: pushing the child may move the frames and the edge stack.
+                const Edge edge = is_delay ? frame.delay_edges[frame.next - own] : edge_stack_[frame.edges_begin + frame.next];
+                Counts counts = frame.after_pre;
+                for (std::size_t k = 0; k < edge.step_count; ++k) counts.add(edge.steps[k]);
+                if (edge.outcome == Outcome::child) {
+                    const bool child_delaying = is_delay || frame.children_delaying;
+                    if (on_path_2023_.count(path_key(edge.target, child_delaying)) != 0) {
+                        failures_.push_back(
+                            FailureRec{FailureKind::LOOP, edge.step_count ? make_step(edge.steps[edge.step_count - 1]).text() : "",
+                                       "the branch comes back to a state already on its path"});
+                        const std::uint32_t leaf = terminal_2023(
+                            Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false, counts.metrics(), false);
+                        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, counts.metrics()});
+                        ++frame.next;
+                    } else if (!push_2023(edge.target, child_delaying, counts)) {
+                        abandon_delay_2023();
+                    }
+                    continue;
+                }
+                const bool success = edge.outcome == Outcome::success;
+                const bool diverges = success && frame.turn_key.truth != frame.turn_key.belief;
+                const std::uint32_t leaf = success ? terminal_2023(Link::Kind::success, 0, true, counts.metrics(), diverges)
+                                                   : terminal_2023(Link::Kind::failure, edge.target, false, counts.metrics(), false);
+                heads_2023_.push_back(Head2023{edge_chain(edge, leaf), !success, counts.metrics()});
+                ++frame.next;
+                continue;
+            }
+            // Every alternative, its DELAY alternatives included, is evaluated.
+            const auto [result, metrics] = finish_frame_2023(frame);
+            on_path_2023_.erase(path_key(frame.state, frame.delaying));
+            edge_stack_.resize(frame.edges_begin);
+            pre_stack_.resize(frame.pre_begin);
+            heads_2023_.resize(frame.heads_begin);
+            frames_2023_.pop_back();
+            finished = result;
+            if (!frames_2023_.empty()) {
+                Frame2023& parent = frames_2023_.back();
+                const std::size_t parent_own = parent.edges_end - parent.edges_begin;
+                const Edge& edge = parent.next < parent_own ? edge_stack_[parent.edges_begin + parent.next]
+                                                            : parent.delay_edges[parent.next - parent_own];
+                heads_2023_.push_back(Head2023{edge_chain(edge, result), false, metrics});
+                ++parent.next;
+            }
+        }
+        request_log_.clear();
+        return finished;
+    } catch (...) {
+        // Leave nothing half-built for a later search of the same Search (the stepper's).
+        frames_2023_.clear();
+        pre_stack_.clear();
+        heads_2023_.clear();
+        on_path_2023_.clear();
+        request_log_.clear();
+        edge_stack_.resize(edges_base);
+        throw;
+    }
+}
+
+void Search::summarise_2023(Policy& policy) const {
+    if (policy.nodes.empty()) return;
+    policy.metrics = policy.nodes[policy.root].metrics;
+    if (!policy.metrics) return;
+    policy.communicates = policy.metrics->com > 0;
+    policy.human_waits = policy.metrics->human_wait > 0;
+    policy.delayed = policy.metrics->delay > 0;
+}
+
+} // namespace hatp::planner

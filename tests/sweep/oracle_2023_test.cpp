@@ -1,0 +1,336 @@
+// The RO-MAN 2023 results, problem by problem: the 2023 cooking and box sweeps with the 2023
+// rules (planning.md §9), without and with delay, against the reference's stored results
+// (../shared/oracle/2023/*.tsv); and the 2022 examples under the 2023 rules without delay
+// against the 2022 reference (../shared/oracle/*.tsv), in every observed column.
+//
+// Per problem we compare the dimension values (the numbering), the outcome, `com`, `h_wait`,
+// `delayed`, `non_rel_div`, the root's metrics (numerically), the policy's branches and every
+// branch of the whole tree, each as a list in tree order and as a multiset, after translating
+// the reference's names to the examples' names.
+#include "sweep_support.hpp"
+
+#include "api/domain_impl.hpp"
+#include "api/sweep.hpp"
+#include "planner/planner.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace {
+
+using sweep_test::split;
+
+struct Vocabulary {
+    std::map<std::string, std::string> names;       // attributes and actions
+    std::map<std::string, std::string> dimensions;  // reference column -> our sweep header
+};
+
+Vocabulary cooking_vocabulary() {
+    Vocabulary v;
+    v.names = {{"at_robot", "at(robot)"},     {"at_human", "at(human)"}, {"at_pasta", "pasta_at"},
+               {"salt_added", "salt_in_pot"}, {"pot_fire", "stove"},     {"turn_on_pot_fire", "turn_on_stove"}};
+    v.dimensions = {{"at_robot", "at(robot)"},
+                    {"at_human", "at(human)"},
+                    {"at_pasta", "pasta_at"},
+                    {"salt_added", "salt_in_pot"},
+                    {"pot_fire", "stove"},
+                    {"h_at_pasta", "belief human pasta_at"},
+                    {"h_salt_added", "belief human salt_in_pot"},
+                    {"h_pot_fire", "belief human stove"},
+                    {"starting_agent", "first"}};
+    return v;
+}
+
+Vocabulary box_vocabulary(bool inert_dimensions) {
+    Vocabulary v;
+    v.names = {{"nb_bucket", "bucket"}, {"at_bucket", "bucket_at"}};
+    for (const std::string box : {"box1", "box2", "box3"}) {
+        v.names["nb_" + box] = "balls(" + box + ")";
+        v.names["stick_" + box] = "sticker(" + box + ")";
+        v.names[box + "_sent"] = "sent(" + box + ")";
+    }
+    v.dimensions = {{"nb_bucket", "bucket"},
+                    {"nb_box1", "balls(box1)"},
+                    {"nb_box2", "balls(box2)"},
+                    {"stick_box1", "sticker(box1)"},
+                    {"h_stick_box1", "belief human sticker(box1)"},
+                    {"h_nb_box1", "belief human balls(box1)"},
+                    {"starting_agent", "first"}};
+    if (inert_dimensions) {
+        v.dimensions["nb_ball"] = "ball_setting";
+        v.dimensions["h_nb_box2"] = "box2_belief_setting";
+    }
+    return v;
+}
+
+std::string translate_name(const Vocabulary& v, const std::string& name) {
+    const auto found = v.names.find(name);
+    return found == v.names.end() ? name : found->second;
+}
+
+std::string translate_value(const std::string& value) {
+    if (value == "True") return "true";
+    if (value == "False") return "false";
+    return value;
+}
+
+std::string translate_step(const Vocabulary& v, const std::string& step) {
+    const std::string com = "R:COM(";
+    if (step.rfind(com, 0) == 0 && step.back() == ')') {
+        std::string out = com;
+        const std::vector<std::string> items = split(step.substr(com.size(), step.size() - com.size() - 1), ",");
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            const std::size_t eq = items[i].find('=');
+            if (i > 0) out += ",";
+            out += translate_name(v, items[i].substr(0, eq)) + "=" + translate_value(items[i].substr(eq + 1));
+        }
+        return out + ")";
+    }
+    const std::size_t colon = step.find(':');
+    const std::size_t open = step.find('(');
+    if (colon == std::string::npos || open == std::string::npos) return step;
+    return step.substr(0, colon + 1) + translate_name(v, step.substr(colon + 1, open - colon - 1)) + step.substr(open);
+}
+
+// The branches of a cell, in the cell's order.
+std::vector<std::string> translate_plans(const Vocabulary& v, const std::string& cell) {
+    std::vector<std::string> branches;
+    for (const std::string& branch : split(cell, " / ")) {
+        std::string out;
+        for (const std::string& step : split(branch, " ")) {
+            if (!out.empty()) out += " ";
+            out += translate_step(v, step);
+        }
+        branches.push_back(out);
+    }
+    return branches;
+}
+
+std::vector<std::string> sorted(std::vector<std::string> plans) {
+    std::sort(plans.begin(), plans.end());
+    return plans;
+}
+
+std::string joined(const std::vector<std::string>& plans) {
+    std::string out;
+    for (const std::string& plan : plans) out += "\n      " + plan;
+    return out;
+}
+
+// Every branch of the whole tree (every child of every choice, selected or not), in tree order.
+std::vector<std::string> whole_tree(const hatp::Policy& policy) {
+    std::vector<std::string> out;
+    if (policy.nodes.empty()) return out;
+    struct Item {
+        std::uint32_t node;
+        std::string prefix;
+    };
+    std::vector<Item> stack{{policy.root, ""}};
+    while (!stack.empty()) {
+        Item item = std::move(stack.back());
+        stack.pop_back();
+        const hatp::PolicyNode& node = policy.nodes[item.node];
+        for (const hatp::Step& step : node.steps) {
+            if (!item.prefix.empty()) item.prefix += ' ';
+            item.prefix += step.text();
+        }
+        if (node.children.empty()) {
+            out.push_back(item.prefix);
+            continue;
+        }
+        for (std::size_t k = node.children.size(); k-- > 0;) stack.push_back(Item{node.children[k], item.prefix});
+    }
+    return out;
+}
+
+// `(1, 0, 15, 0)` or `(0.5, 0.0, 5.25, 0.0)`.
+std::optional<std::vector<double>> parse_metrics(const std::string& cell) {
+    if (cell.size() < 2 || cell.front() != '(' || cell.back() != ')') return std::nullopt;
+    std::vector<double> values;
+    for (const std::string& item : split(cell.substr(1, cell.size() - 2), ",")) values.push_back(std::stod(item));
+    if (values.size() != 4) return std::nullopt;
+    return values;
+}
+
+std::string metrics_text(const std::optional<hatp::Metrics>& m) {
+    if (!m) return "none";
+    return "(" + std::to_string(m->com) + ", " + std::to_string(m->human_wait) + ", " + std::to_string(m->length) +
+           ", " + std::to_string(m->delay) + ")";
+}
+
+std::string bit(bool value) { return value ? "1" : "0"; }
+
+void compare_dimensions(const hatp::SweepResult& result, const hatp::SweepRow& row, const sweep_test::Table& oracle,
+                        std::size_t r, const Vocabulary& vocabulary, std::vector<std::string>& differences) {
+    const std::string where = "problem " + std::to_string(r) + ": ";
+    if (oracle.cell(r, "n") != std::to_string(row.index)) differences.push_back(where + "numbering differs");
+    for (std::size_t d = 0; d < result.dimension_headers.size(); ++d) {
+        std::string reference_column;
+        for (const auto& [column, header] : vocabulary.dimensions)
+            if (header == result.dimension_headers[d]) reference_column = column;
+        const std::string expected = translate_value(oracle.cell(r, reference_column));
+        if (reference_column.empty() || expected != row.dimension_values[d])
+            differences.push_back(where + result.dimension_headers[d] + " = " + row.dimension_values[d] +
+                                  ", reference " + reference_column + " = " + expected);
+    }
+}
+
+struct Agreement {
+    std::vector<std::string> differences;
+    std::size_t rows = 0;
+    std::size_t agreeing_rows = 0;
+};
+
+Agreement compare_2023(const std::string& example, const std::string& oracle_file, const Vocabulary& vocabulary,
+                       bool delay) {
+    Agreement agreement;
+    auto& differences = agreement.differences;
+    const auto oracle_text = sweep_test::read_text(sweep_test::oracle_path(oracle_file));
+    if (!oracle_text) return agreement;
+    const sweep_test::Table oracle = sweep_test::parse_tsv(*oracle_text);
+
+    const sweep_test::LoadedExample loaded = sweep_test::load_example(example);
+    INFO(loaded.errors);
+    REQUIRE(loaded.domain);
+    hatp::SweepOptions options;
+    options.models = {hatp::BeliefModel::observed};
+    options.semantics = hatp::Semantics::v2023;
+    options.delay = delay;
+    options.jobs = 2;
+    const hatp::SweepResult result = loaded.domain->sweep("paper", options);
+    REQUIRE(result.rows.size() == oracle.rows.size());
+    agreement.rows = result.rows.size();
+
+    const hatp::Domain::Impl& impl = loaded.domain->impl();
+    const hatp::ir::Sweep& sweep = impl.ir->sweeps[static_cast<std::size_t>(impl.sweep_index("paper"))];
+    hatp::PlanOptions plan_options;
+    plan_options.semantics = hatp::Semantics::v2023;
+    plan_options.delay = delay;
+
+    for (std::size_t r = 0; r < oracle.rows.size(); ++r) {
+        const std::size_t before = differences.size();
+        const hatp::SweepRow& row = result.rows[r];
+        const std::string where = "problem " + std::to_string(r) + ": ";
+        compare_dimensions(result, row, oracle, r, vocabulary, differences);
+        const hatp::SweepRow::Outcome& outcome = row.outcomes[0];
+        if (outcome.result != oracle.cell(r, "success"))
+            differences.push_back(where + "outcome " + outcome.result + ", reference " + oracle.cell(r, "success"));
+        const std::pair<const char*, bool> flags[] = {{"com", outcome.communicates},
+                                                      {"h_wait", outcome.human_waits},
+                                                      {"delayed", outcome.delayed},
+                                                      {"non_rel_div", outcome.non_rel_div}};
+        for (const auto& [column, value] : flags)
+            if (bit(value) != oracle.cell(r, column))
+                differences.push_back(where + column + " " + bit(value) + ", reference " + oracle.cell(r, column));
+        const auto expected_metrics = parse_metrics(oracle.cell(r, "metrics"));
+        const auto& m = outcome.metrics;
+        if (!expected_metrics || !m ||
+            std::fabs(m->com - (*expected_metrics)[0]) > 1e-9 || std::fabs(m->human_wait - (*expected_metrics)[1]) > 1e-9 ||
+            std::fabs(m->length - (*expected_metrics)[2]) > 1e-9 || std::fabs(m->delay - (*expected_metrics)[3]) > 1e-9)
+            differences.push_back(where + "metrics " + metrics_text(m) + ", reference " + oracle.cell(r, "metrics"));
+
+        const auto expected_policy = translate_plans(vocabulary, oracle.cell(r, "policy"));
+        if (outcome.plans != expected_policy)
+            differences.push_back(where + std::string(sorted(outcome.plans) == sorted(expected_policy)
+                                                          ? "policy in another order"
+                                                          : "policy differs") +
+                                  ":\n    ours:" + joined(outcome.plans) + "\n    reference:" + joined(expected_policy));
+
+        const hatp::Policy policy = hatp::planner::plan(*impl.ir, hatp::sweeps::instantiate(*impl.ir, sweep, row.index),
+                                                        plan_options, impl.functions);
+        const auto tree = whole_tree(policy);
+        const auto expected_tree = translate_plans(vocabulary, oracle.cell(r, "plans"));
+        if (tree != expected_tree)
+            differences.push_back(where + std::string(sorted(tree) == sorted(expected_tree) ? "tree in another order"
+                                                                                              : "tree differs") +
+                                  ":\n    ours:" + joined(tree) + "\n    reference:" + joined(expected_tree));
+        if (differences.size() == before) ++agreement.agreeing_rows;
+    }
+    return agreement;
+}
+
+void check_2023(const std::string& example, const std::string& oracle_file, const Vocabulary& vocabulary, bool delay) {
+    if (!sweep_test::read_text(sweep_test::oracle_path(oracle_file))) {
+        WARN("skipped: the reference results " << sweep_test::oracle_path(oracle_file) << " are not present");
+        return;
+    }
+    const Agreement agreement = compare_2023(example, oracle_file, vocabulary, delay);
+    std::string report;
+    for (std::size_t i = 0; i < agreement.differences.size() && i < 30; ++i) report += agreement.differences[i] + "\n";
+    INFO(agreement.agreeing_rows << "/" << agreement.rows << " rows agree; " << agreement.differences.size()
+                                 << " differences from the reference:\n"
+                                 << report);
+    CHECK(agreement.rows == 512);
+    CHECK(agreement.differences.empty());
+}
+
+// The 2022 examples under the 2023 rules without delay: every observed column of the 2022
+// reference (outcome, communication, human wait, plans as multisets).
+void check_2022_oracle_under_2023(const std::string& example, const std::string& oracle_file,
+                                  const Vocabulary& vocabulary) {
+    const auto oracle_text = sweep_test::read_text(sweep_test::oracle_path(oracle_file));
+    if (!oracle_text) {
+        WARN("skipped: the reference results " << sweep_test::oracle_path(oracle_file) << " are not present");
+        return;
+    }
+    const sweep_test::Table oracle = sweep_test::parse_tsv(*oracle_text);
+    const sweep_test::LoadedExample loaded = sweep_test::load_example(example);
+    INFO(loaded.errors);
+    REQUIRE(loaded.domain);
+    hatp::SweepOptions options;
+    options.models = {hatp::BeliefModel::observed};
+    options.semantics = hatp::Semantics::v2023;
+    options.jobs = 2;
+    const hatp::SweepResult result = loaded.domain->sweep("paper", options);
+    REQUIRE(result.rows.size() == oracle.rows.size());
+    std::vector<std::string> differences;
+    for (std::size_t r = 0; r < oracle.rows.size(); ++r) {
+        const hatp::SweepRow& row = result.rows[r];
+        const std::string where = "problem " + std::to_string(r) + ": ";
+        compare_dimensions(result, row, oracle, r, vocabulary, differences);
+        const hatp::SweepRow::Outcome& observed = row.outcomes[0];
+        if (observed.result != oracle.cell(r, "observed"))
+            differences.push_back(where + "observed " + observed.result + ", reference " + oracle.cell(r, "observed"));
+        if (bit(observed.communicates) != oracle.cell(r, "observed_com"))
+            differences.push_back(where + "observed_com differs");
+        if (bit(observed.human_waits) != oracle.cell(r, "observed_human_wait"))
+            differences.push_back(where + "observed_human_wait differs");
+        const auto expected = sorted(translate_plans(vocabulary, oracle.cell(r, "observed_plans")));
+        if (sorted(observed.plans) != expected)
+            differences.push_back(where + "observed plans differ:\n    ours:" + joined(sorted(observed.plans)) +
+                                  "\n    reference:" + joined(expected));
+    }
+    std::string report;
+    for (std::size_t i = 0; i < differences.size() && i < 30; ++i) report += differences[i] + "\n";
+    INFO(differences.size() << " differences from the reference:\n" << report);
+    CHECK(differences.empty());
+}
+
+}  // namespace
+
+TEST_CASE("2023 rules: the cooking sweep reproduces the reference without delay", "[oracle][2023]") {
+    check_2023("cooking_2023.hatp", "2023/cook.tsv", cooking_vocabulary(), false);
+}
+
+TEST_CASE("2023 rules: the cooking sweep reproduces the reference with delay", "[oracle][2023]") {
+    check_2023("cooking_2023.hatp", "2023/cook_delay.tsv", cooking_vocabulary(), true);
+}
+
+TEST_CASE("2023 rules: the box sweep reproduces the reference without delay", "[oracle][2023]") {
+    check_2023("box_2023.hatp", "2023/box.tsv", box_vocabulary(true), false);
+}
+
+TEST_CASE("2023 rules: the box sweep reproduces the reference with delay", "[oracle][2023]") {
+    check_2023("box_2023.hatp", "2023/box_delay.tsv", box_vocabulary(true), true);
+}
+
+TEST_CASE("2023 rules without delay still reproduce the 2022 cooking reference", "[oracle][2023]") {
+    check_2022_oracle_under_2023("cooking.hatp", "cooking.tsv", cooking_vocabulary());
+}
+
+TEST_CASE("2023 rules without delay still reproduce the 2022 box reference", "[oracle][2023]") {
+    check_2022_oracle_under_2023("box.hatp", "box.tsv", box_vocabulary(false));
+}
