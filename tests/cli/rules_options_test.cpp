@@ -200,3 +200,82 @@ TEST_CASE("rules: --semantics 2023, with and without --delay, runs plan, sweep a
         CHECK(contains(session.out, "R:light()"));
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The 2023 outputs, on examples/salt_delay.hatp: the robot salts the water out of the human's
+// sight; acting now needs a communication, delaying until the human is back does not.
+
+namespace {
+
+const std::string salt_delay = std::string(HATP_SOURCE_DIR) + "/examples/salt_delay.hatp";
+
+std::vector<std::string> tsv_header(const std::string& tsv) {
+    std::vector<std::string> cells;
+    const std::string line = tsv.substr(0, tsv.find('\n'));
+    std::size_t begin = 0;
+    for (std::size_t tab; (tab = line.find('\t', begin)) != std::string::npos; begin = tab + 1)
+        cells.push_back(line.substr(begin, tab - begin));
+    cells.push_back(line.substr(begin));
+    return cells;
+}
+
+} // namespace
+
+TEST_CASE("rules: under 2023 with --delay the robot delays instead of communicating") {
+    const auto plans = run_hatp({"plan", salt_delay, "--semantics", "2023", "--delay", "--format", "plans"});
+    CHECK(plans.exit_code == 0);
+    CHECK(plans.out == "H:grab_pasta() R:DELAY H:move(kitchen) R:add_salt() H:pour_pasta()\n");
+
+    const auto acting_now = run_hatp({"plan", salt_delay, "--semantics", "2023", "--format", "plans"});
+    CHECK(acting_now.out == "H:grab_pasta() R:add_salt() H:move(kitchen) R:IDLE R:COM(salt_in_pot=true) H:pour_pasta()\n");
+
+    const auto tree = run_hatp({"plan", salt_delay, "--semantics", "2023", "--delay"});
+    INFO(tree.out);
+    CHECK(contains(tree.out, "metrics (com, human_wait, length, delay): (0, 0, 5, 1)\n"
+                             "com 0, human_wait 0, delayed 1, non_rel_div 0\n"));
+    CHECK(contains(tree.out, "  alternative 1, value 6, metrics (1, 0, 5, 0):\n"));
+    CHECK(contains(tree.out, "  alternative 2 (selected), value 4, metrics (0, 0, 5, 1):\n    R:DELAY  [cost 1]\n"));
+
+    const auto dot = run_hatp({"plan", salt_delay, "--semantics", "2023", "--delay", "--format", "dot"});
+    CHECK(contains(dot.out, "label=\"R:DELAY\\ncost 1\", shape=box, style=\"dashed,filled\""));
+    CHECK(contains(dot.out, "[label=\"2 (0, 0, 5, 1)\", penwidth=2.5]"));
+}
+
+TEST_CASE("rules: plan --format json adds metrics, com, human_wait, delayed and non_rel_div under 2023") {
+    const auto delayed = run_hatp({"plan", salt_delay, "--semantics", "2023", "--delay", "--format", "json"});
+    CHECK(delayed.exit_code == 0);
+    const auto policy = nlohmann::json::parse(delayed.out);
+    CHECK(policy["metrics"] == nlohmann::json::parse(R"({"com":0,"human_wait":0,"length":5,"delay":1})"));
+    CHECK(policy["com"] == false);
+    CHECK(policy["human_wait"] == false);
+    CHECK(policy["delayed"] == true);
+    CHECK(policy["non_rel_div"] == false);
+    CHECK(policy["root"]["choice"] == "robot");
+    CHECK(policy["root"]["selected"] == 1);
+    CHECK(policy["root"]["children"][0]["metrics"]["com"] == 1);
+    CHECK(policy["root"]["children"][1]["steps"][0]["kind"] == "delay");
+
+    const auto communicating = nlohmann::json::parse(
+        run_hatp({"plan", salt_delay, "--semantics", "2023", "--format", "json"}).out);
+    CHECK(communicating["com"] == true);
+    CHECK(communicating["delayed"] == false);
+    CHECK(communicating["metrics"]["com"] == 1);
+}
+
+TEST_CASE("rules: sweep under 2023 adds the observed model's 2023 columns and figures only") {
+    const auto tsv = run_hatp({"sweep", salt_delay, "--semantics", "2023", "--delay", "--format", "tsv"});
+    CHECK(tsv.exit_code == 0);
+    CHECK(tsv_header(tsv.out) == std::vector<std::string>{"n", "at(human)", "first", "omniscient", "omniscient_com",
+                                                           "omniscient_human_wait", "omniscient_plans", "observed",
+                                                           "observed_com", "observed_human_wait", "observed_delayed",
+                                                           "observed_non_rel_div", "observed_metrics",
+                                                           "observed_plans"});
+    CHECK(contains(tsv.out, "\tS\t0\t0\t1\t0\t(0, 0, 5, 1)\tH:grab_pasta() R:DELAY H:move(kitchen) R:add_salt() H:pour_pasta()\n"));
+
+    const auto table = run_hatp({"sweep", salt_delay, "--semantics", "2023", "--delay"});
+    INFO(table.out);
+    CHECK(contains(table.out, "\nomniscient\n  S    "));  // the 2022 layout
+    CHECK(contains(table.out, "\nobserved (2023 rules)\n  S                4/4  100.00 %\n"));
+    CHECK(contains(table.out, "  Delayed          3/4   75.00 %  (of the solved)\n"));
+    CHECK(contains(table.out, "  mean metrics of the solved: com 0, human_wait 0, length 6.5, delay 1.25\n"));
+}
