@@ -307,6 +307,7 @@ StepperOptions Stepper::options() {
         a.failure = alternative.failure;
         a.solved = alternative.solved;
         a.value = alternative.value;
+        a.metrics = alternative.metrics;
         out.alternatives.push_back(std::move(a));
     }
     if (turn->actor == ir::robot) out.chosen = impl_->default_alternative();

@@ -49,6 +49,7 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
         key.agenda[agent] = list;
     }
     key.turn = problem_.first;
+    root_key_2023_ = key;
     return intern_state(key);
 }
 
@@ -98,6 +99,7 @@ std::vector<std::string> Search::explore_agenda(std::uint32_t state, int agent) 
 }
 
 bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error) {
+    if (options_.semantics == Semantics::v2023) return explore_turn_2023(state, out, error);
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
@@ -198,7 +200,13 @@ Policy Search::explore_policy(std::uint32_t state) {
         policy.nodes.push_back(std::move(node));
         return policy;
     }
-    Policy policy = build_policy(result_[state], state);
+    Policy policy;
+    if (options_.semantics == Semantics::v2023) {
+        policy = build_policy(root_turn_2023_.link, state);
+        summarise_2023(policy);
+    } else {
+        policy = build_policy(result_[state], state);
+    }
     policy.stats.nodes = nodes_;
     policy.stats.states = states_.size();
     policy.stats.millis =

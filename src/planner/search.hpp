@@ -46,6 +46,7 @@ public:
         std::uint32_t truth = 0, belief = 0;  // vector ids after its last step
         bool solved = false;  // what follows this alternative (itself included) is solved
         double value = 0;
+        std::optional<Metrics> metrics;  // 2023 rules: from the explored state
     };
     struct ExploreTurn {
         int actor = 0;
@@ -251,6 +252,15 @@ private:
         std::uint32_t heads_begin = 0;
         Counts after_pre;                // counts from the root through the turn's communications
     };
+    // The root turn of the last search_2023, kept for the stepper (explore_turn_2023).
+    struct RootTurn2023 {
+        std::vector<StepRec> communications;
+        std::vector<Edge> edges;          // its own alternatives, then its DELAY alternatives
+        std::vector<Head2023> heads;      // their results, in the same order
+        std::uint32_t link = 0;           // the root's chain
+        std::int32_t pre_failure = -1;
+    };
+    bool explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error);
     std::string invalid_2023_options() const;
     std::uint32_t search_2023(std::uint32_t root);
     bool push_2023(std::uint32_t state, bool delaying, const Counts& counts);
@@ -314,7 +324,8 @@ private:
     std::unordered_set<std::uint64_t> on_path_2023_;  // (state << 1 | delaying) of the turns on the path
     std::vector<std::uint32_t> request_log_;         // the frame each DELAY request went to, in order
     std::vector<TerminalExtra> terminal_extra_;      // by link id
-    Key root_key_2023_{};
+    Key root_key_2023_{};  // the problem's initial state (§9.4 D1), set by explore_root
+    RootTurn2023 root_turn_2023_;
 
     std::uint64_t nodes_ = 0;
     std::uint64_t work_ = 0;

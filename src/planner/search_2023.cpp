@@ -372,7 +372,6 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
 }
 
 std::uint32_t Search::search_2023(std::uint32_t root) {
-    root_key_2023_ = decode(root);
     const std::size_t edges_base = edge_stack_.size();
     try {
         push_2023(root, false, Counts{});
@@ -413,6 +412,16 @@ std::uint32_t Search::search_2023(std::uint32_t root) {
             }
             // Every alternative, its DELAY alternatives included, is evaluated.
             const auto [result, metrics] = finish_frame_2023(frame);
+            if (frames_2023_.size() == 1) {  // the root: what the stepper shows of this turn
+                root_turn_2023_ = RootTurn2023{};
+                root_turn_2023_.communications.assign(pre_stack_.begin() + frame.pre_begin, pre_stack_.begin() + frame.pre_end);
+                root_turn_2023_.pre_failure = frame.pre_failure;
+                root_turn_2023_.edges.assign(edge_stack_.begin() + frame.edges_begin, edge_stack_.begin() + frame.edges_end);
+                for (std::size_t k = 0; k < frame.delay_edges.size(); ++k)
+                    if (!frame.delay_abandoned[k]) root_turn_2023_.edges.push_back(frame.delay_edges[k]);
+                root_turn_2023_.heads.assign(heads_2023_.begin() + frame.heads_begin, heads_2023_.end());
+                root_turn_2023_.link = result;
+            }
             on_path_2023_.erase(path_key(frame.state, frame.delaying));
             edge_stack_.resize(frame.edges_begin);
             pre_stack_.resize(frame.pre_begin);
@@ -440,6 +449,96 @@ std::uint32_t Search::search_2023(std::uint32_t root) {
         edge_stack_.resize(edges_base);
         throw;
     }
+}
+
+// The stepper's view of one turn under the 2023 rules: the tree is searched from `state` (a tree
+// has no shared results to reuse), and the root turn's alternatives, its DELAY alternatives
+// included, are read from what that search kept. The metrics are counted from `state`, which
+// selects as from the root (the same prefix is added to every child). Not modelled: whether
+// `state` is inside a delaying branch (a position reached through a DELAY alternative is
+// explored as an ordinary turn), and DELAY requests that would walk back above `state`.
+bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error) {
+    out = ExploreTurn{};
+    const Key key = decode(state);
+    out.actor = key.turn;
+    out.truth = key.truth;
+    out.belief = key.belief;
+    started_ = std::chrono::steady_clock::now();
+    nodes_ = 0;
+    if (const std::string invalid = invalid_2023_options(); !invalid.empty()) {
+        out.failure = Failure{FailureKind::ERROR, "", invalid};
+        return true;
+    }
+    try {
+        search_2023(state);
+    } catch (...) {
+        // A limit (its exception type is private to search.cpp); search_2023 left nothing half-built.
+        error = "a limit was reached while searching (--max-nodes, --timeout or the search's memory budget)";
+        return false;
+    }
+    const RootTurn2023& root = root_turn_2023_;
+    const Link& link = links_[root.link];
+    out.solved = link.solved;
+    out.value = link.value;
+    if (link.first_failure >= 0) {
+        const FailureRec& f = failures_[static_cast<std::size_t>(link.first_failure)];
+        out.first_failure = Failure{f.kind, f.step, f.message};
+    }
+    std::vector<Step> shared;  // the robot's communications, shown in front of each alternative
+    for (const StepRec& step : root.communications) {
+        if (key.turn == ir::human) {
+            out.communication = make_step(step);
+        } else {
+            shared.push_back(make_step(step));
+        }
+        out.truth = step.truth;
+        out.belief = step.belief;
+    }
+    if (root.pre_failure >= 0) {
+        const FailureRec& f = failures_[static_cast<std::size_t>(root.pre_failure)];
+        out.failure = Failure{f.kind, f.step, f.message};
+        return true;
+    }
+    if (root.edges.empty()) {
+        out.failure = Failure{FailureKind::ERROR, "", "no alternative to refine"};
+        return true;
+    }
+    // The chain after the communications ends in the root's choice, or is its only alternative's.
+    std::uint32_t after = root.link;
+    for (std::size_t k = 0; k < root.communications.size(); ++k) after = links_[after].next;
+    if (root.heads.size() == 1) {
+        out.selected = links_[root.heads[0].link].solved ? 0 : -1;
+    } else {
+        out.selected = choices_[links_[after].ref].selected;
+    }
+    for (std::size_t k = 0; k < root.edges.size(); ++k) {
+        const Edge& edge = root.edges[k];
+        ExploreAlternative alternative;
+        alternative.steps = shared;
+        for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(edge.steps[s]));
+        alternative.truth = edge.step_count ? edge.steps[edge.step_count - 1].truth : out.truth;
+        alternative.belief = edge.step_count ? edge.steps[edge.step_count - 1].belief : out.belief;
+        switch (edge.outcome) {
+        case Outcome::child:
+            alternative.end = ExploreAlternative::End::state;
+            alternative.state = edge.target;
+            break;
+        case Outcome::success: alternative.end = ExploreAlternative::End::success; break;
+        case Outcome::failure: {
+            alternative.end = ExploreAlternative::End::failure;
+            const FailureRec& f = failures_[edge.target];
+            alternative.failure = Failure{f.kind, f.step, f.message};
+            break;
+        }
+        }
+        if (k < root.heads.size()) {
+            alternative.solved = links_[root.heads[k].link].solved;
+            alternative.value = links_[root.heads[k].link].value;
+            alternative.metrics = root.heads[k].metrics;
+        }
+        out.alternatives.push_back(std::move(alternative));
+    }
+    return true;
 }
 
 void Search::summarise_2023(Policy& policy) const {

@@ -309,6 +309,7 @@ struct StepperAlternative {
     std::optional<Failure> failure;    // the branch ends right after it, failing
     bool solved = false;               // the policy from here through this alternative is solved
     double value = 0;                  // its cost (expected cost across later human choices)
+    std::optional<Metrics> metrics;    // 2023 rules: its metrics (planning.md §9.3), counted from here
 };
 
 struct StepperOptions {
