@@ -105,6 +105,38 @@ std::string outlook(bool solved, double value, const std::optional<Failure>& fir
 
 const char* agent_name(AgentRole role) { return role == AgentRole::robot ? "robot" : "human"; }
 
+// `(1, 0, 5, 0)`: the 2023 rules' (com, human_wait, length, delay), each number the shortest
+// text that reads back as the same double.
+std::string metrics_text(const Metrics& m) {
+    auto number = [](double value) { return value == 0 ? std::string("0") : fmt::format("{}", value); };
+    return fmt::format("({}, {}, {}, {})", number(m.com), number(m.human_wait), number(m.length), number(m.delay));
+}
+
+// The communications on the branches `Policy::plans` lists (the robot's picks, every human
+// alternative), each text once, in the order met.
+std::vector<std::string> policy_communications(const Policy& policy) {
+    std::vector<std::string> found;
+    if (policy.nodes.empty()) return found;
+    std::vector<char> seen(policy.nodes.size(), 0);
+    std::vector<std::uint32_t> pending{policy.root};
+    while (!pending.empty()) {
+        const std::uint32_t index = pending.back();
+        pending.pop_back();
+        if (index >= policy.nodes.size() || seen[index]) continue;
+        seen[index] = 1;
+        const PolicyNode& node = policy.nodes[index];
+        for (const Step& step : node.steps)
+            if (step.kind == StepKind::communicate && std::find(found.begin(), found.end(), step.text()) == found.end())
+                found.push_back(step.text());
+        if (node.choice == ChoiceKind::robot && node.solved && node.selected) {
+            pending.push_back(*node.selected);
+        } else {
+            for (std::size_t k = node.children.size(); k-- > 0;) pending.push_back(node.children[k]);
+        }
+    }
+    return found;
+}
+
 } // namespace
 
 const std::vector<std::string>& Session::command_names() {
@@ -247,8 +279,10 @@ std::string Session::cmd_options() {
         std::string end = a.ends_in_success ? ", then success"
                           : a.failure       ? fmt::format(", then {}", failure_text(*a.failure))
                                             : std::string();
-        text += fmt::format("{} {}  {}  (value {}, {}{})\n", options.chosen == k ? '*' : ' ', k + 1,
-                            steps_text(a.steps), a.value, a.solved ? "solved" : "not solved", end);
+        // Under the 2023 rules the metrics are what the robot compares (planning.md §11).
+        const std::string metrics = a.metrics ? ", metrics " + metrics_text(*a.metrics) : std::string();
+        text += fmt::format("{} {}  {}  (value {}{}, {}{})\n", options.chosen == k ? '*' : ' ', k + 1,
+                            steps_text(a.steps), a.value, metrics, a.solved ? "solved" : "not solved", end);
     }
     return text;
 }
@@ -301,6 +335,7 @@ std::string Session::cmd_tree() { return render_policy(stepper_->policy(), Polic
 std::string Session::cmd_why() {
     const StepperExplanation why = stepper_->why();
     if (!why.status.ok()) return error(why.status.message);
+    if (why.communication.kind == StepKind::delay) return why_delay(why);
     std::string fixed;
     for (const auto& d : why.fixed)
         fixed += fmt::format("{}{} (the human believed {}, truth {})", fixed.empty() ? "" : "; ", d.instance, d.believed,
@@ -311,6 +346,29 @@ std::string Session::cmd_why() {
                         p.status == PlanStatus::solved ? fmt::format("still solved, cost {}", p.cost)
                         : p.failure                    ? fmt::format("not solved, {}", failure_text(*p.failure))
                                                        : std::string("not solved"));
+    for (const auto& plan : p.plans()) text += fmt::format("  {}\n", plan);
+    return text;
+}
+
+// A DELAY (2023 rules with delay): what acting at once, from where the robot began delaying,
+// would have needed — the communications of that policy.
+std::string Session::why_delay(const StepperExplanation& why) const {
+    const Policy& p = why.without;
+    std::string text = fmt::format("step {}: {} postponed the robot's action until the human could see it\n",
+                                   why.step_number, why.communication.text());
+    std::string outcome = p.status == PlanStatus::solved ? fmt::format("solved, cost {}", p.cost)
+                          : p.failure                    ? fmt::format("not solved, {}", failure_text(*p.failure))
+                                                         : std::string("not solved");
+    if (p.metrics) outcome += fmt::format(", metrics {}", metrics_text(*p.metrics));
+    text += fmt::format("acting at once (replanned from step {} with delay off): {}\n", why.replanned_from, outcome);
+    const auto told = policy_communications(p);
+    if (told.empty()) {
+        text += "  it needs no communication (the delay saved a human wait, not a communication)\n";
+    } else {
+        std::string list;
+        for (const auto& c : told) list += (list.empty() ? "" : ", ") + c;
+        text += fmt::format("  the robot would have to communicate: {}\n", list);
+    }
     for (const auto& plan : p.plans()) text += fmt::format("  {}\n", plan);
     return text;
 }

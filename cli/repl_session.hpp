@@ -50,6 +50,7 @@ private:
     std::string cmd_run();
     std::string cmd_tree();
     std::string cmd_why();
+    std::string why_delay(const StepperExplanation& why) const;
     std::string cmd_set(std::string_view arguments);
     std::string cmd_reload();
 

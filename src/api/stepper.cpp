@@ -363,12 +363,46 @@ Policy Stepper::policy() {
     return policy;
 }
 
+// The position a run of DELAYs started from: walking back from position `i` (whose steps hold
+// a DELAY), over positions whose robot steps are all DELAYs, to the one before the first DELAY.
+// That is the robot turn at which the postponed action could have been done (planning.md §9.4
+// D3–D4); a `set` ends the walk, as it starts a new situation.
+namespace {
+std::size_t delay_origin(const std::vector<Stepper::Impl::Position>& path, std::size_t i) {
+    std::size_t first = i;
+    for (std::size_t j = i; j-- > 1;) {
+        if (path[j].move.kind == StepperMove::Kind::set) break;
+        bool robot_acted = false, delayed = false;
+        for (const Step& step : path[j].steps) {
+            if (step.agent != AgentRole::robot || step.kind == StepKind::communicate) continue;
+            (step.kind == StepKind::delay ? delayed : robot_acted) = true;
+        }
+        if (robot_acted) break;
+        if (delayed) first = j;
+    }
+    return first - 1;
+}
+} // namespace
+
 StepperExplanation Stepper::why() {
     StepperExplanation out;
     const auto& path = impl_->path;
     for (std::size_t i = path.size(); i-- > 1;) {
         const auto& steps = path[i].steps;
         for (std::size_t s = steps.size(); s-- > 0;) {
+            if (steps[s].kind == StepKind::delay) {
+                // What the delay avoided: the plan from where the robot first delayed, with delay off.
+                const std::size_t origin = delay_origin(path, i);
+                const Impl::Position& before = path[origin];
+                out.communication = steps[s];
+                out.step_number = path[i - 1].step_number + s + 1;
+                out.replanned_from = before.step_number;
+                PlanOptions acting_now = impl_->options;
+                acting_now.delay = false;
+                Search counterfactual(impl_->ir, impl_->problem, acting_now, impl_->domain->impl().functions);
+                out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
+                return out;
+            }
             if (steps[s].kind != StepKind::communicate) continue;
             const Impl::Position& before = path[i - 1];
             out.communication = steps[s];
@@ -390,7 +424,8 @@ StepperExplanation Stepper::why() {
             return out;
         }
     }
-    out.status.message = "no communication on the path so far";
+    out.status.message = impl_->options.delay ? "no communication or DELAY on the path so far"
+                                              : "no communication on the path so far";
     return out;
 }
 

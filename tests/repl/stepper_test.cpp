@@ -147,3 +147,30 @@ TEST_CASE("moves replay onto a fresh stepper") {
     CHECK(!hatp::Stepper::create(domain, "nope", {}, error));
     CHECK(error == "there is no problem `nope`");
 }
+
+TEST_CASE("why after a DELAY replans from where the robot began delaying, with delay off") {
+    const auto domain = load("examples/salt_delay.hatp");
+    std::string error;
+    hatp::PlanOptions options;
+    options.semantics = hatp::Semantics::v2023;
+    options.delay = true;
+    auto stepper = hatp::Stepper::create(domain, "away", options, error);
+    REQUIRE(stepper);
+    CHECK(stepper->why().status.message == "no communication or DELAY on the path so far");
+    REQUIRE(stepper->step(0).ok());  // H:grab_pasta()
+    REQUIRE(stepper->step(1).ok());  // R:DELAY, the robot's pick
+    REQUIRE(joined(stepper->last_steps()) == "R:DELAY");
+    REQUIRE(stepper->step(0).ok());  // H:move(kitchen): the human is back, delaying ends
+
+    const hatp::StepperExplanation why = stepper->why();
+    REQUIRE(why.status.ok());
+    CHECK(why.communication.kind == hatp::StepKind::delay);
+    CHECK(why.step_number == 2);
+    CHECK(why.replanned_from == 1);
+    CHECK(why.fixed.empty());
+    CHECK(why.without.status == hatp::PlanStatus::solved);
+    CHECK(why.without.communicates);  // acting at once needs the communication the delay saved
+    CHECK_FALSE(why.without.delayed);
+    CHECK(why.without.plans() ==
+          std::vector<std::string>{"R:add_salt() H:move(kitchen) R:IDLE R:COM(salt_in_pot=true) H:pour_pasta()"});
+}

@@ -330,14 +330,17 @@ struct StepperAgendas {
     std::vector<std::string> human;
 };
 
-// What `why` found about the last communication on the path.
+// What `why` found about the last communication on the path — or, with the 2023 rules' delay,
+// the last DELAY if it came later: then `communication` is that `R:DELAY` step, `fixed` is
+// empty, and `without` is the policy, with delay off, from the robot turn where the run of
+// DELAYs began (what acting at once would have needed: its communications).
 struct StepperExplanation {
     StepperStatus status;              // not ok: there is nothing to explain, and why
-    Step communication;                // the communication
+    Step communication;                // the communication (or the DELAY)
     std::size_t step_number = 0;       // its 1-based position on the path
     std::vector<Divergence> fixed;     // the divergences it aligned (belief before it, truth)
     std::size_t replanned_from = 0;    // the step number of the state replanned without it
-    Policy without;                    // the policy from there with communication disabled
+    Policy without;                    // the policy from there with communication (or delay) disabled
 };
 
 // How the position was reached from the problem's start, for replaying it (`reload`).
