@@ -1,0 +1,212 @@
+// The 2023 rules (planning.md §9) one rule at a time, on small domains written for the rules the
+// reference's results do not pin down (tests/sweep/oracle_2023_test.cpp covers the rest).
+#include "planner_support.hpp"
+
+using namespace planner_test;
+using hatp::ChoiceKind;
+using hatp::FailureKind;
+using hatp::PlanStatus;
+
+namespace {
+
+hatp::Policy plan_2023(const std::string& text, const std::string& problem, bool delay) {
+    hatp::PlanOptions options;
+    options.semantics = hatp::Semantics::v2023;
+    options.delay = delay;
+    return load(text)->plan(problem, options);
+}
+
+// Every branch of the whole tree, selected or not, in tree order.
+std::vector<std::string> whole_tree(const hatp::Policy& policy, std::uint32_t node, std::string prefix = "") {
+    const hatp::PolicyNode& n = policy.nodes[node];
+    for (const auto& step : n.steps) prefix += (prefix.empty() ? "" : " ") + step.text();
+    if (n.children.empty()) return {prefix};
+    std::vector<std::string> out;
+    for (const auto child : n.children) {
+        auto below = whole_tree(policy, child, prefix);
+        out.insert(out.end(), below.begin(), below.end());
+    }
+    return out;
+}
+
+// The robot salts the water out of the human's sight; serving needs the human to know (the
+// robot's `serve` has effects that differ in the human's belief), so the robot tells it, unless
+// it postpones salting until the human can see it (delay).
+std::string salt_domain(const std::string& human_part) {
+    return domain_with(R"(
+        attribute salted : bool inferable at here = false;
+        attribute served : bool observable at here = false;
+        action salt() by robot { effect salted = true; }
+        action serve() by robot { effect served = salted; }
+        action move(p: place) by robot, human { done at(self) == p; effect at(self) = p; }
+        action work() by human { }
+        action rest() by human { }
+        communicate robot -> human;
+    )" + human_part);
+}
+
+} // namespace
+
+TEST_CASE("2023 rules: delay without them, or with the omniscient model, is an ERROR, not a crash") {
+    const std::string text = salt_domain(R"(
+        problem p { init { at(robot) = here; at(human) = there; } agenda robot { salt(); } first robot; }
+    )");
+    const auto domain = load(text);
+    hatp::PlanOptions delay_alone;
+    delay_alone.delay = true;
+    const auto a = domain->plan("p", delay_alone);
+    CHECK(a.status == PlanStatus::unsolved);
+    REQUIRE(a.failure);
+    CHECK(a.failure->kind == FailureKind::ERROR);
+    CHECK(a.failure->message.find("2023") != std::string::npos);
+    hatp::PlanOptions omniscient;
+    omniscient.semantics = hatp::Semantics::v2023;
+    omniscient.beliefs = hatp::BeliefModel::omniscient;
+    const auto b = domain->plan("p", omniscient);
+    CHECK(b.status == PlanStatus::unsolved);
+    REQUIRE(b.failure);
+    CHECK(b.failure->kind == FailureKind::ERROR);
+    CHECK_FALSE(b.metrics);
+}
+
+TEST_CASE("2023 rules: at a dominance tie the robot keeps the first alternative (9.3.3)") {
+    const std::string text = domain_with(R"(
+        action a() by robot { }
+        action b() by robot { }
+        task t() by robot { method one { a(); } method two { b(); b(); } }
+        problem p { init { at(robot) = here; at(human) = here; } agenda robot { t(); } first robot; }
+    )");
+    const auto policy = plan_2023(text, "p", false);
+    REQUIRE(policy.status == PlanStatus::solved);
+    const auto& root = policy.nodes[policy.root];
+    CHECK(root.choice == ChoiceKind::robot);
+    REQUIRE(root.selected);
+    CHECK(*root.selected == root.children[0]);
+    // The second is longer and would cost more, but length and cost never decide; equal
+    // (com, h_wait) keeps the first.
+    CHECK(policy.plans() == std::vector<std::string>{"R:a()"});
+    REQUIRE(policy.metrics);
+    CHECK(policy.metrics->length == 1);
+    CHECK_FALSE(policy.communicates);
+}
+
+TEST_CASE("2023 rules: a robot turn that starts with a communication is a human-kind choice (9.1, 9.2.2)") {
+    const std::string text = domain_with(R"(
+        attribute n : int inferable at here = 1;
+        action bump() by robot { effect n = n + 1; }
+        action other() by robot { }
+        action other2() by robot { }
+        task t() by robot { method one { bump(); } method two { other(); other2(); } }
+        communicate robot -> human;
+        problem p {
+          init { at(robot) = here; at(human) = there; n = 1; }
+          belief human { n = 0; }
+          agenda robot { t(); }
+          first robot;
+        }
+    )");
+    const auto policy = plan_2023(text, "p", false);
+    REQUIRE(policy.status == PlanStatus::solved);
+    const auto& root = policy.nodes[policy.root];
+    // The communication bump() needs comes before both alternatives, and the turn is then valued
+    // like a human choice: every branch is in the policy, and the metrics are the means.
+    REQUIRE(root.steps.size() == 1);
+    CHECK(root.steps[0].text() == "R:COM(n=1)");
+    CHECK(root.choice == ChoiceKind::human);
+    CHECK(policy.plans() ==
+          std::vector<std::string>{"R:COM(n=1) R:bump()", "R:COM(n=1) R:other() H:IDLE R:other2()"});
+    REQUIRE(policy.metrics);
+    CHECK(policy.metrics->com == 1);
+    CHECK(policy.metrics->length == 2);  // (1 + 3) / 2
+}
+
+TEST_CASE("2023 rules: delaying an unseen action until the human can see it (D1-D4, D7, D9)") {
+    const std::string text = salt_domain(R"(
+        problem p {
+          init { at(robot) = here; at(human) = there; }
+          agenda robot { salt(); serve(); }
+          agenda human { move(here); work(); }
+          first robot;
+        }
+    )");
+    const auto without = plan_2023(text, "p", false);
+    CHECK(without.plans() == std::vector<std::string>{"R:salt() H:move(here) R:COM(salted=true) R:serve() H:work()"});
+    CHECK(without.communicates);
+    CHECK_FALSE(without.delayed);
+
+    const auto with = plan_2023(text, "p", true);
+    REQUIRE(with.status == PlanStatus::solved);
+    const auto& root = with.nodes[with.root];
+    // The turn had one alternative: with its DELAY alternative it is a robot choice, and the DELAY
+    // alternative (no communication) dominates. Delaying stops once the agents are together (D4).
+    CHECK(root.choice == ChoiceKind::robot);
+    CHECK(whole_tree(with, with.root) ==
+          std::vector<std::string>{"R:salt() H:move(here) R:COM(salted=true) R:serve() H:work()",
+                                   "R:DELAY H:move(here) R:salt() H:work() R:serve()"});
+    CHECK(with.plans() == std::vector<std::string>{"R:DELAY H:move(here) R:salt() H:work() R:serve()"});
+    CHECK(with.delayed);
+    CHECK_FALSE(with.communicates);
+    REQUIRE(with.metrics);
+    CHECK(with.metrics->delay == 1);
+    CHECK(with.metrics->length == 5);
+}
+
+TEST_CASE("2023 rules: a DELAY alternative whose human runs out of work is abandoned (D6)") {
+    const std::string text = salt_domain(R"(
+        problem p {
+          init { at(robot) = here; at(human) = there; }
+          agenda robot { salt(); serve(); }
+          agenda human { work(); }
+          first robot;
+        }
+    )");
+    const auto policy = plan_2023(text, "p", true);
+    REQUIRE(policy.status == PlanStatus::solved);
+    // Delaying, the human works and has nothing left while still apart: the DELAY alternative is
+    // removed as if it had never been added, and the turn is no choice.
+    CHECK(whole_tree(policy, policy.root) ==
+          std::vector<std::string>{"R:salt() H:work() R:COM(salted=true) R:serve()"});
+    CHECK(policy.nodes[policy.root].choice == ChoiceKind::none);
+    CHECK_FALSE(policy.delayed);
+}
+
+TEST_CASE("2023 rules: a choice ends delaying, and a DELAY alternative below another is built (D5, D8)") {
+    const std::string text = salt_domain(R"(
+        task pastime() by human { method working { work(); } method resting { rest(); } }
+        problem p {
+          init { at(robot) = here; at(human) = there; }
+          agenda robot { salt(); serve(); }
+          agenda human { pastime(); }
+          first robot;
+        }
+    )");
+    const auto policy = plan_2023(text, "p", true);
+    REQUIRE(policy.status == PlanStatus::solved);
+    // Inside the DELAY alternative the human's choice ends delaying: the robot salts (unseen) at
+    // once, and the communication that follows requests a DELAY alternative at that later turn,
+    // which the human then abandons (its agenda is empty).
+    CHECK(whole_tree(policy, policy.root) ==
+          std::vector<std::string>{"R:salt() H:work() R:COM(salted=true) R:serve()",
+                                   "R:salt() H:rest() R:COM(salted=true) R:serve()",
+                                   "R:DELAY H:work() R:salt() H:IDLE R:COM(salted=true) R:serve()",
+                                   "R:DELAY H:rest() R:salt() H:IDLE R:COM(salted=true) R:serve()"});
+    // Both have one communication on every branch: the act-now alternative stays.
+    CHECK(policy.plans() == std::vector<std::string>{"R:salt() H:work() R:COM(salted=true) R:serve()",
+                                                     "R:salt() H:rest() R:COM(salted=true) R:serve()"});
+}
+
+TEST_CASE("2023 rules: a branch with a divergence that never matters sets non_rel_div (9.5)") {
+    const std::string text = salt_domain(R"(
+        problem p {
+          init { at(robot) = here; at(human) = there; }
+          agenda robot { salt(); }
+          agenda human { work(); }
+          first robot;
+        }
+    )");
+    const auto policy = plan_2023(text, "p", true);
+    REQUIRE(policy.status == PlanStatus::solved);
+    CHECK(policy.plans() == std::vector<std::string>{"R:salt() H:work()"});
+    CHECK(policy.non_rel_div);
+    CHECK_FALSE(policy.communicates);
+}
