@@ -47,6 +47,7 @@ struct Stepper::Impl {
         std::vector<Step> steps;  // taken to arrive here from the previous position
         std::size_t step_number = 0;
         StepperMove move;
+        bool delaying = false;  // 2023 rules with delay: inside a DELAY alternative, still delaying
     };
     std::vector<Position> path;
 
@@ -71,7 +72,7 @@ struct Stepper::Impl {
         if (!turn) {
             Search::ExploreTurn computed;
             turn_error.clear();
-            if (!search->explore_turn(here().state, computed, turn_error)) return nullptr;
+            if (!search->explore_turn(here().state, computed, turn_error, here().delaying)) return nullptr;
             turn = std::move(computed);
         }
         return &*turn;
@@ -178,6 +179,7 @@ struct Stepper::Impl {
         case Search::ExploreAlternative::End::state:
             next.kind = Position::Kind::state;
             next.state = alternative.state;
+            next.delaying = alternative.delaying;
             break;
         case Search::ExploreAlternative::End::success: next.kind = Position::Kind::success; break;
         case Search::ExploreAlternative::End::failure:
@@ -208,6 +210,7 @@ struct Stepper::Impl {
         next.truth = search->explore_truth(next.state);
         next.belief = search->explore_belief(next.state);
         next.step_number = here().step_number;
+        next.delaying = here().delaying;
         next.move.kind = StepperMove::Kind::set;
         next.move.instance = ir.instances[static_cast<std::size_t>(*instance)].text;
         next.move.value = std::string(value_text);
@@ -352,7 +355,7 @@ StepperStatus Stepper::run(std::vector<Step>& taken) {
 }
 
 Policy Stepper::policy() {
-    if (!at_end()) return impl_->search->explore_policy(impl_->here().state);
+    if (!at_end()) return impl_->search->explore_policy(impl_->here().state, impl_->here().delaying);
     Policy policy;
     PolicyNode node;
     node.failure = impl_->here().failure;
@@ -386,7 +389,8 @@ StepperExplanation Stepper::why() {
             PlanOptions silent = impl_->options;
             silent.communicate = false;
             Search counterfactual(impl_->ir, impl_->problem, silent, impl_->domain->impl().functions);
-            out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
+            out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state),
+                                                         before.delaying);
             return out;
         }
     }

@@ -98,8 +98,8 @@ std::vector<std::string> Search::explore_agenda(std::uint32_t state, int agent) 
     return calls;
 }
 
-bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error) {
-    if (options_.semantics == Semantics::v2023) return explore_turn_2023(state, out, error);
+bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying) {
+    if (options_.semantics == Semantics::v2023) return explore_turn_2023(state, out, error, delaying);
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
@@ -188,10 +188,10 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
     }
 }
 
-Policy Search::explore_policy(std::uint32_t state) {
+Policy Search::explore_policy(std::uint32_t state, bool delaying) {
     ExploreTurn turn;
     std::string error;
-    if (!explore_turn(state, turn, error)) {
+    if (!explore_turn(state, turn, error, delaying)) {
         Policy policy;
         policy.status = PlanStatus::limit;
         policy.failure = Failure{FailureKind::LIMIT, "", error};

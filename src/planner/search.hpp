@@ -47,6 +47,7 @@ public:
         bool solved = false;  // what follows this alternative (itself included) is solved
         double value = 0;
         std::optional<Metrics> metrics;  // 2023 rules: from the explored state
+        bool delaying = false;           // 2023 rules with delay: the state it leads to is delaying (§9.4 D4)
     };
     struct ExploreTurn {
         int actor = 0;
@@ -69,10 +70,12 @@ public:
                                   std::vector<ir::Value> belief, bool assess, std::optional<Failure>& error);
     // The same state as `other`'s `state`, interned here (a search with other options).
     std::uint32_t explore_import(const Search& other, std::uint32_t state);
-    // The turn at `state`; false (with a message) when a limit stopped the search.
-    bool explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error);
+    // The turn at `state`; false (with a message) when a limit stopped the search. `delaying`
+    // (2023 rules with delay): the position was reached inside a DELAY alternative and is still
+    // delaying (ExploreAlternative::delaying of the step that led there).
+    bool explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying = false);
     // The policy from `state` (searched when needed); a LIMIT policy when a limit stopped it.
-    Policy explore_policy(std::uint32_t state);
+    Policy explore_policy(std::uint32_t state, bool delaying = false);
     void explore_values(std::uint32_t vector_id, std::vector<ir::Value>& out) const { load_vector(vector_id, out); }
     std::uint32_t explore_truth(std::uint32_t state) const { return decode(state).truth; }
     std::uint32_t explore_belief(std::uint32_t state) const { return decode(state).belief; }
@@ -259,10 +262,12 @@ private:
         std::vector<Head2023> heads;      // their results, in the same order
         std::uint32_t link = 0;           // the root's chain
         std::int32_t pre_failure = -1;
+        std::size_t own = 0;              // how many of `edges` are its own alternatives
+        bool children_delaying = false;   // its own alternatives go on delaying
     };
-    bool explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error);
+    bool explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying);
     std::string invalid_2023_options() const;
-    std::uint32_t search_2023(std::uint32_t root);
+    std::uint32_t search_2023(std::uint32_t root, bool delaying = false);
     bool push_2023(std::uint32_t state, bool delaying, const Counts& counts);
     void robot_turn_2023(const Key& key, Frame2023& frame);
     void request_delay_2023();

@@ -371,10 +371,19 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
     return {head_link, metrics};
 }
 
-std::uint32_t Search::search_2023(std::uint32_t root) {
+std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
     const std::size_t edges_base = edge_stack_.size();
     try {
-        push_2023(root, false, Counts{});
+        if (!push_2023(root, delaying, Counts{})) {
+            // Only the stepper starts a search inside a delaying branch, and only inside a DELAY
+            // alternative that was not abandoned; should it be, say so rather than plan nothing.
+            failures_.push_back(FailureRec{FailureKind::ERROR, "R:DELAY", "the DELAY alternative is abandoned here"});
+            root_turn_2023_ = RootTurn2023{};
+            root_turn_2023_.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+            root_turn_2023_.link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1),
+                                                 false, Metrics{}, false);
+            return root_turn_2023_.link;
+        }
         std::uint32_t finished = 0;
         while (!frames_2023_.empty()) {
             Frame2023& frame = frames_2023_.back();
@@ -416,6 +425,8 @@ std::uint32_t Search::search_2023(std::uint32_t root) {
                 root_turn_2023_ = RootTurn2023{};
                 root_turn_2023_.communications.assign(pre_stack_.begin() + frame.pre_begin, pre_stack_.begin() + frame.pre_end);
                 root_turn_2023_.pre_failure = frame.pre_failure;
+                root_turn_2023_.own = frame.edges_end - frame.edges_begin;
+                root_turn_2023_.children_delaying = frame.children_delaying;
                 root_turn_2023_.edges.assign(edge_stack_.begin() + frame.edges_begin, edge_stack_.begin() + frame.edges_end);
                 for (std::size_t k = 0; k < frame.delay_edges.size(); ++k)
                     if (!frame.delay_abandoned[k]) root_turn_2023_.edges.push_back(frame.delay_edges[k]);
@@ -454,10 +465,11 @@ std::uint32_t Search::search_2023(std::uint32_t root) {
 // The stepper's view of one turn under the 2023 rules: the tree is searched from `state` (a tree
 // has no shared results to reuse), and the root turn's alternatives, its DELAY alternatives
 // included, are read from what that search kept. The metrics are counted from `state`, which
-// selects as from the root (the same prefix is added to every child). Not modelled: whether
-// `state` is inside a delaying branch (a position reached through a DELAY alternative is
-// explored as an ordinary turn), and DELAY requests that would walk back above `state`.
-bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error) {
+// selects as from the root (the same prefix is added to every child). The caller says whether
+// `state` is inside a delaying branch (ExploreAlternative::delaying). DELAY requests from below
+// that would walk back above `state` are not made: they would add DELAY alternatives to earlier
+// turns only, never to this one or below it.
+bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying) {
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
@@ -470,7 +482,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
         return true;
     }
     try {
-        search_2023(state);
+        search_2023(state, delaying && options_.delay);
     } catch (...) {
         // A limit (its exception type is private to search.cpp); search_2023 left nothing half-built.
         error = "a limit was reached while searching (--max-nodes, --timeout or the search's memory budget)";
@@ -536,6 +548,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
             alternative.value = links_[root.heads[k].link].value;
             alternative.metrics = root.heads[k].metrics;
         }
+        alternative.delaying = options_.delay && (k >= root.own || root.children_delaying);
         out.alternatives.push_back(std::move(alternative));
     }
     return true;

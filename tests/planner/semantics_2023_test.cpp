@@ -210,3 +210,63 @@ TEST_CASE("2023 rules: a branch with a divergence that never matters sets non_re
     CHECK(policy.non_rel_div);
     CHECK_FALSE(policy.communicates);
 }
+
+TEST_CASE("2023 rules: the robot goes on delaying while the agents are apart (D4)") {
+    const std::string text = salt_domain(R"(
+        problem p {
+          init { at(robot) = here; at(human) = there; }
+          agenda robot { salt(); serve(); }
+          agenda human { work(); move(here); rest(); }
+          first robot;
+        }
+    )");
+    const auto policy = plan_2023(text, "p", true);
+    REQUIRE(policy.status == PlanStatus::solved);
+    CHECK(whole_tree(policy, policy.root) ==
+          std::vector<std::string>{"R:salt() H:work() R:COM(salted=true) R:serve() H:move(here) R:IDLE H:rest()",
+                                   "R:DELAY H:work() R:DELAY H:move(here) R:salt() H:rest() R:serve()"});
+    CHECK(policy.plans() == std::vector<std::string>{"R:DELAY H:work() R:DELAY H:move(here) R:salt() H:rest() R:serve()"});
+    REQUIRE(policy.metrics);
+    CHECK(policy.metrics->delay == 2);
+    CHECK(policy.metrics->length == 7);
+}
+
+TEST_CASE("2023 rules: the stepper walks the same tree, DELAY alternatives included, and picks as 9.3") {
+    const std::string text = salt_domain(R"(
+        problem p {
+          init { at(robot) = here; at(human) = there; }
+          agenda robot { salt(); serve(); }
+          agenda human { work(); move(here); rest(); }
+          first robot;
+        }
+    )");
+    hatp::PlanOptions options;
+    options.semantics = hatp::Semantics::v2023;
+    options.delay = true;
+    std::string error;
+    auto stepper = hatp::Stepper::create(load(text), "p", options, error);
+    REQUIRE(stepper);
+    const hatp::StepperOptions first = stepper->options();
+    REQUIRE(first.alternatives.size() == 2);
+    CHECK(first.alternatives[1].steps.at(0).text() == "R:DELAY");
+    REQUIRE(first.chosen);
+    CHECK(*first.chosen == 1);
+    REQUIRE(first.alternatives[0].metrics);
+    REQUIRE(first.alternatives[1].metrics);
+    CHECK(first.alternatives[0].metrics->com == 1);
+    CHECK(first.alternatives[1].metrics->delay == 2);
+    // `run` follows the policy: inside the DELAY alternative the robot delays again while apart.
+    std::vector<hatp::Step> taken;
+    REQUIRE(stepper->run(taken).ok());
+    std::string text_taken;
+    for (const auto& step : taken) text_taken += (text_taken.empty() ? "" : " ") + step.text();
+    CHECK(text_taken == "R:DELAY H:work() R:DELAY H:move(here) R:salt() H:rest() R:serve()");
+    // The act-now alternative, stepped into by hand, communicates.
+    while (stepper->step_number() > 0) REQUIRE(stepper->back().ok());
+    REQUIRE(stepper->step(0).ok());
+    taken.clear();
+    REQUIRE(stepper->run(taken).ok());
+    text_taken.clear();
+    for (const auto& step : taken) text_taken += (text_taken.empty() ? "" : " ") + step.text();
+    CHECK(text_taken == "H:work() R:COM(salted=true) R:serve() H:move(here) R:IDLE H:rest()");
+}
