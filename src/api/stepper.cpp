@@ -149,7 +149,7 @@ struct Stepper::Impl {
     std::optional<std::size_t> default_alternative() {
         const Search::ExploreTurn* t = current_turn();
         if (!t || t->failure || t->alternatives.empty()) return std::nullopt;
-        if (t->actor == ir::human) return 0;
+        if (t->actor == ir::human || t->choice == ChoiceKind::human) return 0;  // the first, as the policy lists them
         if (t->selected >= 0) return static_cast<std::size_t>(t->selected);
         std::size_t cheapest = 0;
         for (std::size_t k = 1; k < t->alternatives.size(); ++k)
@@ -313,7 +313,7 @@ StepperOptions Stepper::options() {
         a.metrics = alternative.metrics;
         out.alternatives.push_back(std::move(a));
     }
-    if (turn->actor == ir::robot) out.chosen = impl_->default_alternative();
+    if (turn->actor == ir::robot && turn->choice != ChoiceKind::human) out.chosen = impl_->default_alternative();
     return out;
 }
 

@@ -56,6 +56,9 @@ public:
         std::optional<Failure> failure;     // the turn fails before offering any alternative
         std::vector<ExploreAlternative> alternatives;
         std::int32_t selected = -1;         // robot turn: the policy's pick (-1: none is solved)
+        // 2023 rules: a robot turn that started with a communication is valued as a human choice
+        // (§9.2.2), so the policy takes every alternative and picks none.
+        ChoiceKind choice = ChoiceKind::none;
         bool solved = false;                // the policy from this state
         double value = 0;
         std::optional<Failure> first_failure;

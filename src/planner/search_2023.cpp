@@ -522,6 +522,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
         out.selected = links_[root.heads[0].link].solved ? 0 : -1;
     } else {
         out.selected = choices_[links_[after].ref].selected;
+        out.choice = choices_[links_[after].ref].kind;
     }
     for (std::size_t k = 0; k < root.edges.size(); ++k) {
         const Edge& edge = root.edges[k];

@@ -270,3 +270,79 @@ TEST_CASE("2023 rules: the stepper walks the same tree, DELAY alternatives inclu
     for (const auto& step : taken) text_taken += (text_taken.empty() ? "" : " ") + step.text();
     CHECK(text_taken == "H:work() R:COM(salted=true) R:serve() H:move(here) R:IDLE H:rest()");
 }
+
+namespace {
+
+// Every branch the stepper can walk from where it stands, in alternative order (each
+// alternative taken, explored, and taken back).
+void walk(hatp::Stepper& stepper, const std::string& prefix, std::vector<std::string>& out) {
+    const hatp::StepperOptions turn = stepper.options();
+    REQUIRE(turn.error.empty());
+    if (turn.at_end || turn.alternatives.empty()) {
+        out.push_back(prefix);
+        return;
+    }
+    for (std::size_t k = 0; k < turn.alternatives.size(); ++k) {
+        REQUIRE(stepper.step(k).ok());
+        std::string next = prefix;
+        for (const auto& step : stepper.last_steps()) next += (next.empty() ? "" : " ") + step.text();
+        walk(stepper, next, out);
+        REQUIRE(stepper.back().ok());
+    }
+}
+
+} // namespace
+
+TEST_CASE("2023 rules: on reference problems with delay, the stepper's tree and picks are the planner's") {
+    struct Case {
+        const char* file;
+        const char* problem;
+    };
+    // Cooking problems 195 and 289 and box problem 1 of the reference's sweeps: a DELAY below a
+    // human choice, a human wait, and a DELAY alternative the robot takes.
+    const Case cases[] = {
+        {"examples/cooking_2023.hatp", R"(
+            problem extra {
+              init { at(robot) = kitchen; at(human) = room; pasta_at = room; salt_in_pot = false; stove = off; }
+              belief human { pasta_at = kitchen; stove = on; }
+              agenda robot { cook(); come_clean_counter(); }
+              agenda human { cook(); }
+              first human;
+            })"},
+        {"examples/cooking_2023.hatp", R"(
+            problem extra {
+              init { at(robot) = room; at(human) = kitchen; pasta_at = kitchen; salt_in_pot = true; stove = off; }
+              belief human { salt_in_pot = false; }
+              agenda robot { cook(); come_clean_counter(); }
+              agenda human { cook(); }
+              first human;
+            })"},
+        {"examples/box_2023.hatp", R"(
+            problem extra {
+              init { at(robot) = place1; at(human) = place1; bucket = 6; }
+              agenda robot { work(); }
+              agenda human { work(); }
+              first human;
+            })"},
+    };
+    for (const Case& c : cases) {
+        INFO(c.file << c.problem);
+        const auto domain = load(read_file(std::string(HATP_SOURCE_DIR) + "/" + c.file) + c.problem);
+        hatp::PlanOptions options;
+        options.semantics = hatp::Semantics::v2023;
+        options.delay = true;
+        const hatp::Policy policy = domain->plan("extra", options);
+        REQUIRE(policy.status == PlanStatus::solved);
+        std::string error;
+        auto stepper = hatp::Stepper::create(domain, "extra", options, error);
+        REQUIRE(stepper);
+        std::vector<std::string> walked;
+        walk(*stepper, "", walked);
+        CHECK(walked == whole_tree(policy, policy.root));
+        std::vector<hatp::Step> taken;
+        REQUIRE(stepper->run(taken).ok());
+        std::string run;
+        for (const auto& step : taken) run += (run.empty() ? "" : " ") + step.text();
+        CHECK(run == policy.plans().front());
+    }
+}

@@ -4,7 +4,7 @@
 // against the 2022 reference (../shared/oracle/*.tsv), in every observed column.
 //
 // Per problem we compare the dimension values (the numbering), the outcome, `com`, `h_wait`,
-// `delayed`, `non_rel_div`, the root's metrics (numerically), the policy's branches and every
+// `delayed`, `non_rel_div`, the root's metrics (as binary64 values), the policy's branches and every
 // branch of the whole tree, each as a list in tree order and as a multiset, after translating
 // the reference's names to the examples' names.
 #include "sweep_support.hpp"
@@ -16,7 +16,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 
 namespace {
@@ -146,7 +145,7 @@ std::vector<std::string> whole_tree(const hatp::Policy& policy) {
     return out;
 }
 
-// `(1, 0, 15, 0)` or `(0.5, 0.0, 5.25, 0.0)`.
+// `(1, 0, 15, 0)` or `(1.1666666666666665, 0.0, 5.25, 0.0)`.
 std::optional<std::vector<double>> parse_metrics(const std::string& cell) {
     if (cell.size() < 2 || cell.front() != '(' || cell.back() != ')') return std::nullopt;
     std::vector<double> values;
@@ -227,9 +226,9 @@ Agreement compare_2023(const std::string& example, const std::string& oracle_fil
                 differences.push_back(where + column + " " + bit(value) + ", reference " + oracle.cell(r, column));
         const auto expected_metrics = parse_metrics(oracle.cell(r, "metrics"));
         const auto& m = outcome.metrics;
-        if (!expected_metrics || !m ||
-            std::fabs(m->com - (*expected_metrics)[0]) > 1e-9 || std::fabs(m->human_wait - (*expected_metrics)[1]) > 1e-9 ||
-            std::fabs(m->length - (*expected_metrics)[2]) > 1e-9 || std::fabs(m->delay - (*expected_metrics)[3]) > 1e-9)
+        // Exactly: the reference prints the shortest text that reads back as its binary64 value.
+        if (!expected_metrics || !m || m->com != (*expected_metrics)[0] || m->human_wait != (*expected_metrics)[1] ||
+            m->length != (*expected_metrics)[2] || m->delay != (*expected_metrics)[3])
             differences.push_back(where + "metrics " + metrics_text(m) + ", reference " + oracle.cell(r, "metrics"));
 
         const auto expected_policy = translate_plans(vocabulary, oracle.cell(r, "policy"));
