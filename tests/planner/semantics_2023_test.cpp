@@ -346,3 +346,57 @@ TEST_CASE("2023 rules: on reference problems with delay, the stepper's tree and 
         CHECK(run == policy.plans().front());
     }
 }
+
+TEST_CASE("2023 rules: the node limit holds in the tree search, with and without delay") {
+    const std::string text =
+        read_file(std::string(HATP_SOURCE_DIR) + "/examples/cooking_2023.hatp") + R"(
+            problem extra {
+              init { at(robot) = kitchen; at(human) = room; pasta_at = room; salt_in_pot = false; stove = off; }
+              belief human { pasta_at = kitchen; stove = on; }
+              agenda robot { cook(); come_clean_counter(); }
+              agenda human { cook(); }
+              first human;
+            })";
+    const auto domain = load(text);
+    for (const bool delay : {false, true}) {
+        hatp::PlanOptions options;
+        options.semantics = hatp::Semantics::v2023;
+        options.delay = delay;
+        const auto whole = domain->plan("extra", options);
+        REQUIRE(whole.status == PlanStatus::solved);
+        options.max_nodes = whole.stats.nodes - 1;
+        const auto limited = domain->plan("extra", options);
+        CHECK(limited.status == PlanStatus::limit);
+        REQUIRE(limited.failure);
+        CHECK(limited.failure->kind == FailureKind::LIMIT);
+        options.max_nodes = whole.stats.nodes;
+        CHECK(domain->plan("extra", options).status == PlanStatus::solved);
+    }
+}
+
+TEST_CASE("2023 rules: co-presence at the start of a human turn ends delaying (D4)") {
+    // Salting, the robot walks away: the human, who stays, does not see it. Postponed, the DELAY
+    // starts where both are together, so delaying ends at once, at the human's turn; the human
+    // then leaves, and the robot (no longer delaying, though they are apart) salts and follows,
+    // seen where it arrives. Were delaying judged at robot turns only, the robot would delay
+    // again and the human wait for ever (a LOOP).
+    const std::string text = domain_with(R"(
+        attribute salted : bool inferable at here = false;
+        action salt_and_go() by robot { effect { salted = true; at(self) = there; } }
+        action move(p: place) by human { done at(self) == p; effect at(self) = p; }
+        action eat() by human { pre salted; }
+        communicate robot -> human;
+        problem p {
+          init { at(robot) = here; at(human) = here; }
+          agenda robot { salt_and_go(); }
+          agenda human { move(there); eat(); }
+          first robot;
+        }
+    )");
+    const auto policy = plan_2023(text, "p", true);
+    REQUIRE(policy.status == PlanStatus::solved);
+    CHECK(whole_tree(policy, policy.root) ==
+          std::vector<std::string>{"R:salt_and_go() H:move(there) R:IDLE R:COM(salted=true) H:eat()",
+                                   "R:DELAY H:move(there) R:salt_and_go() H:eat()"});
+    CHECK(policy.plans() == std::vector<std::string>{"R:DELAY H:move(there) R:salt_and_go() H:eat()"});
+}
