@@ -270,9 +270,23 @@ void Search::request_delay_2023() {
 // requests made from inside it are withdrawn.
 void Search::abandon_delay_2023() {
     std::size_t owner = frames_2023_.size();
-    while (owner-- > 0) {
-        const Frame2023& frame = frames_2023_[owner];
-        if (frame.next >= frame.edges_end - frame.edges_begin) break;
+    bool found = false;
+    while (!found && owner > 0) {
+        const Frame2023& frame = frames_2023_[--owner];
+        found = frame.next >= frame.edges_end - frame.edges_begin;
+    }
+    if (!found) {
+        // The search started inside a delaying branch (the stepper's) and the DELAY alternative
+        // that branch belongs to is above it: end this alternative in a failure that says so.
+        Frame2023& top = frames_2023_.back();
+        failures_.push_back(FailureRec{FailureKind::ERROR, "R:DELAY", "the DELAY alternative is abandoned here"});
+        const std::uint32_t leaf = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1),
+                                                 false, top.after_pre.metrics(), false);
+        const std::size_t own = top.edges_end - top.edges_begin;
+        const Edge& edge = top.next < own ? edge_stack_[top.edges_begin + top.next] : top.delay_edges[top.next - own];
+        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, top.after_pre.metrics()});
+        ++top.next;
+        return;
     }
     while (frames_2023_.size() > owner + 1) {
         const Frame2023& frame = frames_2023_.back();
