@@ -6,6 +6,7 @@
 // provides the turns, the policy's picks and the policies; this file keeps the path and turns
 // instance and value texts into the IR's numbers and back.
 #include "api/domain_impl.hpp"
+#include "planner/planner.hpp"
 #include "planner/search.hpp"
 
 #include <hatp/hatp.hpp>
@@ -232,6 +233,10 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
     const int index = domain->impl().problem_index(problem);
     if (index < 0) {
         error = "there is no problem `" + std::string(problem) + "`";
+        return nullptr;
+    }
+    if (const std::string invalid = planner::invalid_options(options); !invalid.empty()) {
+        error = invalid;
         return nullptr;
     }
     const ir::Problem& ir_problem = domain->impl().ir->problems[static_cast<std::size_t>(index)];

@@ -10,6 +10,7 @@
 
 #include <hatp/hatp.hpp>
 
+#include <string>
 #include <vector>
 
 namespace hatp::planner {
@@ -18,5 +19,10 @@ namespace hatp::planner {
 // then ends the branch with failure ERROR).
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
             const std::vector<HostFunction>& functions);
+
+// Why `options` cannot be planned with, or empty: delay needs the 2023 rules, and the 2023 rules
+// the observed model (planning.md §9). `plan` then returns an unsolved policy whose failure is
+// ERROR with this message.
+std::string invalid_options(const PlanOptions& options);
 
 } // namespace hatp::planner

@@ -16,6 +16,7 @@
 // alternative (`take_*_alternative`), the chains of links and `build_policy`. What is new: the
 // robot's turn (`robot_turn_2023`), the path of `Frame2023`s with each turn's communications and
 // DELAY alternatives, and the metrics kept per head and per terminal link (`terminal_extra_`).
+#include "planner/planner.hpp"
 #include "planner/search.hpp"
 
 #include <algorithm>
@@ -53,13 +54,14 @@ Metrics Search::Counts::metrics() const {
                    static_cast<double>(delay)};
 }
 
-std::string Search::invalid_2023_options() const {
-    if (options_.delay && options_.semantics != Semantics::v2023)
-        return "delay requires the 2023 rules (Semantics::v2023)";
-    if (options_.semantics == Semantics::v2023 && !observed_)
+std::string invalid_options(const PlanOptions& options) {
+    if (options.delay && options.semantics != Semantics::v2023) return "delay requires the 2023 rules (Semantics::v2023)";
+    if (options.semantics == Semantics::v2023 && options.beliefs != BeliefModel::observed)
         return "the 2023 rules apply to the observed belief model only";
     return {};
 }
+
+std::string Search::invalid_2023_options() const { return invalid_options(options_); }
 
 std::size_t Search::bytes_2023() const {
     return frames_2023_.capacity() * sizeof(Frame2023) + pre_stack_.capacity() * sizeof(StepRec) +

@@ -67,6 +67,10 @@ TEST_CASE("2023 rules: delay without them, or with the omniscient model, is an E
     REQUIRE(b.failure);
     CHECK(b.failure->kind == FailureKind::ERROR);
     CHECK_FALSE(b.metrics);
+    // The stepper refuses them the same way, with the message.
+    std::string error;
+    CHECK_FALSE(hatp::Stepper::create(domain, "p", delay_alone, error));
+    CHECK(error == a.failure->message);
 }
 
 TEST_CASE("2023 rules: at a dominance tie the robot keeps the first alternative (9.3.3)") {

@@ -350,7 +350,9 @@ struct StepperMove {
 
 class Stepper {
 public:
-    // A stepper at the start of `problem`; null with `error` set when the problem is unknown.
+    // A stepper at the start of `problem`; null with `error` set when the problem is unknown or
+    // the options cannot be planned with (delay without the 2023 rules, or the 2023 rules with
+    // the omniscient model).
     static std::unique_ptr<Stepper> create(std::shared_ptr<const Domain> domain, std::string_view problem,
                                            const PlanOptions& options, std::string& error);
     ~Stepper();
