@@ -6,6 +6,7 @@
 // provides the turns, the policy's picks and the policies; this file keeps the path and turns
 // instance and value texts into the IR's numbers and back.
 #include "api/domain_impl.hpp"
+#include "planner/planner.hpp"
 #include "planner/search.hpp"
 
 #include <hatp/hatp.hpp>
@@ -47,6 +48,7 @@ struct Stepper::Impl {
         std::vector<Step> steps;  // taken to arrive here from the previous position
         std::size_t step_number = 0;
         StepperMove move;
+        bool delaying = false;  // 2023 rules with delay: inside a DELAY alternative, still delaying
     };
     std::vector<Position> path;
 
@@ -71,7 +73,7 @@ struct Stepper::Impl {
         if (!turn) {
             Search::ExploreTurn computed;
             turn_error.clear();
-            if (!search->explore_turn(here().state, computed, turn_error)) return nullptr;
+            if (!search->explore_turn(here().state, computed, turn_error, here().delaying)) return nullptr;
             turn = std::move(computed);
         }
         return &*turn;
@@ -148,7 +150,7 @@ struct Stepper::Impl {
     std::optional<std::size_t> default_alternative() {
         const Search::ExploreTurn* t = current_turn();
         if (!t || t->failure || t->alternatives.empty()) return std::nullopt;
-        if (t->actor == ir::human) return 0;
+        if (t->actor == ir::human || t->choice == ChoiceKind::human) return 0;  // the first, as the policy lists them
         if (t->selected >= 0) return static_cast<std::size_t>(t->selected);
         std::size_t cheapest = 0;
         for (std::size_t k = 1; k < t->alternatives.size(); ++k)
@@ -178,6 +180,7 @@ struct Stepper::Impl {
         case Search::ExploreAlternative::End::state:
             next.kind = Position::Kind::state;
             next.state = alternative.state;
+            next.delaying = alternative.delaying;
             break;
         case Search::ExploreAlternative::End::success: next.kind = Position::Kind::success; break;
         case Search::ExploreAlternative::End::failure:
@@ -208,6 +211,7 @@ struct Stepper::Impl {
         next.truth = search->explore_truth(next.state);
         next.belief = search->explore_belief(next.state);
         next.step_number = here().step_number;
+        next.delaying = here().delaying;
         next.move.kind = StepperMove::Kind::set;
         next.move.instance = ir.instances[static_cast<std::size_t>(*instance)].text;
         next.move.value = std::string(value_text);
@@ -229,6 +233,10 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
     const int index = domain->impl().problem_index(problem);
     if (index < 0) {
         error = "there is no problem `" + std::string(problem) + "`";
+        return nullptr;
+    }
+    if (const std::string invalid = planner::invalid_options(options); !invalid.empty()) {
+        error = invalid;
         return nullptr;
     }
     const ir::Problem& ir_problem = domain->impl().ir->problems[static_cast<std::size_t>(index)];
@@ -310,7 +318,7 @@ StepperOptions Stepper::options() {
         a.metrics = alternative.metrics;
         out.alternatives.push_back(std::move(a));
     }
-    if (turn->actor == ir::robot) out.chosen = impl_->default_alternative();
+    if (turn->actor == ir::robot && turn->choice != ChoiceKind::human) out.chosen = impl_->default_alternative();
     return out;
 }
 
@@ -352,7 +360,7 @@ StepperStatus Stepper::run(std::vector<Step>& taken) {
 }
 
 Policy Stepper::policy() {
-    if (!at_end()) return impl_->search->explore_policy(impl_->here().state);
+    if (!at_end()) return impl_->search->explore_policy(impl_->here().state, impl_->here().delaying);
     Policy policy;
     PolicyNode node;
     node.failure = impl_->here().failure;
@@ -420,7 +428,8 @@ StepperExplanation Stepper::why() {
             PlanOptions silent = impl_->options;
             silent.communicate = false;
             Search counterfactual(impl_->ir, impl_->problem, silent, impl_->domain->impl().functions);
-            out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
+            out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state),
+                                                         before.delaying);
             return out;
         }
     }

@@ -16,6 +16,7 @@
 // alternative (`take_*_alternative`), the chains of links and `build_policy`. What is new: the
 // robot's turn (`robot_turn_2023`), the path of `Frame2023`s with each turn's communications and
 // DELAY alternatives, and the metrics kept per head and per terminal link (`terminal_extra_`).
+#include "planner/planner.hpp"
 #include "planner/search.hpp"
 
 #include <algorithm>
@@ -53,13 +54,14 @@ Metrics Search::Counts::metrics() const {
                    static_cast<double>(delay)};
 }
 
-std::string Search::invalid_2023_options() const {
-    if (options_.delay && options_.semantics != Semantics::v2023)
-        return "delay requires the 2023 rules (Semantics::v2023)";
-    if (options_.semantics == Semantics::v2023 && !observed_)
+std::string invalid_options(const PlanOptions& options) {
+    if (options.delay && options.semantics != Semantics::v2023) return "delay requires the 2023 rules (Semantics::v2023)";
+    if (options.semantics == Semantics::v2023 && options.beliefs != BeliefModel::observed)
         return "the 2023 rules apply to the observed belief model only";
     return {};
 }
+
+std::string Search::invalid_2023_options() const { return invalid_options(options_); }
 
 std::size_t Search::bytes_2023() const {
     return frames_2023_.capacity() * sizeof(Frame2023) + pre_stack_.capacity() * sizeof(StepRec) +
@@ -270,9 +272,23 @@ void Search::request_delay_2023() {
 // requests made from inside it are withdrawn.
 void Search::abandon_delay_2023() {
     std::size_t owner = frames_2023_.size();
-    while (owner-- > 0) {
-        const Frame2023& frame = frames_2023_[owner];
-        if (frame.next >= frame.edges_end - frame.edges_begin) break;
+    bool found = false;
+    while (!found && owner > 0) {
+        const Frame2023& frame = frames_2023_[--owner];
+        found = frame.next >= frame.edges_end - frame.edges_begin;
+    }
+    if (!found) {
+        // The search started inside a delaying branch (the stepper's) and the DELAY alternative
+        // that branch belongs to is above it: end this alternative in a failure that says so.
+        Frame2023& top = frames_2023_.back();
+        failures_.push_back(FailureRec{FailureKind::ERROR, "R:DELAY", "the DELAY alternative is abandoned here"});
+        const std::uint32_t leaf = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1),
+                                                 false, top.after_pre.metrics(), false);
+        const std::size_t own = top.edges_end - top.edges_begin;
+        const Edge& edge = top.next < own ? edge_stack_[top.edges_begin + top.next] : top.delay_edges[top.next - own];
+        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, top.after_pre.metrics()});
+        ++top.next;
+        return;
     }
     while (frames_2023_.size() > owner + 1) {
         const Frame2023& frame = frames_2023_.back();
@@ -371,10 +387,19 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
     return {head_link, metrics};
 }
 
-std::uint32_t Search::search_2023(std::uint32_t root) {
+std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
     const std::size_t edges_base = edge_stack_.size();
     try {
-        push_2023(root, false, Counts{});
+        if (!push_2023(root, delaying, Counts{})) {
+            // Only the stepper starts a search inside a delaying branch, and only inside a DELAY
+            // alternative that was not abandoned; should it be, say so rather than plan nothing.
+            failures_.push_back(FailureRec{FailureKind::ERROR, "R:DELAY", "the DELAY alternative is abandoned here"});
+            root_turn_2023_ = RootTurn2023{};
+            root_turn_2023_.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+            root_turn_2023_.link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1),
+                                                 false, Metrics{}, false);
+            return root_turn_2023_.link;
+        }
         std::uint32_t finished = 0;
         while (!frames_2023_.empty()) {
             Frame2023& frame = frames_2023_.back();
@@ -416,6 +441,8 @@ std::uint32_t Search::search_2023(std::uint32_t root) {
                 root_turn_2023_ = RootTurn2023{};
                 root_turn_2023_.communications.assign(pre_stack_.begin() + frame.pre_begin, pre_stack_.begin() + frame.pre_end);
                 root_turn_2023_.pre_failure = frame.pre_failure;
+                root_turn_2023_.own = frame.edges_end - frame.edges_begin;
+                root_turn_2023_.children_delaying = frame.children_delaying;
                 root_turn_2023_.edges.assign(edge_stack_.begin() + frame.edges_begin, edge_stack_.begin() + frame.edges_end);
                 for (std::size_t k = 0; k < frame.delay_edges.size(); ++k)
                     if (!frame.delay_abandoned[k]) root_turn_2023_.edges.push_back(frame.delay_edges[k]);
@@ -454,10 +481,11 @@ std::uint32_t Search::search_2023(std::uint32_t root) {
 // The stepper's view of one turn under the 2023 rules: the tree is searched from `state` (a tree
 // has no shared results to reuse), and the root turn's alternatives, its DELAY alternatives
 // included, are read from what that search kept. The metrics are counted from `state`, which
-// selects as from the root (the same prefix is added to every child). Not modelled: whether
-// `state` is inside a delaying branch (a position reached through a DELAY alternative is
-// explored as an ordinary turn), and DELAY requests that would walk back above `state`.
-bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error) {
+// selects as from the root (the same prefix is added to every child). The caller says whether
+// `state` is inside a delaying branch (ExploreAlternative::delaying). DELAY requests from below
+// that would walk back above `state` are not made: they would add DELAY alternatives to earlier
+// turns only, never to this one or below it.
+bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying) {
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
@@ -470,7 +498,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
         return true;
     }
     try {
-        search_2023(state);
+        search_2023(state, delaying && options_.delay);
     } catch (...) {
         // A limit (its exception type is private to search.cpp); search_2023 left nothing half-built.
         error = "a limit was reached while searching (--max-nodes, --timeout or the search's memory budget)";
@@ -510,6 +538,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
         out.selected = links_[root.heads[0].link].solved ? 0 : -1;
     } else {
         out.selected = choices_[links_[after].ref].selected;
+        out.choice = choices_[links_[after].ref].kind;
     }
     for (std::size_t k = 0; k < root.edges.size(); ++k) {
         const Edge& edge = root.edges[k];
@@ -536,6 +565,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
             alternative.value = links_[root.heads[k].link].value;
             alternative.metrics = root.heads[k].metrics;
         }
+        alternative.delaying = options_.delay && (k >= root.own || root.children_delaying);
         out.alternatives.push_back(std::move(alternative));
     }
     return true;
