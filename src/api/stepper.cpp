@@ -7,6 +7,7 @@
 // instance and value texts into the IR's numbers and back.
 #include "api/domain_impl.hpp"
 #include "common/errors.hpp"
+#include "planner/planner.hpp"
 #include "planner/search.hpp"
 
 #include <hatp/hatp.hpp>
@@ -49,6 +50,7 @@ struct Stepper::Impl {
         std::vector<Step> steps;  // taken to arrive here from the previous position
         std::size_t step_number = 0;
         StepperMove move;
+        bool delaying = false;  // 2023 rules with delay: inside a DELAY alternative, still delaying
     };
     std::vector<Position> path;
 
@@ -73,7 +75,7 @@ struct Stepper::Impl {
         if (!turn) {
             Search::ExploreTurn computed;
             turn_error.clear();
-            if (!search->explore_turn(here().state, computed, turn_error)) return nullptr;
+            if (!search->explore_turn(here().state, computed, turn_error, here().delaying)) return nullptr;
             turn = std::move(computed);
         }
         return &*turn;
@@ -150,7 +152,7 @@ struct Stepper::Impl {
     std::optional<std::size_t> default_alternative() {
         const Search::ExploreTurn* t = current_turn();
         if (!t || t->failure || t->alternatives.empty()) return std::nullopt;
-        if (t->actor == ir::human) return 0;
+        if (t->actor == ir::human || t->choice == ChoiceKind::human) return 0;  // the first, as the policy lists them
         if (t->selected >= 0) return static_cast<std::size_t>(t->selected);
         std::size_t cheapest = 0;
         for (std::size_t k = 1; k < t->alternatives.size(); ++k)
@@ -180,6 +182,7 @@ struct Stepper::Impl {
         case Search::ExploreAlternative::End::state:
             next.kind = Position::Kind::state;
             next.state = alternative.state;
+            next.delaying = alternative.delaying;
             break;
         case Search::ExploreAlternative::End::success: next.kind = Position::Kind::success; break;
         case Search::ExploreAlternative::End::failure:
@@ -210,6 +213,7 @@ struct Stepper::Impl {
         next.truth = search->explore_truth(next.state);
         next.belief = search->explore_belief(next.state);
         next.step_number = here().step_number;
+        next.delaying = here().delaying;
         next.move.kind = StepperMove::Kind::set;
         next.move.instance = ir.instances[static_cast<std::size_t>(*instance)].text;
         next.move.value = std::string(value_text);
@@ -231,6 +235,10 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
     const int index = domain->impl().problem_index(problem);
     if (index < 0) {
         error = "there is no problem `" + std::string(problem) + "`";
+        return nullptr;
+    }
+    if (const std::string invalid = planner::invalid_options(options); !invalid.empty()) {
+        error = invalid;
         return nullptr;
     }
     const ir::Problem& ir_problem = domain->impl().ir->problems[static_cast<std::size_t>(index)];
@@ -309,9 +317,10 @@ StepperOptions Stepper::options() {
         a.failure = alternative.failure;
         a.solved = alternative.solved;
         a.value = alternative.value;
+        a.metrics = alternative.metrics;
         out.alternatives.push_back(std::move(a));
     }
-    if (turn->actor == ir::robot) out.chosen = impl_->default_alternative();
+    if (turn->actor == ir::robot && turn->choice != ChoiceKind::human) out.chosen = impl_->default_alternative();
     return out;
 }
 
@@ -359,7 +368,7 @@ StepperStatus Stepper::run(std::vector<Step>& taken) {
 }
 
 Policy Stepper::policy() {
-    if (!at_end()) return impl_->search->explore_policy(impl_->here().state);
+    if (!at_end()) return impl_->search->explore_policy(impl_->here().state, impl_->here().delaying);
     Policy policy;
     PolicyNode node;
     node.failure = impl_->here().failure;
@@ -370,12 +379,46 @@ Policy Stepper::policy() {
     return policy;
 }
 
+// The position a run of DELAYs started from: walking back from position `i` (whose steps hold
+// a DELAY), over positions whose robot steps are all DELAYs, to the one before the first DELAY.
+// That is the robot turn at which the postponed action could have been done (planning.md §9.4
+// D3–D4); a `set` ends the walk, as it starts a new situation.
+namespace {
+std::size_t delay_origin(const std::vector<Stepper::Impl::Position>& path, std::size_t i) {
+    std::size_t first = i;
+    for (std::size_t j = i; j-- > 1;) {
+        if (path[j].move.kind == StepperMove::Kind::set) break;
+        bool robot_acted = false, delayed = false;
+        for (const Step& step : path[j].steps) {
+            if (step.agent != AgentRole::robot || step.kind == StepKind::communicate) continue;
+            (step.kind == StepKind::delay ? delayed : robot_acted) = true;
+        }
+        if (robot_acted) break;
+        if (delayed) first = j;
+    }
+    return first - 1;
+}
+} // namespace
+
 StepperExplanation Stepper::why() {
     StepperExplanation out;
     const auto& path = impl_->path;
     for (std::size_t i = path.size(); i-- > 1;) {
         const auto& steps = path[i].steps;
         for (std::size_t s = steps.size(); s-- > 0;) {
+            if (steps[s].kind == StepKind::delay) {
+                // What the delay avoided: the plan from where the robot first delayed, with delay off.
+                const std::size_t origin = delay_origin(path, i);
+                const Impl::Position& before = path[origin];
+                out.communication = steps[s];
+                out.step_number = path[i - 1].step_number + s + 1;
+                out.replanned_from = before.step_number;
+                PlanOptions acting_now = impl_->options;
+                acting_now.delay = false;
+                Search counterfactual(impl_->ir, impl_->problem, acting_now, impl_->domain->impl().functions);
+                out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
+                return out;
+            }
             if (steps[s].kind != StepKind::communicate) continue;
             const Impl::Position& before = path[i - 1];
             out.communication = steps[s];
@@ -394,14 +437,16 @@ StepperExplanation Stepper::why() {
             silent.communicate = false;
             try {
                 Search counterfactual(impl_->ir, impl_->problem, silent, impl_->domain->impl().functions);
-                out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
+                out.without = counterfactual.explore_policy(
+                    counterfactual.explore_import(*impl_->search, before.state), before.delaying);
             } catch (const std::bad_alloc&) {
                 out.status.message = out_of_memory_message("replanning without the communication");
             }
             return out;
         }
     }
-    out.status.message = "no communication on the path so far";
+    out.status.message = impl_->options.delay ? "no communication or DELAY on the path so far"
+                                              : "no communication on the path so far";
     return out;
 }
 

@@ -5,6 +5,7 @@
 #include "api/domain_impl.hpp"
 #include "common/errors.hpp"
 #include "planner/planner.hpp"
+#include "planner/render.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -118,6 +119,13 @@ SweepRow::Outcome summarise(const Policy& policy) {
     scan.run();
     outcome.communicates = scan.communicates;
     outcome.human_waits = scan.human_waits;
+    if (policy.metrics) {  // the 2023 rules report their own figures (planning.md §9.5)
+        outcome.communicates = policy.communicates;
+        outcome.human_waits = policy.human_waits;
+        outcome.delayed = policy.delayed;
+        outcome.non_rel_div = policy.non_rel_div;
+        outcome.metrics = policy.metrics;
+    }
     outcome.plans = policy.plans();
     return outcome;
 }
@@ -140,6 +148,11 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
     for (BeliefModel model : options.models) {
         PlanOptions plan_options;
         plan_options.beliefs = model;
+        // The 2023 rules are those of the observed model; an omniscient column keeps §1–§8.
+        if (model == BeliefModel::observed) {
+            plan_options.semantics = options.semantics;
+            plan_options.delay = options.delay;
+        }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
         const Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions);
@@ -284,6 +297,8 @@ SweepResult Domain::sweep_heading(std::string_view name, const SweepOptions& opt
     const ir::Sweep& sweep = impl_->ir->sweeps[static_cast<std::size_t>(index)];
     result.name = sweep.name;
     result.models = options.models;
+    result.semantics = options.semantics;
+    result.delay = options.delay;
     for (const ir::Dimension& dimension : sweep.dimensions) result.dimension_headers.push_back(dimension.header);
     if (options.shard_count == 0) {
         result.error = "invalid shard: the shard count must be at least 1";
@@ -347,14 +362,27 @@ struct Ratio {
 };
 
 // The Table-1 figures of one belief model: `S` over all problems, failures by kind over all
-// failures, `Com` and `HWait` over all problems.
+// failures, `Com` and `HWait` over all problems. A model planned under the 2023 rules (its
+// outcomes carry metrics) has, instead, `Com`, `HWait`, `Delayed` and `NonRelDiv` over the solved
+// problems, and the mean of each root metric over the solved problems (planning.md §9.5).
 struct ModelSummary {
     BeliefModel model = BeliefModel::observed;
     Ratio solved;
     std::vector<std::pair<std::string, Ratio>> failures;  // the kinds shown, in a fixed order
     Ratio communicates;
     Ratio human_waits;
+    bool rules_2023 = false;
+    Ratio delayed;
+    Ratio non_rel_div;
+    Metrics mean;  // over the solved problems; all 0 when none is
 };
+
+// Whether the outcomes of model `m` come from the 2023 rules: the planner reports metrics then.
+bool has_2023_results(const SweepResult& result, std::size_t model_index) {
+    for (const SweepRow& row : result.rows)
+        if (model_index < row.outcomes.size() && row.outcomes[model_index].metrics) return true;
+    return false;
+}
 
 const std::vector<std::string>& failure_kinds() {
     static const std::vector<std::string> kinds = [] {
@@ -374,6 +402,9 @@ struct ModelCounts {
     std::uint64_t communicates = 0;
     std::uint64_t human_waits = 0;
     std::vector<std::uint64_t> by_kind = std::vector<std::uint64_t>(failure_kinds().size(), 0);
+    // The 2023 rules' figures, over the solved problems (planning.md §9.5).
+    std::uint64_t solved_communicates = 0, solved_human_waits = 0, delayed = 0, non_rel_div = 0;
+    Metrics metric_sums;  // summed in row order, divided once at the end, as the reference does
 
     void add(const SweepRow::Outcome& outcome) {
         if (outcome.result == "S") {
@@ -386,17 +417,42 @@ struct ModelCounts {
         }
         if (outcome.communicates) ++communicates;
         if (outcome.human_waits) ++human_waits;
+        if (outcome.result != "S") return;
+        if (outcome.communicates) ++solved_communicates;
+        if (outcome.human_waits) ++solved_human_waits;
+        if (outcome.delayed) ++delayed;
+        if (outcome.non_rel_div) ++non_rel_div;
+        if (outcome.metrics) {
+            metric_sums.com += outcome.metrics->com;
+            metric_sums.human_wait += outcome.metrics->human_wait;
+            metric_sums.length += outcome.metrics->length;
+            metric_sums.delay += outcome.metrics->delay;
+        }
     }
 };
 
 // The figures of one model over `total` rows.
-ModelSummary summarise_model(BeliefModel model, const ModelCounts& counts, std::uint64_t total) {
+ModelSummary summarise_model(BeliefModel model, bool rules_2023, const ModelCounts& counts, std::uint64_t total) {
     ModelSummary summary;
     summary.model = model;
+    summary.rules_2023 = rules_2023;
     summary.solved.count = counts.solved;
     summary.communicates.count = counts.communicates;
     summary.human_waits.count = counts.human_waits;
     summary.solved.total = summary.communicates.total = summary.human_waits.total = total;
+    if (rules_2023) {
+        // Shares of the solved problems, and the mean root metrics over them.
+        const std::uint64_t solved = counts.solved;
+        summary.communicates = Ratio{counts.solved_communicates, solved};
+        summary.human_waits = Ratio{counts.solved_human_waits, solved};
+        summary.delayed = Ratio{counts.delayed, solved};
+        summary.non_rel_div = Ratio{counts.non_rel_div, solved};
+        if (solved > 0) {
+            const auto n = static_cast<double>(solved);
+            const Metrics& s = counts.metric_sums;
+            summary.mean = Metrics{s.com / n, s.human_wait / n, s.length / n, s.delay / n};
+        }
+    }
     // The paper's omniscient column always shows NA and IDL; any other kind shows when it occurs.
     for (std::size_t k = 0; k < failure_kinds().size(); ++k) {
         const bool always = summary.model == BeliefModel::omniscient && k < 2;
@@ -413,13 +469,14 @@ struct SweepTotals {
     std::vector<BeliefModel> models;
     std::uint64_t problems = 0;  // announced before the rows (JSON `problems`)
     std::uint64_t rows = 0;      // rows seen
+    std::vector<bool> rules_2023;     // per model: planned under the 2023 rules (its extra columns)
     std::vector<ModelCounts> counts;  // per model
 
     void add(const SweepRow& row) {
         ++rows;
         for (std::size_t m = 0; m < row.outcomes.size() && m < counts.size(); ++m) counts[m].add(row.outcomes[m]);
     }
-    ModelSummary summary(std::size_t m) const { return summarise_model(models[m], counts[m], rows); }
+    ModelSummary summary(std::size_t m) const { return summarise_model(models[m], rules_2023[m], counts[m], rows); }
 };
 
 std::string render_table(const SweepTotals& result) {
@@ -434,16 +491,29 @@ std::string render_table(const SweepTotals& result) {
         std::vector<Line> lines;
         lines.push_back({"S", summary.solved});
         for (const auto& [kind, ratio] : summary.failures) lines.push_back({kind, ratio, true});
-        if (summary.model == BeliefModel::observed) {
+        if (summary.model == BeliefModel::observed || summary.rules_2023) {
             lines.push_back({"Com", summary.communicates});
             lines.push_back({"HWait", summary.human_waits});
         }
-        out += fmt::format("\n{}\n", to_string(summary.model));
+        if (summary.rules_2023) {
+            lines.push_back({"Delayed", summary.delayed});
+            lines.push_back({"NonRelDiv", summary.non_rel_div});
+        }
+        out += fmt::format("\n{}{}\n", to_string(summary.model), summary.rules_2023 ? " (2023 rules)" : "");
+        // The 2022 layout is kept to the byte; the 2023 labels need a wider column.
+        const std::size_t label_width = summary.rules_2023 ? 10 : 6;
         for (const Line& line : lines) {
             const std::string fraction = fmt::format("{}/{}", line.ratio.count, line.ratio.total);
-            out += fmt::format("  {:<6}{:>10}  {:>6} %{}\n", line.label, fraction, line.ratio.percent(),
-                               line.of_failures ? "  (of the failures)" : "");
+            const bool of_solved = summary.rules_2023 && line.label != "S" && !line.of_failures;
+            out += fmt::format("  {:<{}}{:>10}  {:>6} %{}\n", line.label, label_width, fraction, line.ratio.percent(),
+                               line.of_failures ? "  (of the failures)"
+                               : of_solved      ? "  (of the solved)"
+                                                : "");
         }
+        if (summary.rules_2023)
+            out += fmt::format("  mean metrics of the solved: com {}, human_wait {}, length {}, delay {}\n",
+                               render::exact(summary.mean.com), render::exact(summary.mean.human_wait),
+                               render::exact(summary.mean.length), render::exact(summary.mean.delay));
     }
     return out;
 }
@@ -457,23 +527,33 @@ std::string join_plans(const std::vector<std::string>& plans) {
     return joined;
 }
 
+// Under the 2023 rules a model's columns gain `M_delayed`, `M_non_rel_div` (0/1) and `M_metrics`
+// (`(com, human_wait, length, delay)`, `-` when the planner gave none) after `M_human_wait`
+// (planning.md §9.8); a 2022 model's columns are as they always were.
 std::string tsv_header(const SweepTotals& result) {
     std::string out = "n";
     for (const std::string& header : result.dimension_headers) out += "\t" + header;
-    for (BeliefModel model : result.models) {
-        const std::string m = to_string(model);
-        out += fmt::format("\t{0}\t{0}_com\t{0}_human_wait\t{0}_plans", m);
+    for (std::size_t m = 0; m < result.models.size(); ++m) {
+        const std::string name = to_string(result.models[m]);
+        out += fmt::format("\t{0}\t{0}_com\t{0}_human_wait", name);
+        if (result.rules_2023[m]) out += fmt::format("\t{0}_delayed\t{0}_non_rel_div\t{0}_metrics", name);
+        out += fmt::format("\t{}_plans", name);
     }
     out += '\n';
     return out;
 }
 
-std::string tsv_row(const SweepRow& row) {
+std::string tsv_row(const SweepTotals& result, const SweepRow& row) {
     std::string out = std::to_string(row.index);
     for (const std::string& value : row.dimension_values) out += "\t" + value;
-    for (const SweepRow::Outcome& outcome : row.outcomes)
-        out += fmt::format("\t{}\t{}\t{}\t{}", outcome.result, outcome.communicates ? 1 : 0,
-                           outcome.human_waits ? 1 : 0, join_plans(outcome.plans));
+    for (std::size_t m = 0; m < row.outcomes.size(); ++m) {
+        const SweepRow::Outcome& outcome = row.outcomes[m];
+        out += fmt::format("\t{}\t{}\t{}", outcome.result, outcome.communicates ? 1 : 0, outcome.human_waits ? 1 : 0);
+        if (m < result.rules_2023.size() && result.rules_2023[m])
+            out += fmt::format("\t{}\t{}\t{}", outcome.delayed ? 1 : 0, outcome.non_rel_div ? 1 : 0,
+                               outcome.metrics ? render::metrics_tuple(*outcome.metrics) : std::string("-"));
+        out += "\t" + join_plans(outcome.plans);
+    }
     out += '\n';
     return out;
 }
@@ -482,6 +562,11 @@ std::string tsv_row(const SweepRow& row) {
 // indented to its depth, so that a streamed sweep writes exactly what `dump(2)` of the whole
 // object would: `{"sweep", "problems", "dimensions", "models", "rows": […], "summary", "millis"}`.
 using json = nlohmann::ordered_json;
+
+json metrics_json(const Metrics& metrics) {
+    return json{{"com", metrics.com}, {"human_wait", metrics.human_wait}, {"length", metrics.length},
+                {"delay", metrics.delay}};
+}
 
 // `value` dumped with indent 2, as it reads `depth` levels deep.
 std::string json_at_depth(const json& value, int depth) {
@@ -513,10 +598,14 @@ std::string json_row(const SweepTotals& result, const SweepRow& row, bool first)
     entry["values"] = values;
     for (std::size_t m = 0; m < row.outcomes.size() && m < result.models.size(); ++m) {
         const SweepRow::Outcome& outcome = row.outcomes[m];
-        entry[to_string(result.models[m])] = json{{"result", outcome.result},
-                                                  {"com", outcome.communicates},
-                                                  {"human_wait", outcome.human_waits},
-                                                  {"plans", outcome.plans}};
+        json cell = json{{"result", outcome.result}, {"com", outcome.communicates}, {"human_wait", outcome.human_waits}};
+        if (outcome.metrics) {
+            cell["delayed"] = outcome.delayed;
+            cell["non_rel_div"] = outcome.non_rel_div;
+            cell["metrics"] = metrics_json(*outcome.metrics);
+        }
+        cell["plans"] = outcome.plans;
+        entry[to_string(result.models[m])] = cell;
     }
     return std::string(first ? "" : ",") + "\n    " + json_at_depth(entry, 2);
 }
@@ -533,6 +622,11 @@ std::string json_ending(const SweepTotals& result, double millis) {
         for (const auto& [kind, ratio] : model.failures) figures[kind] = ratio_json(ratio);
         figures["Com"] = ratio_json(model.communicates);
         figures["HWait"] = ratio_json(model.human_waits);
+        if (model.rules_2023) {
+            figures["Delayed"] = ratio_json(model.delayed);
+            figures["NonRelDiv"] = ratio_json(model.non_rel_div);
+            figures["mean_metrics"] = metrics_json(model.mean);
+        }
         summary[to_string(model.model)] = figures;
     }
     return fmt::format("{}],\n  \"summary\": {},\n  \"millis\": {}\n}}\n", result.rows > 0 ? "\n  " : "",
@@ -554,6 +648,11 @@ SweepWriter::SweepWriter(SweepFormat format, const SweepResult& heading) : state
     totals.models = heading.models;
     totals.problems = heading.rows.empty() ? heading.problems : heading.rows.size();
     totals.counts.resize(heading.models.size());
+    // A model has the 2023 columns when it was planned under the 2023 rules (the heading says so,
+    // so a streamed header knows before any row), or when given rows carry the 2023 results.
+    for (std::size_t m = 0; m < heading.models.size(); ++m)
+        totals.rules_2023.push_back((heading.semantics == Semantics::v2023 && heading.models[m] == BeliefModel::observed) ||
+                                    has_2023_results(heading, m));
 }
 
 SweepWriter::~SweepWriter() = default;
@@ -573,7 +672,7 @@ std::string SweepWriter::row(const SweepRow& row) {
     totals.add(row);
     switch (state_->format) {
     case SweepFormat::table: return {};
-    case SweepFormat::tsv: return tsv_row(row);
+    case SweepFormat::tsv: return tsv_row(totals, row);
     case SweepFormat::json: return json_row(totals, row, first);
     }
     return {};

@@ -45,6 +45,7 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
         key.agenda[agent] = list;
     }
     key.turn = problem_.first;
+    root_key_2023_ = key;
     return intern_state(key);
 }
 
@@ -96,7 +97,8 @@ std::vector<std::string> Search::explore_agenda(std::uint32_t state, int agent) 
     return calls;
 }
 
-bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error) {
+bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying) {
+    if (options_.semantics == Semantics::v2023) return explore_turn_2023(state, out, error, delaying);
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
@@ -208,13 +210,18 @@ Policy limit_policy(const std::string& message) {
 
 } // namespace
 
-Policy Search::explore_policy(std::uint32_t state) {
+Policy Search::explore_policy(std::uint32_t state, bool delaying) {
     ExploreTurn turn;
     std::string error;
-    if (!explore_turn(state, turn, error)) return limit_policy(error);
+    if (!explore_turn(state, turn, error, delaying)) return limit_policy(error);
     Policy policy;
     try {
-        policy = build_policy(result_[state], state);
+        if (options_.semantics == Semantics::v2023) {
+            policy = build_policy(root_turn_2023_.link, state);
+            summarise_2023(policy);
+        } else {
+            policy = build_policy(result_[state], state);
+        }
     } catch (const LimitReached& limit) {
         return limit_policy(limit.message);
     } catch (const std::bad_alloc&) {

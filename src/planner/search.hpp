@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace hatp::planner {
@@ -46,6 +47,8 @@ public:
         std::uint32_t truth = 0, belief = 0;  // vector ids after its last step
         bool solved = false;  // what follows this alternative (itself included) is solved
         double value = 0;
+        std::optional<Metrics> metrics;  // 2023 rules: from the explored state
+        bool delaying = false;           // 2023 rules with delay: the state it leads to is delaying (§9.4 D4)
     };
     struct ExploreTurn {
         int actor = 0;
@@ -54,6 +57,9 @@ public:
         std::optional<Failure> failure;     // the turn fails before offering any alternative
         std::vector<ExploreAlternative> alternatives;
         std::int32_t selected = -1;         // robot turn: the policy's pick (-1: none is solved)
+        // 2023 rules: a robot turn that started with a communication is valued as a human choice
+        // (§9.2.2), so the policy takes every alternative and picks none.
+        ChoiceKind choice = ChoiceKind::none;
         bool solved = false;                // the policy from this state
         double value = 0;
         std::optional<Failure> first_failure;
@@ -69,10 +75,12 @@ public:
     // The same state as `other`'s `state`, interned here (a search with other options).
     std::uint32_t explore_import(const Search& other, std::uint32_t state);
     // The turn at `state`; false (with the limit's message) when a limit stopped the search or
-    // memory ran out; the search stays usable.
-    bool explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error);
+    // memory ran out; the search stays usable. `delaying` (2023 rules with delay): the position
+    // was reached inside a DELAY alternative and is still delaying (ExploreAlternative::delaying
+    // of the step that led there).
+    bool explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying = false);
     // The policy from `state` (searched when needed); a LIMIT policy when a limit stopped it.
-    Policy explore_policy(std::uint32_t state);
+    Policy explore_policy(std::uint32_t state, bool delaying = false);
     void explore_values(std::uint32_t vector_id, std::vector<ir::Value>& out) const { load_vector(vector_id, out); }
     std::uint32_t explore_truth(std::uint32_t state) const { return decode(state).truth; }
     std::uint32_t explore_belief(std::uint32_t state) const { return decode(state).belief; }
@@ -119,6 +127,9 @@ private:
     template <class StillDiffers>
     bool minimal_alignment(const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief,
                            StillDiffers still_differs, std::vector<ir::InstanceId>& chosen);
+    // The same for a robot action's effects (§5, "Robot turn").
+    bool action_alignment(std::uint32_t call, const std::vector<ir::Value>& truth,
+                          const std::vector<ir::Value>& belief, std::vector<ir::InstanceId>& chosen);
 
     // ---- steps (§4)
     struct StepRec {
@@ -224,9 +235,69 @@ private:
     void abandon_turn(std::size_t edges_before);  // after a limit in explore_turn
     Step make_step(const StepRec& step) const;
 
+    // ---- the 2023 rules (planning.md §9), in search_2023.cpp
+    // Branch counts from the root (§9.3.1).
+    struct Counts {
+        std::uint32_t com = 0, human_wait = 0, length = 0, delay = 0;
+        void add(const StepRec& step);
+        Metrics metrics() const;
+    };
+    // What a terminal link (success, failure, choice) carries under 2023: the metrics of the
+    // branch(es) through it, and for a success whether the human's belief still diverges there.
+    struct TerminalExtra {
+        bool set = false;
+        bool diverges = false;
+        Metrics metrics;
+    };
+    struct Head2023 {
+        std::uint32_t link = 0;
+        bool direct_failure = false;
+        Metrics metrics;
+    };
+    // One turn on the depth-first path of the 2023 search (a tree: see search_2023.cpp).
+    struct Frame2023 {
+        std::uint32_t state = 0;
+        bool delaying = false;           // §9.4 D4: the branch is postponing the robot's action
+        bool children_delaying = false;  // its own alternatives go on delaying (D5: not at a choice)
+        Key key{};                       // at the start of the turn
+        Key turn_key{};                  // after the turn's communications
+        std::uint32_t pre_begin = 0, pre_end = 0;      // the turn's communications, in pre_stack_
+        std::int32_t pre_failure = -1;
+        std::uint32_t edges_begin = 0, edges_end = 0;  // its own alternatives, in edge_stack_
+        std::vector<Edge> delay_edges;                 // D3: its DELAY alternatives, in request order
+        std::vector<std::uint32_t> delay_for;          // ... the own alternative each one postpones
+        std::vector<std::uint8_t> delay_abandoned;     // ... D6
+        std::size_t log_mark = 0;        // request_log_'s size when its current DELAY alternative began
+        std::uint32_t next = 0;
+        std::uint32_t heads_begin = 0;
+        Counts after_pre;                // counts from the root through the turn's communications
+    };
+    // The root turn of the last search_2023, kept for the stepper (explore_turn_2023).
+    struct RootTurn2023 {
+        std::vector<StepRec> communications;
+        std::vector<Edge> edges;          // its own alternatives, then its DELAY alternatives
+        std::vector<Head2023> heads;      // their results, in the same order
+        std::uint32_t link = 0;           // the root's chain
+        std::int32_t pre_failure = -1;
+        std::size_t own = 0;              // how many of `edges` are its own alternatives
+        bool children_delaying = false;   // its own alternatives go on delaying
+    };
+    bool explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying);
+    std::string invalid_2023_options() const;
+    std::uint32_t search_2023(std::uint32_t root, bool delaying = false);
+    bool push_2023(std::uint32_t state, bool delaying, const Counts& counts);
+    void robot_turn_2023(const Key& key, Frame2023& frame);
+    void request_delay_2023();
+    void abandon_delay_2023();
+    std::pair<std::uint32_t, Metrics> finish_frame_2023(Frame2023& frame);
+    std::uint32_t terminal_2023(Link::Kind kind, std::uint32_t ref, bool solved, const Metrics& metrics, bool diverges);
+    void summarise_2023(Policy& policy) const;
+    std::size_t bytes_2023() const;
+
     // ---- limits
     void tick();
     void check_limits();
+    void count_node();  // one more search node, within --max-nodes (and the other limits now and then)
 
     const ir::Domain& domain_;
     const ir::Problem& problem_;
@@ -280,6 +351,16 @@ private:
     std::vector<RefineFrame> method_frames_;
     std::vector<ir::InstanceId> chosen_;
     std::vector<std::uint32_t> subtask_calls_;
+
+    // The 2023 search's path and results (search_2023.cpp).
+    std::vector<Frame2023> frames_2023_;
+    std::vector<StepRec> pre_stack_;
+    std::vector<Head2023> heads_2023_;
+    std::unordered_set<std::uint64_t> on_path_2023_;  // (state << 1 | delaying) of the turns on the path
+    std::vector<std::uint32_t> request_log_;         // the frame each DELAY request went to, in order
+    std::vector<TerminalExtra> terminal_extra_;      // by link id
+    Key root_key_2023_{};  // the problem's initial state (§9.4 D1), set by explore_root
+    RootTurn2023 root_turn_2023_;
 
     std::uint64_t nodes_ = 0;
     std::uint64_t work_ = 0;

@@ -203,6 +203,8 @@ struct SweepResult {
     std::string name;
     std::vector<std::string> dimension_headers;
     std::vector<BeliefModel> models;
+    Semantics semantics = Semantics::v2022;  // the rules of the observed model's column
+    bool delay = false;
     std::vector<SweepRow> rows;    // empty when the rows were streamed (SweepOptions::on_row)
     std::uint64_t problems = 0;    // the problems planned (this shard's), streamed or not
     double millis = 0;
@@ -342,6 +344,7 @@ struct StepperAlternative {
     std::optional<Failure> failure;    // the branch ends right after it, failing
     bool solved = false;               // the policy from here through this alternative is solved
     double value = 0;                  // its cost (expected cost across later human choices)
+    std::optional<Metrics> metrics;    // 2023 rules: its metrics (planning.md §9.3), counted from here
 };
 
 struct StepperOptions {
@@ -362,14 +365,17 @@ struct StepperAgendas {
     std::vector<std::string> human;
 };
 
-// What `why` found about the last communication on the path.
+// What `why` found about the last communication on the path — or, with the 2023 rules' delay,
+// the last DELAY if it came later: then `communication` is that `R:DELAY` step, `fixed` is
+// empty, and `without` is the policy, with delay off, from the robot turn where the run of
+// DELAYs began (what acting at once would have needed: its communications).
 struct StepperExplanation {
     StepperStatus status;              // not ok: there is nothing to explain, and why
-    Step communication;                // the communication
+    Step communication;                // the communication (or the DELAY)
     std::size_t step_number = 0;       // its 1-based position on the path
     std::vector<Divergence> fixed;     // the divergences it aligned (belief before it, truth)
     std::size_t replanned_from = 0;    // the step number of the state replanned without it
-    Policy without;                    // the policy from there with communication disabled
+    Policy without;                    // the policy from there with communication (or delay) disabled
 };
 
 // How the position was reached from the problem's start, for replaying it (`reload`).
@@ -382,7 +388,9 @@ struct StepperMove {
 
 class Stepper {
 public:
-    // A stepper at the start of `problem`; null with `error` set when the problem is unknown.
+    // A stepper at the start of `problem`; null with `error` set when the problem is unknown or
+    // the options cannot be planned with (delay without the 2023 rules, or the 2023 rules with
+    // the omniscient model).
     static std::unique_ptr<Stepper> create(std::shared_ptr<const Domain> domain, std::string_view problem,
                                            const PlanOptions& options, std::string& error);
     ~Stepper();
