@@ -512,8 +512,8 @@ std::string render_table(const SweepTotals& result) {
         }
         if (summary.rules_2023)
             out += fmt::format("  mean metrics of the solved: com {}, human_wait {}, length {}, delay {}\n",
-                               render::exact(summary.mean.com), render::exact(summary.mean.human_wait),
-                               render::exact(summary.mean.length), render::exact(summary.mean.delay));
+                               render::number(summary.mean.com), render::number(summary.mean.human_wait),
+                               render::number(summary.mean.length), render::number(summary.mean.delay));
     }
     return out;
 }

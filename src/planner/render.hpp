@@ -14,10 +14,9 @@ namespace hatp::render {
 inline constexpr std::size_t max_branches = 100'000;  // `plans`: branches listed at most
 inline constexpr std::size_t max_lines = 1'000'000;   // `tree`/`json`/`dot`: steps written at most
 
-std::string number(double value);  // `8`, `2.5`
 // The shortest text that reads back as the same double, without an exponent below 1e15
-// (extensions X7): `0.7216796875`, `15.333333333333334`, `3`. For the 2023 rules' figures.
-std::string exact(double value);
+// (extensions X7): `8`, `2.5`, `0.7216796875`, `15.333333333333334`; never `-0`.
+std::string number(double value);
 // A node's or a policy's 2023 metrics as the reference prints them: `(com, human_wait, length,
 // delay)`, e.g. `(1, 0, 7, 1)` or `(0.5, 0, 6.5, 0)`.
 std::string metrics_tuple(const Metrics& metrics);

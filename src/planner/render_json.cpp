@@ -57,8 +57,8 @@ void append_step(std::string& out, const Step& step) {
 const char* choice_name(ChoiceKind kind) { return kind == ChoiceKind::robot ? "robot" : "human"; }
 
 std::string metrics_object(const Metrics& metrics) {
-    return "{\"com\":" + exact(metrics.com) + ",\"human_wait\":" + exact(metrics.human_wait) +
-           ",\"length\":" + exact(metrics.length) + ",\"delay\":" + exact(metrics.delay) + "}";
+    return "{\"com\":" + number(metrics.com) + ",\"human_wait\":" + number(metrics.human_wait) +
+           ",\"length\":" + number(metrics.length) + ",\"delay\":" + number(metrics.delay) + "}";
 }
 
 const char* boolean(bool value) { return value ? "true" : "false"; }

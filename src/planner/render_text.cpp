@@ -112,14 +112,9 @@ std::string number(double value) {
     return fmt::format("{}", value);
 }
 
-std::string exact(double value) {
-    if (value == 0) return "0";  // not `-0`
-    return fmt::format("{}", value);
-}
-
 std::string metrics_tuple(const Metrics& metrics) {
-    return "(" + exact(metrics.com) + ", " + exact(metrics.human_wait) + ", " + exact(metrics.length) + ", " +
-           exact(metrics.delay) + ")";
+    return "(" + number(metrics.com) + ", " + number(metrics.human_wait) + ", " + number(metrics.length) + ", " +
+           number(metrics.delay) + ")";
 }
 
 const char* status_name(PlanStatus status) {
