@@ -30,4 +30,4 @@ if [[ ! -d "$build_dir" ]]; then
 fi
 cmake --build "$build_dir" --target test_differential
 cd "$repo_root"
-HATP_DIFFERENTIAL_SEEDS="$first:$count" "$build_dir/tests/test_differential" "differential: the planner agrees*"
+HATP_DIFFERENTIAL_SEEDS="$first:$count" "$build_dir/tests/test_differential" "the planner agrees*"

@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <iomanip>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -42,7 +43,7 @@ std::string describe(const std::vector<std::string>& plans) {
 
 } // namespace
 
-TEST_CASE("differential: the planner agrees with a naive tree search on generated domains") {
+TEST_CASE("the planner agrees with a naive tree search on generated domains") {
     const Range range = seeds();
     std::uint64_t real_nodes = 0;
     std::uint64_t domains = 0, runs = 0, compared = 0, skipped = 0, with_loop = 0, solved = 0, disagreements = 0;
@@ -87,7 +88,7 @@ TEST_CASE("differential: the planner agrees with a naive tree search on generate
                 if (naive.solved) ++solved;
                 if (!same) {
                     ++disagreements;
-                    INFO("problem " << name << ", " << hatp::to_string(model) << "\nreal: " << (real.status == hatp::PlanStatus::solved ? "solved" : real.status == hatp::PlanStatus::limit ? "limit" : "unsolved")
+                    INFO(std::setprecision(17) << "problem " << name << ", " << hatp::to_string(model) << "\nreal: " << (real.status == hatp::PlanStatus::solved ? "solved" : real.status == hatp::PlanStatus::limit ? "limit" : "unsolved")
                                     << (real.failure ? std::string(" ") + hatp::to_string(real.failure->kind) : "")
                                     << " cost " << real.cost << "\n" << describe(real_plans) << "naive: "
                                     << (naive.solved ? "solved" : "unsolved")
@@ -117,7 +118,7 @@ TEST_CASE("differential: the planner agrees with a naive tree search on generate
     }
 }
 
-TEST_CASE("differential: the naive planner gives the cases' answers (its independence check)") {
+TEST_CASE("the naive planner gives the cases' answers (its independence check)") {
     struct Expected {
         const char* file;
         double cost;
