@@ -872,6 +872,10 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         result_[state] = result;
         // A result that depended on a LOOP to a state above this one holds on this path only.
         status_[state] = min_loop < depth ? Status::path_dependent : Status::shared;
+        // A state searched again overwrites its record in place when it fits, so repeated
+        // searches of the same cyclic states do not grow the pool.
+        const std::uint32_t old_begin = visited_of_[state].first;
+        const std::uint32_t old_capacity = above_of_[state].second - old_begin;
         visited_of_[state] = above_of_[state] = {0, 0};
         if (visited_stack_.size() > frame.visited_begin) {
             // A LOOP was met below: this state is cyclic. Its cyclic states stay on the stack for
@@ -881,15 +885,21 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
             const auto first = visited_stack_.begin() + frame.visited_begin;
             std::sort(first, visited_stack_.end());
             visited_stack_.erase(std::unique(first, visited_stack_.end()), visited_stack_.end());
-            const auto begin = static_cast<std::uint32_t>(visited_pool_.size());
-            visited_pool_.insert(visited_pool_.end(), first, visited_stack_.end());
-            const auto end = static_cast<std::uint32_t>(visited_pool_.size());
-            visited_of_[state] = {begin, end};
-            for (auto k = begin; k < end; ++k) {
-                const std::uint32_t v = visited_pool_[k];
-                if (status_[v] == Status::on_stack && depth_[v] < depth) visited_pool_.push_back(v);
+            record_.assign(first, visited_stack_.end());
+            const auto visited_count = static_cast<std::uint32_t>(record_.size());
+            for (std::uint32_t k = 0; k < visited_count; ++k) {
+                const std::uint32_t v = record_[k];
+                if (status_[v] == Status::on_stack && depth_[v] < depth) record_.push_back(v);
             }
-            above_of_[state] = {end, static_cast<std::uint32_t>(visited_pool_.size())};
+            std::uint32_t begin = old_begin;
+            if (record_.size() <= old_capacity) {
+                std::copy(record_.begin(), record_.end(), visited_pool_.begin() + begin);
+            } else {
+                begin = static_cast<std::uint32_t>(visited_pool_.size());
+                visited_pool_.insert(visited_pool_.end(), record_.begin(), record_.end());
+            }
+            visited_of_[state] = {begin, begin + visited_count};
+            above_of_[state] = {begin + visited_count, begin + static_cast<std::uint32_t>(record_.size())};
         }
         head_stack_.resize(frame.heads_begin);
         edge_stack_.resize(expansion.edges_begin);

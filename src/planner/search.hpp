@@ -260,6 +260,7 @@ private:
     std::vector<std::pair<std::uint32_t, std::uint32_t>> visited_of_, above_of_;
     std::vector<std::uint32_t> visited_pool_;
     std::vector<std::uint32_t> visited_stack_;
+    std::vector<std::uint32_t> record_;  // scratch: one result's record before it is stored
 
     std::vector<Link> links_;
     std::vector<StepRec> steps_;
