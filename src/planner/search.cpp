@@ -845,11 +845,7 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
                     ++frame.next;
                 } else if ((status_[child] == Status::shared || status_[child] == Status::path_dependent) &&
                            reusable_here(child)) {
-                    const auto [begin, end] = visited_of_[child];
-                    visited_stack_.insert(visited_stack_.end(), visited_pool_.begin() + begin, visited_pool_.begin() + end);
-                    // It depends on the same states above as where it was computed: so does this frame.
-                    for (auto k = above_of_[child].first; k < above_of_[child].second; ++k)
-                        frame.min_loop = std::min(frame.min_loop, depth_[visited_pool_[k]]);
+                    frame.min_loop = std::min(frame.min_loop, reuse_record(child));
                     head_stack_.push_back(Head{edge_chain(edge, result_[child]), false});
                     ++frame.next;
                 } else {
@@ -870,37 +866,10 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         const auto depth = static_cast<std::uint32_t>(top);
         const std::uint32_t min_loop = frame.min_loop;
         result_[state] = result;
-        // A result that depended on a LOOP to a state above this one holds on this path only.
+        // A result that depended on a LOOP to a state above this one is reused only where the
+        // same states are above it again (sharing.cpp).
         status_[state] = min_loop < depth ? Status::path_dependent : Status::shared;
-        // A state searched again overwrites its record in place when it fits, so repeated
-        // searches of the same cyclic states do not grow the pool.
-        const std::uint32_t old_begin = visited_of_[state].first;
-        const std::uint32_t old_capacity = above_of_[state].second - old_begin;
-        visited_of_[state] = above_of_[state] = {0, 0};
-        if (visited_stack_.size() > frame.visited_begin) {
-            // A LOOP was met below: this state is cyclic. Its cyclic states stay on the stack for
-            // the parent's set; the result keeps its own copy, and the subset that was above it
-            // on this path, to be checked where it is reused.
-            visited_stack_.push_back(state);
-            const auto first = visited_stack_.begin() + frame.visited_begin;
-            std::sort(first, visited_stack_.end());
-            visited_stack_.erase(std::unique(first, visited_stack_.end()), visited_stack_.end());
-            record_.assign(first, visited_stack_.end());
-            const auto visited_count = static_cast<std::uint32_t>(record_.size());
-            for (std::uint32_t k = 0; k < visited_count; ++k) {
-                const std::uint32_t v = record_[k];
-                if (status_[v] == Status::on_stack && depth_[v] < depth) record_.push_back(v);
-            }
-            std::uint32_t begin = old_begin;
-            if (record_.size() <= old_capacity) {
-                std::copy(record_.begin(), record_.end(), visited_pool_.begin() + begin);
-            } else {
-                begin = static_cast<std::uint32_t>(visited_pool_.size());
-                visited_pool_.insert(visited_pool_.end(), record_.begin(), record_.end());
-            }
-            visited_of_[state] = {begin, begin + visited_count};
-            above_of_[state] = {begin + visited_count, begin + static_cast<std::uint32_t>(record_.size())};
-        }
+        store_record(state, frame.visited_begin, depth);
         head_stack_.resize(frame.heads_begin);
         edge_stack_.resize(expansion.edges_begin);
         frames_.pop_back();
@@ -914,23 +883,6 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         }
     }
     return finished;
-}
-
-// The tree search from `state` decides every LOOP by whether a state it meets is on the path
-// above. Of the states it meets, only the recorded cyclic ones can be there; so the stored result
-// is the tree search's exactly when the recorded states on the path now are the ones that were
-// on the path when it was computed (none, for a shared result).
-bool Search::reusable_here(std::uint32_t state) const {
-    const auto [begin, end] = visited_of_[state];
-    auto above = above_of_[state].first;
-    const auto above_end = above_of_[state].second;
-    for (auto k = begin; k < end; ++k) {
-        const std::uint32_t v = visited_pool_[k];
-        const bool was_above = above < above_end && visited_pool_[above] == v;
-        if (was_above) ++above;
-        if ((status_[v] == Status::on_stack) != was_above) return false;
-    }
-    return true;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -3,8 +3,9 @@
 // A search state is (truth, human belief, both agendas, who acts next, how many of each agent's
 // last steps were WAIT/IDLE), interned as a handful of ids: truths and beliefs are interned
 // vectors, agendas interned persistent lists of interned calls. The joint tree is explored
-// depth-first with an explicit stack; a state already evaluated is shared (DAG) unless its
-// result depended on a LOOP against a state outside its own subtree.
+// depth-first with an explicit stack; a state already evaluated is shared (DAG) wherever that
+// gives the plain tree search's answer (sharing.cpp), and searched again elsewhere. Values are
+// exact fractions (rational.hpp).
 //
 // Results are built bottom-up as *chains*: immutable linked cells (a step followed by the rest,
 // or a terminal: success, failure, choice). A state's result is the head of its chain, and a
@@ -256,7 +257,10 @@ private:
     // states it visited (`visited_of_`, a range of `visited_pool_`; empty for a loop-free result,
     // which is shared everywhere as before) and the sorted subset of them that was above it
     // (`above_of_`). While a state is searched its frame collects them on `visited_stack_`.
+    // Defined in sharing.cpp.
     bool reusable_here(std::uint32_t state) const;
+    void store_record(std::uint32_t state, std::uint32_t visited_begin, std::uint32_t depth);
+    std::uint32_t reuse_record(std::uint32_t child);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> visited_of_, above_of_;
     std::vector<std::uint32_t> visited_pool_;
     std::vector<std::uint32_t> visited_stack_;
