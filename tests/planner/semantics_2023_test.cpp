@@ -273,6 +273,11 @@ TEST_CASE("2023 rules: the stepper walks the same tree, DELAY alternatives inclu
     text_taken.clear();
     for (const auto& step : taken) text_taken += (text_taken.empty() ? "" : " ") + step.text();
     CHECK(text_taken == "H:work() R:COM(salted=true) R:serve() H:move(here) R:IDLE H:rest()");
+    // `why` explains the last communication by replanning from before it without communicating.
+    const hatp::StepperExplanation why = stepper->why();
+    REQUIRE(why.status.ok());
+    CHECK(why.communication.text() == "R:COM(salted=true)");
+    CHECK_FALSE(why.without.nodes.empty());
 }
 
 namespace {
