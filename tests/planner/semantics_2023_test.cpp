@@ -409,3 +409,38 @@ TEST_CASE("2023 rules: co-presence at the start of a human turn ends delaying (D
                                    "R:DELAY H:move(there) R:salt_and_go() H:eat()"});
     CHECK(policy.plans() == std::vector<std::string>{"R:DELAY H:move(there) R:salt_and_go() H:eat()"});
 }
+
+TEST_CASE("2023 rules: a tree too large to explore stops at the node limit or the timeout") {
+    // 25 human choices in a row, both alternatives leading to the same state: the 2022 search
+    // shares the states, but the 2023 rules explore the tree (metrics count from the root), 2^25
+    // branches. The limits stop it with LIMIT.
+    const std::string text = domain_with(R"(
+        attribute n : int hidden;
+        action left() by human { pre n > 0; effect n -= 1; }
+        action right() by human { pre n > 0; effect n -= 1; }
+        task choose() by human {
+          done n == 0;
+          method a { left(); choose(); }
+          method b { right(); choose(); }
+        }
+        problem p {
+          init { at(robot) = here; at(human) = here; n = 25; }
+          agenda human { choose(); }
+          first human;
+        }
+    )");
+    const auto domain = load(text);
+    hatp::PlanOptions options;
+    options.semantics = hatp::Semantics::v2023;
+    options.max_nodes = 100000;
+    const auto by_nodes = domain->plan("p", options);
+    CHECK(by_nodes.status == PlanStatus::limit);
+    REQUIRE(by_nodes.failure);
+    CHECK(by_nodes.failure->message.find("node limit") != std::string::npos);
+    options.max_nodes = 0;
+    options.timeout_seconds = 0.2;
+    const auto by_time = domain->plan("p", options);
+    CHECK(by_time.status == PlanStatus::limit);
+    REQUIRE(by_time.failure);
+    CHECK(by_time.failure->kind == FailureKind::LIMIT);
+}
