@@ -92,7 +92,11 @@ int run_sweep(const SweepCommandOptions& options) {
         std::fputs(text.c_str(), stdout);
     };
     write(writer.begin());
-    sweep_options.on_row = [&](const SweepRow& row) { write(writer.row(row)); };
+    bool limit_reached = false;  // some problem stopped at a limit: the sweep exits 4, like `plan`
+    sweep_options.on_row = [&](const SweepRow& row) {
+        for (const SweepRow::Outcome& outcome : row.outcomes) limit_reached = limit_reached || outcome.result == "LIMIT";
+        write(writer.row(row));
+    };
 
     const SweepResult result = domain.sweep(*sweep, sweep_options);
     if (show_progress) erase_progress();
@@ -102,6 +106,11 @@ int run_sweep(const SweepCommandOptions& options) {
         return exit_limit;
     }
     write(writer.end(result.millis));
+    if (limit_reached) {
+        std::fflush(stdout);
+        print_error("a limit stopped at least one problem of the sweep (LIMIT in its results)");
+        return exit_limit;
+    }
     return exit_success;
 }
 

@@ -284,6 +284,8 @@ SweepResult Domain::sweep_heading(std::string_view name, const SweepOptions& opt
     const ir::Sweep& sweep = impl_->ir->sweeps[static_cast<std::size_t>(index)];
     result.name = sweep.name;
     result.models = options.models;
+    result.semantics = options.semantics;
+    result.delay = options.delay;
     for (const ir::Dimension& dimension : sweep.dimensions) result.dimension_headers.push_back(dimension.header);
     if (options.shard_count == 0) {
         result.error = "invalid shard: the shard count must be at least 1";

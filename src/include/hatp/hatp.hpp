@@ -202,6 +202,8 @@ struct SweepResult {
     std::string name;
     std::vector<std::string> dimension_headers;
     std::vector<BeliefModel> models;
+    Semantics semantics = Semantics::v2022;  // the rules asked for (SweepOptions::semantics)
+    bool delay = false;
     std::vector<SweepRow> rows;    // empty when the rows were streamed (SweepOptions::on_row)
     std::uint64_t problems = 0;    // the problems planned (this shard's), streamed or not
     double millis = 0;
