@@ -4,8 +4,10 @@
 // product of its dimensions' sizes. Problem n is numbered like a mixed-radix number whose first
 // digit is the first `vary`, so a sweep written in the reference experiment's order reproduces
 // its numbering. `instantiate` builds problem n as an ordinary `ir::Problem`; `Domain::sweep`
-// (in sweep.cpp) plans every problem in each requested belief model and `render_sweep` prints
-// the results as the paper's Table 1, as TSV or as JSON.
+// (in sweep.cpp) plans every problem of the requested shard in each requested belief model, on
+// several threads when asked, handing the rows over in index order as they are ready (kept, or
+// streamed to `SweepOptions::on_row`); `SweepWriter` and `render_sweep` print them as the
+// paper's Table 1, as TSV or as JSON, row by row or from a whole result.
 #pragma once
 
 #include "semantics/ir.hpp"
