@@ -234,18 +234,23 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
         return nullptr;
     }
     const ir::Problem& ir_problem = domain->impl().ir->problems[static_cast<std::size_t>(index)];
-    auto impl = std::make_unique<Impl>(std::move(domain), ir_problem, options);
-    Impl::Position start;
-    std::optional<Failure> assessment_error;
-    start.state = impl->search->explore_root(assessment_error);
-    start.truth = impl->search->explore_truth(start.state);
-    start.belief = impl->search->explore_belief(start.state);
-    if (assessment_error) {
-        start.kind = Impl::Position::Kind::failure;
-        start.failure = assessment_error;
+    try {
+        auto impl = std::make_unique<Impl>(std::move(domain), ir_problem, options);
+        Impl::Position start;
+        std::optional<Failure> assessment_error;
+        start.state = impl->search->explore_root(assessment_error);
+        start.truth = impl->search->explore_truth(start.state);
+        start.belief = impl->search->explore_belief(start.state);
+        if (assessment_error) {
+            start.kind = Impl::Position::Kind::failure;
+            start.failure = assessment_error;
+        }
+        impl->push(std::move(start));
+        return std::unique_ptr<Stepper>(new Stepper(std::move(impl)));
+    } catch (const std::bad_alloc&) {
+        error = out_of_memory_message("starting problem `" + std::string(problem) + "`");
+        return nullptr;
     }
-    impl->push(std::move(start));
-    return std::unique_ptr<Stepper>(new Stepper(std::move(impl)));
 }
 
 const std::string& Stepper::problem() const { return impl_->problem.name; }
