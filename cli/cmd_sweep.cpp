@@ -100,11 +100,10 @@ int run_sweep(const SweepCommandOptions& options) {
         std::fputs(text.c_str(), stdout);
     };
     write(writer.begin());
-    bool any_limit = false;
+    bool limit_reached = false;  // some problem stopped at a limit: the sweep exits 4, like `plan`
     sweep_options.on_row = [&](const SweepRow& row) {
+        for (const SweepRow::Outcome& outcome : row.outcomes) limit_reached = limit_reached || outcome.result == "LIMIT";
         write(writer.row(row));
-        for (const auto& outcome : row.outcomes)
-            if (outcome.result == "LIMIT") any_limit = true;
     };
 
     const SweepResult result = domain.sweep(*sweep, sweep_options);
@@ -115,10 +114,9 @@ int run_sweep(const SweepCommandOptions& options) {
         return exit_limit;
     }
     write(writer.end(result.millis));
-    // X8.5: like `plan`, a sweep in which any problem stopped at a limit exits 4.
-    if (any_limit) {
+    if (limit_reached) {
         std::fflush(stdout);
-        std::fputs("hatp: a limit stopped at least one problem of the sweep (LIMIT in its results)\n", stderr);
+        print_error("a limit stopped at least one problem of the sweep (LIMIT in its results)");
         return exit_limit;
     }
     return exit_success;
