@@ -1,5 +1,6 @@
 #include "differential/naive_planner.hpp"
 
+#include "common/errors.hpp"
 #include "planner/evaluator.hpp"
 
 #include <algorithm>
@@ -95,7 +96,7 @@ public:
             if (observed_) {
                 try {
                     assess(start.truth, start.belief);
-                } catch (const hatp::planner::RuntimeError&) {
+                } catch (const hatp::RuntimeError&) {
                     error = true;
                 }
             }
@@ -140,7 +141,7 @@ private:
             Call call{sub.is_action, sub.target, {}};
             for (std::size_t k = 0; k < sub.args.size(); ++k) {
                 const Value v = eval_.eval(sub.args[k], s.data(), slots_.data(), self_of(agent));
-                if (!eval_.value_in_type(params[k].type, v)) throw hatp::planner::RuntimeError{"argument outside its type"};
+                if (!eval_.value_in_type(params[k].type, v)) throw hatp::RuntimeError{"argument outside its type"};
                 call.args.push_back(v);
             }
             calls.push_back(std::move(call));
@@ -200,7 +201,7 @@ private:
                     try {
                         if (!holds(method.guard, s, agent)) continue;
                         body = body_calls(method.body, s, agent);
-                    } catch (const hatp::planner::RuntimeError&) {
+                    } catch (const hatp::RuntimeError&) {
                         any = true;
                         out.push_back(Alternative{Kind::error, list, part(list, produced)});
                         continue;
@@ -216,7 +217,7 @@ private:
                 }
                 if (!any) out.push_back(Alternative{Kind::no_method, list, part(list, produced)});
                 return;
-            } catch (const hatp::planner::RuntimeError&) {
+            } catch (const hatp::RuntimeError&) {
                 out.push_back(Alternative{Kind::error, list, part(list, produced)});
                 return;
             }
@@ -363,7 +364,7 @@ private:
                     break;
                 }
             }
-        } catch (const hatp::planner::RuntimeError&) {
+        } catch (const hatp::RuntimeError&) {
             branch.end = Branch::End::failure;
             branch.failure = FailureKind::ERROR;
             return;
@@ -423,7 +424,7 @@ private:
             next.belief = apply(a, s.belief, s.belief);
             next.truth = apply(a, s.truth, s.truth);
             if (observed_) assess(next.truth, next.belief);
-        } catch (const hatp::planner::RuntimeError&) {
+        } catch (const hatp::RuntimeError&) {
             fail(branch, FailureKind::ERROR);
             return branch;
         }
@@ -483,7 +484,7 @@ private:
             next.truth = truth;
             if (!observed_ || copresent(next.truth)) next.belief = belief;
             if (observed_) assess(next.truth, next.belief);
-        } catch (const hatp::planner::RuntimeError&) {
+        } catch (const hatp::RuntimeError&) {
             branch.steps.clear();
             branch.cost = Fraction{};
             fail(branch, FailureKind::ERROR);
@@ -541,7 +542,7 @@ private:
                 for (const auto& alt : refine(0, here.truth, here.agenda[0], here.agenda[1].empty()))
                     branches.push_back(robot_branch(here, alt));
             }
-        } catch (const hatp::planner::RuntimeError&) {
+        } catch (const hatp::RuntimeError&) {
             return leaf_failure(FailureKind::ERROR);
         }
 
