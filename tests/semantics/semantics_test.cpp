@@ -189,7 +189,7 @@ TEST_CASE("the IR dump of a small domain matches its golden file", "[semantics][
     CHECK(dump == read(dir + "small.ir"));
 }
 
-TEST_CASE("`cost delay(robot) N;` sets the DELAY step's cost, default 0", "[semantics][ir]") {
+TEST_CASE("`cost delay(robot) N` sets the DELAY step's cost, default 0", "[semantics][ir]") {
     const std::string problem = "problem p { init { at(robot) = kitchen; at(human) = room; } }\n";
     auto plain = hatp::load_string(std::string(prelude) + problem);
     REQUIRE(plain.domain);
