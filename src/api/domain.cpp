@@ -1,6 +1,7 @@
 // The public API's loading and planning entry points: text → parse → check → IR, wrapped in a
 // `hatp::Domain`.
 #include "api/domain_impl.hpp"
+#include "api/overrides.hpp"
 #include "api/pipeline.hpp"
 #include "parser/ast.hpp"
 #include "planner/planner.hpp"
@@ -202,16 +203,51 @@ std::optional<std::int64_t> Domain::constant_id(std::string_view name) const {
     return std::nullopt;
 }
 
+std::optional<std::string> Domain::constant_name(std::int64_t id) const {
+    const auto& constants = impl_->ir->constants;
+    if (id < 0 || static_cast<std::uint64_t>(id) >= constants.size()) return std::nullopt;
+    return constants[static_cast<std::size_t>(id)].name;
+}
+
+std::vector<FunctionSignature> Domain::extern_functions() const {
+    const ir::Domain& d = *impl_->ir;
+    std::vector<FunctionSignature> signatures;
+    for (const auto& f : d.functions) {
+        FunctionSignature signature;
+        signature.name = f.name;
+        for (const auto& param : f.params) {
+            signature.parameter_names.push_back(param.name);
+            signature.parameter_types.push_back(type_text(d, param.type));
+        }
+        signature.result_type = type_text(d, f.result);
+        signatures.push_back(std::move(signature));
+    }
+    return signatures;
+}
+
+std::string Domain::check_overrides(std::string_view problem, const ProblemOverrides& overrides) const {
+    const int index = impl_->problem_index(problem);
+    if (index < 0) return "no problem named `" + std::string(problem) + "`";
+    std::string error;
+    overrides::apply(*impl_->ir, impl_->ir->problems[static_cast<std::size_t>(index)], overrides, error);
+    return error;
+}
+
 Policy Domain::plan(std::string_view problem, const PlanOptions& options) const {
-    int index = impl_->problem_index(problem);
-    if (index < 0) {
+    auto error_policy = [](std::string message) {
         Policy policy;
         policy.status = PlanStatus::unsolved;
-        policy.failure = Failure{FailureKind::ERROR, {}, "no problem named `" + std::string(problem) + "`"};
+        policy.failure = Failure{FailureKind::ERROR, {}, std::move(message)};
         return policy;
-    }
-    return planner::plan(*impl_->ir, impl_->ir->problems[static_cast<std::size_t>(index)], options,
-                         impl_->functions);
+    };
+    int index = impl_->problem_index(problem);
+    if (index < 0) return error_policy("no problem named `" + std::string(problem) + "`");
+    const ir::Problem& base = impl_->ir->problems[static_cast<std::size_t>(index)];
+    if (options.overrides.empty()) return planner::plan(*impl_->ir, base, options, impl_->functions);
+    std::string error;
+    const auto changed = overrides::apply(*impl_->ir, base, options.overrides, error);
+    if (!changed) return error_policy(error);
+    return planner::plan(*impl_->ir, *changed, options, impl_->functions);
 }
 
 std::string Domain::dump_ir() const { return ir::dump(*impl_->ir); }

@@ -6,11 +6,11 @@
 // provides the turns, the policy's picks and the policies; this file keeps the path and turns
 // instance and value texts into the IR's numbers and back.
 #include "api/domain_impl.hpp"
+#include "api/overrides.hpp"
 #include "planner/search.hpp"
 
 #include <hatp/hatp.hpp>
 
-#include <charconv>
 #include <unordered_set>
 
 namespace hatp {
@@ -35,7 +35,7 @@ std::string without_spaces(std::string_view text) {
 struct Stepper::Impl {
     std::shared_ptr<const Domain> domain;  // keeps the IR and the host functions alive
     const ir::Domain& ir;
-    const ir::Problem& problem;
+    const ir::Problem problem;  // a copy: the host's overrides may have changed it
     PlanOptions options;
     std::unique_ptr<Search> search;
 
@@ -54,8 +54,8 @@ struct Stepper::Impl {
     std::optional<Search::ExploreTurn> turn;
     std::string turn_error;
 
-    Impl(std::shared_ptr<const Domain> d, const ir::Problem& p, const PlanOptions& o)
-        : domain(std::move(d)), ir(*domain->impl().ir), problem(p), options(o),
+    Impl(std::shared_ptr<const Domain> d, ir::Problem p, const PlanOptions& o)
+        : domain(std::move(d)), ir(*domain->impl().ir), problem(std::move(p)), options(o),
           search(std::make_unique<Search>(ir, problem, options, domain->impl().functions)) {}
 
     const Position& here() const { return path.back(); }
@@ -84,10 +84,7 @@ struct Stepper::Impl {
     }
 
     std::optional<ir::InstanceId> find_instance(std::string_view text) const {
-        const std::string wanted = without_spaces(text);
-        for (std::size_t i = 0; i < ir.instances.size(); ++i)
-            if (ir.instances[i].text == wanted) return static_cast<ir::InstanceId>(i);
-        return std::nullopt;
+        return overrides::find_instance(ir, text);
     }
 
     std::vector<std::string> value_names(ir::InstanceId instance) const {
@@ -101,40 +98,9 @@ struct Stepper::Impl {
         return names;
     }
 
-    std::string type_text(ir::InstanceId instance) const {
-        std::string text;
-        for (const ir::BaseTypeId base : ir.instance_type(instance).bases) {
-            if (!text.empty()) text += " | ";
-            text += ir.base_types[static_cast<std::size_t>(base)].name;
-        }
-        return text;
-    }
-
     // The value `text` denotes for `instance`, or a message.
     std::optional<ir::Value> parse_value(ir::InstanceId instance, std::string_view text, std::string& error) const {
-        const ir::Type& type = ir.instance_type(instance);
-        const std::string& name = ir.instances[static_cast<std::size_t>(instance)].text;
-        if (type.is_bool()) {
-            if (text == "true") return 1;
-            if (text == "false") return 0;
-            error = "`" + std::string(text) + "` is not a value of `" + name + "` (bool: `true` or `false`)";
-            return std::nullopt;
-        }
-        if (type.is_int()) {
-            ir::Value value = 0;
-            const auto [end, code] = std::from_chars(text.data(), text.data() + text.size(), value);
-            if (code == std::errc{} && end == text.data() + text.size() && !text.empty()) return value;
-            error = "`" + std::string(text) + "` is not a value of `" + name + "` (int: a whole number)";
-            return std::nullopt;
-        }
-        for (const ir::BaseTypeId base : type.bases)
-            for (const ir::ConstId c : ir.base_types[static_cast<std::size_t>(base)].constants)
-                if (ir.constants[static_cast<std::size_t>(c)].name == text) return c;
-        std::string choices;
-        for (const auto& v : value_names(instance)) choices += (choices.empty() ? "`" : ", `") + v + "`";
-        error = "`" + std::string(text) + "` is not a value of `" + name + "` (" + type_text(instance) + ": " +
-                choices + ")";
-        return std::nullopt;
+        return overrides::parse_value(ir, instance, text, error);
     }
 
     std::vector<InstanceValue> listing(std::uint32_t vector_id) const {
@@ -231,8 +197,10 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
         error = "there is no problem `" + std::string(problem) + "`";
         return nullptr;
     }
-    const ir::Problem& ir_problem = domain->impl().ir->problems[static_cast<std::size_t>(index)];
-    auto impl = std::make_unique<Impl>(std::move(domain), ir_problem, options);
+    const ir::Problem& base = domain->impl().ir->problems[static_cast<std::size_t>(index)];
+    std::optional<ir::Problem> ir_problem = overrides::apply(*domain->impl().ir, base, options.overrides, error);
+    if (!ir_problem) return nullptr;
+    auto impl = std::make_unique<Impl>(std::move(domain), std::move(*ir_problem), options);
     Impl::Position start;
     std::optional<Failure> assessment_error;
     start.state = impl->search->explore_root(assessment_error);

@@ -1,6 +1,7 @@
 #include "planner/evaluator.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <string>
 
 namespace hatp::planner {
@@ -101,7 +102,14 @@ Value Evaluator::eval_at(ir::ExprId id, const Value* state, Value* slots, ir::Co
                                value_text(args[static_cast<std::size_t>(k)]) + ", outside its type `" +
                                type_text(fn.params[static_cast<std::size_t>(k)].type) + "`");
         }
-        const Value result = functions_[index](args);
+        // A host function that throws ends the branch like any run-time error, with its message
+        // (an embedder's exception, such as a Python one, must never end the whole search).
+        Value result = 0;
+        try {
+            result = functions_[index](args);
+        } catch (const std::exception& host_error) {
+            fail_at(e, "extern function `" + fn.name + "` failed: " + host_error.what());
+        }
         if (!value_in_type(fn.result, result))
             fail_at(e, "extern function `" + fn.name + "` returned " + value_text(result) + ", outside its type `" +
                            type_text(fn.result) + "`");

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <stdexcept>
 #include <thread>
 
 namespace {
@@ -48,6 +49,35 @@ TEST_CASE("a missing host function ends the branch with ERROR", "[embedding]") {
     CHECK(policy.status == hatp::PlanStatus::unsolved);
     REQUIRE(policy.failure);
     CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+}
+
+TEST_CASE("a host function that throws ends the branch with ERROR and its message", "[embedding]") {
+    auto r = hatp::load_string(domain_text);
+    REQUIRE(r.domain);
+    CHECK(r.domain->register_function("distance", [](const std::vector<std::int64_t>&) -> std::int64_t {
+        throw std::runtime_error("sensor offline");
+    }) == "");
+    auto policy = r.domain->plan("p");
+    CHECK(policy.status == hatp::PlanStatus::unsolved);
+    REQUIRE(policy.failure);
+    CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+    CHECK(policy.failure->message.find("extern function `distance` failed: sensor offline") == 0);
+}
+
+TEST_CASE("extern function signatures and constant names are listed", "[embedding]") {
+    auto r = hatp::load_string(domain_text);
+    REQUIRE(r.domain);
+    const auto functions = r.domain->extern_functions();
+    REQUIRE(functions.size() == 1);
+    CHECK(functions[0].name == "distance");
+    CHECK(functions[0].parameter_names == std::vector<std::string>{"a", "b"});
+    CHECK(functions[0].parameter_types == std::vector<std::string>{"place", "place"});
+    CHECK(functions[0].result_type == "int");
+    const auto room = r.domain->constant_id("room");
+    REQUIRE(room);
+    CHECK(r.domain->constant_name(*room) == "room");
+    CHECK_FALSE(r.domain->constant_name(-1));
+    CHECK_FALSE(r.domain->constant_name(1000000));
 }
 
 TEST_CASE("several domains plan at once from different threads", "[embedding]") {

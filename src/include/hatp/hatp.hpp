@@ -168,6 +168,23 @@ std::string render_policy(const Policy& policy, PolicyFormat format);
 // alternatives split, metric-based robot choices, and optionally delay).
 enum class Semantics : std::uint8_t { v2022, v2023 };
 
+// Changes to a problem made by the host instead of writing `.hatp` text (a robot fills them in
+// from perception). Instances and values are written as in the domain (`at(robot)`,
+// `balls(box1)`, `kitchen`, `true`, `3`; spaces in an instance ignored); agenda entries are calls
+// with constant arguments (`cook()`, `move(kitchen)`), tasks or actions of that agent.
+struct ProblemOverrides {
+    std::vector<InstanceValue> init;    // truth values replacing the problem's `init`
+    // The human's belief: replaces the problem's `belief` override of the same instance, adds one
+    // otherwise (everything not overridden starts equal to the truth, as in the language).
+    std::vector<InstanceValue> belief;
+    std::optional<std::vector<std::string>> robot_agenda;  // replaces the robot's agenda
+    std::optional<std::vector<std::string>> human_agenda;  // replaces the human's agenda
+    std::optional<AgentRole> first;                         // who acts first
+    bool empty() const {
+        return init.empty() && belief.empty() && !robot_agenda && !human_agenda && !first;
+    }
+};
+
 struct PlanOptions {
     BeliefModel beliefs = BeliefModel::observed;
     Semantics semantics = Semantics::v2022;
@@ -177,6 +194,9 @@ struct PlanOptions {
     // false: the robot never communicates (the human acts on its belief as it is); the stepper's
     // `why` replans so to show what a communication prevented.
     bool communicate = true;
+    // Applied to the problem before planning (Domain::plan, Stepper::create); an override that
+    // does not fit the domain makes the result an ERROR (see Domain::check_overrides).
+    ProblemOverrides overrides;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -233,8 +253,19 @@ struct SweepOptions {
 // Domains
 
 // A host function for an `extern function` declaration: pure, takes and returns values as
-// 64-bit integers (bool as 0/1, constants as their ids from Domain::constant_id).
+// 64-bit integers (bool as 0/1, constants as their ids from Domain::constant_id). An exception
+// it throws (derived from std::exception) ends the branch being planned with ERROR and its
+// `what()`, like any other run-time error.
 using HostFunction = std::function<std::int64_t(const std::vector<std::int64_t>&)>;
+
+// An `extern function` declaration, with types written as in the language (`place`, `int`,
+// `bool`, `place | agent`).
+struct FunctionSignature {
+    std::string name;
+    std::vector<std::string> parameter_names;
+    std::vector<std::string> parameter_types;
+    std::string result_type;
+};
 
 class Domain;
 
@@ -272,6 +303,13 @@ public:
     std::string register_function(std::string_view name, const std::vector<std::string>& parameter_types,
                                   std::string_view result_type, HostFunction function);
     std::optional<std::int64_t> constant_id(std::string_view name) const;
+    // The name of the constant with that id (the inverse of constant_id), if there is one.
+    std::optional<std::string> constant_name(std::int64_t id) const;
+    // The domain's `extern function` declarations, in declaration order.
+    std::vector<FunctionSignature> extern_functions() const;
+    // Whether `overrides` fit problem `problem`: empty when they do, else what is wrong
+    // (unknown problem, instance, value, task or action, wrong arguments).
+    std::string check_overrides(std::string_view problem, const ProblemOverrides& overrides) const;
 
     Policy plan(std::string_view problem, const PlanOptions& options = {}) const;
     SweepResult sweep(std::string_view sweep, const SweepOptions& options = {}) const;
