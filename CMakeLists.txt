@@ -11,8 +11,12 @@ endif()
 
 option(HATP_WERROR "Treat warnings as errors" OFF)
 option(HATP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# BUILD_SHARED_LIBS=ON builds hatp::hatp as a shared library (for embedders who want one); the
+# default is a static library.
+option(BUILD_SHARED_LIBS "Build hatp::hatp as a shared library" OFF)
 
 include(CTest)
+include(GNUInstallDirs)
 
 find_package(pegtl 3.2 REQUIRED)
 find_package(fmt 9 REQUIRED)
@@ -21,6 +25,21 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 find_package(Threads REQUIRED)
+
+# The Python module `hatp` (python/), on by default when pybind11 is installed. It is built for
+# the system's Python 3 (Debian's /usr/bin/python3 when present, not whatever python3 comes first
+# on PATH); pass -DPython_EXECUTABLE=… to choose another. A sanitizer build leaves it out: an
+# ASan-instrumented extension can only be loaded with the sanitizer runtime preloaded.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the hatp module is built for")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(hatp_python_default OFF)
+if(pybind11_FOUND AND NOT HATP_SANITIZE)
+  set(hatp_python_default ON)
+endif()
+option(HATP_PYTHON "Build the Python module hatp (needs pybind11)" ${hatp_python_default})
 
 set(HATP_WARNINGS -Wall -Wextra -Wpedantic)
 if(HATP_WERROR)
@@ -49,7 +68,7 @@ function(hatp_stage name)
   set_target_properties(hatp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(hatp_${name} PRIVATE fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json Threads::Threads)
 endfunction()
-add_library(hatp STATIC)
+add_library(hatp)
 add_library(hatp::hatp ALIAS hatp)
 foreach(stage common parser semantics planner api)
   hatp_stage(${stage})
@@ -67,6 +86,17 @@ add_executable(hatp_cli ${cli_sources})
 set_target_properties(hatp_cli PROPERTIES OUTPUT_NAME hatp)
 target_compile_options(hatp_cli PRIVATE ${HATP_WARNINGS})
 target_link_libraries(hatp_cli PRIVATE hatp::hatp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::LIBEDIT)
+if(BUILD_SHARED_LIBS)
+  # The installed program finds the installed libhatp.so next to it.
+  set_target_properties(hatp_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+
+if(HATP_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "HATP_PYTHON is ON but pybind11 was not found (apt-get install pybind11-dev python3-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
@@ -75,7 +105,8 @@ add_subdirectory(bench)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS hatp EXPORT hatpTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS hatp EXPORT hatpTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS hatp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES src/include/hatp/hatp.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hatp)
 install(EXPORT hatpTargets NAMESPACE hatp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatp)

@@ -5,7 +5,9 @@
 #
 # Packages are installed with apt only when one of them is missing, so re-runs are fast and work
 # offline. Run as root (or with sudo available). The default build goes to build/ (RelWithDebInfo),
-# where the program is build/hatp.
+# where the program is build/hatp. The Python package `hatp` is built for /usr/bin/python3 and
+# installed into its site directory, so that `python3 -c "import hatp"` works afterwards (not
+# with --sanitize, whose build leaves the Python module out).
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,17 +24,20 @@ while [[ $# -gt 0 ]]; do
     --werror) werror=ON; shift ;;
     --sanitize) sanitize=ON; shift ;;
     --no-build) do_build=0; shift ;;
-    -h|--help) sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "setup.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
 
 # Build tools and libraries (the -dev packages carry the CMake configs), plus what the later
 # tests drive: tmux (REPL on a real terminal), neovim (LSP client) and graphviz (`--format svg`).
+# The Python module needs python3-dev and pybind11; its tests use pytest, pandas, Dask
+# (python3-distributed) and matplotlib (docs/python.md's examples).
 packages=(
   cmake ninja-build g++ pkg-config git
   tao-pegtl-dev libfmt-dev catch2 libcli11-dev nlohmann-json3-dev libedit-dev
   tmux neovim graphviz
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pandas python3-distributed python3-matplotlib
 )
 
 missing=()
@@ -64,6 +69,24 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 # of CI on the same machine) nearly free; it is optional.
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+# The Python module is left out of a sanitizer build: an ASan-instrumented extension loads only
+# into a Python started with the sanitizer runtime preloaded.
+python_module=ON
+[[ $sanitize == ON ]] && python_module=OFF
+python_args=(-DHATP_PYTHON="$python_module")
+if [[ -x /usr/bin/python3 ]]; then python_args+=(-DPython_EXECUTABLE=/usr/bin/python3); fi
 cmake -S "$repo_root" -B "$build_dir" -G Ninja "${launcher[@]}" \
-  -DCMAKE_BUILD_TYPE="$build_type" -DHATP_WERROR="$werror" -DHATP_SANITIZE="$sanitize"
+  -DCMAKE_BUILD_TYPE="$build_type" -DHATP_WERROR="$werror" -DHATP_SANITIZE="$sanitize" "${python_args[@]}"
 cmake --build "$build_dir" -j "$jobs"
+
+# `import hatp` from anywhere: a copy of the built package in Python's site directory (a copy
+# rather than a .pth pointing into build/, so that it survives a removed or moved checkout).
+if [[ $python_module == ON ]]; then
+  as_root=()
+  [[ $(id -u) -ne 0 ]] && command -v sudo >/dev/null && as_root=(sudo)
+  if "${as_root[@]}" cmake --install "$build_dir" --component python >/dev/null; then
+    echo "setup.sh: installed the Python package hatp for /usr/bin/python3"
+  else
+    echo "setup.sh: could not install the Python package (not root?); use PYTHONPATH=$build_dir/python" >&2
+  fi
+fi
