@@ -1,0 +1,148 @@
+"""Domain.plan and Policy: the same policies as `hatp plan`, every field, every rendering."""
+
+import json
+
+import pytest
+
+import hatp
+from conftest import EXAMPLES, run_cli
+
+EXAMPLE_PROBLEMS = [(example, problem) for example, problems in
+                    [("cooking.hatp", ["scenario_a", "scenario_b", "scenario_c", "base"]),
+                     ("box.hatp", ["base", "miscount"])] for problem in problems]
+
+
+def without_timing(policy_json: dict) -> dict:
+    policy_json = dict(policy_json)
+    policy_json["stats"] = {k: v for k, v in policy_json["stats"].items() if k != "millis"}
+    return policy_json
+
+
+@pytest.mark.parametrize("beliefs", ["observed", "omniscient"])
+@pytest.mark.parametrize("example,problem", EXAMPLE_PROBLEMS)
+def test_plans_equal_the_cli_json(example, problem, beliefs):
+    domain = hatp.load(EXAMPLES / example)
+    policy = domain.plan(problem, beliefs=beliefs)
+    cli = run_cli("plan", f"examples/{example}", "--problem", problem, "--beliefs", beliefs, "--format", "json")
+    assert cli.returncode in (0, 3), cli.stderr
+    assert without_timing(policy.to_dict()) == without_timing(json.loads(cli.stdout))
+    assert without_timing(json.loads(policy.to_json())) == without_timing(policy.to_dict())
+    assert policy.plans() == policy.to_dict()["plans"]
+    cli_plans = run_cli("plan", f"examples/{example}", "--problem", problem, "--beliefs", beliefs, "--format", "plans")
+    assert "\n".join(policy.plans()) == cli_plans.stdout.rstrip("\n")
+    cli_dot = run_cli("plan", f"examples/{example}", "--problem", problem, "--beliefs", beliefs, "--format", "dot")
+    assert policy.to_dot().rstrip("\n") == cli_dot.stdout.rstrip("\n")
+    cli_tree = run_cli("plan", f"examples/{example}", "--problem", problem, "--beliefs", beliefs)
+    assert policy.to_tree().rstrip("\n") == cli_tree.stdout.rstrip("\n")
+    assert str(policy) == policy.to_tree()
+
+
+def test_policy_fields(cooking):
+    policy = cooking.plan("scenario_b")
+    assert policy.status == "solved" and policy.solved
+    assert policy.failure is None
+    assert policy.cost == 9
+    assert policy.stats.nodes > 0 and policy.stats.states > 0 and policy.stats.millis >= 0
+    assert policy.initial_divergences == []
+    root = policy.nodes[policy.root]
+    assert isinstance(root, hatp.PolicyNode)
+    steps = [step.text for node in policy.nodes for step in node.steps]
+    assert "R:COM(salt_in_pot=true)" in steps
+    com = next(step for node in policy.nodes for step in node.steps if step.kind == "communicate")
+    assert com.agent == "robot" and com.cost == 3 and com.name == ""
+    assert [(p.instance, p.value) for p in com.payload] == [("salt_in_pot", "true")]
+    move = policy.nodes[policy.root].steps[0]
+    assert (move.agent, move.kind, move.name, move.args, move.text) == ("human", "action", "move", ["room"], "H:move(room)")
+    divergent = next(step for node in policy.nodes for step in node.steps if step.divergences)
+    assert [(d.instance, d.believed, d.truth) for d in divergent.divergences][0] == ("salt_in_pot", "false", "true")
+    # Under the 2022 rules the 2023 results stay empty.
+    assert policy.metrics is None and root.metrics is None
+    assert not (policy.communicates or policy.human_waits or policy.delayed or policy.non_rel_div)
+    assert repr(policy).startswith("<Policy solved")
+
+
+def test_choices_and_failures(cooking):
+    policy = cooking.plan("scenario_c", beliefs="omniscient")
+    assert policy.status == "unsolved"
+    assert policy.failure.kind == "NA"
+    assert policy.failure.step.startswith("H:")
+    assert "NA" in str(policy.failure)
+    leaves = [node for node in policy.nodes if node.choice == "none"]
+    assert any(node.failure is not None and node.failure.kind == "NA" for node in leaves)
+    for node in policy.nodes:
+        assert all(0 <= child < len(policy.nodes) for child in node.children)
+        if node.choice == "robot" and node.selected is not None:
+            assert node.selected in node.children
+
+
+def test_limits_give_status_limit(cooking):
+    policy = cooking.plan("scenario_b", max_nodes=1)
+    assert policy.status == "limit"
+    assert policy.failure.kind == "LIMIT"
+    assert cooking.plan("scenario_b", timeout=30).solved
+
+
+def test_communicate_false_forbids_communication(cooking):
+    policy = cooking.plan("scenario_b", communicate=False)
+    assert not policy.solved
+    assert all(step.kind != "communicate" for node in policy.nodes for step in node.steps)
+
+
+def test_semantics_and_delay_options(cooking):
+    # The 2023 rules are bound (their results appear once the engine implements them).
+    assert cooking.plan("scenario_a", semantics="2023").status in ("solved", "unsolved", "limit")
+    assert cooking.plan("scenario_a", semantics=2023, delay=True).status in ("solved", "unsolved", "limit")
+    with pytest.raises(ValueError, match="semantics"):
+        cooking.plan("scenario_a", semantics="2024")
+    with pytest.raises(ValueError, match="delay"):
+        cooking.plan("scenario_a", delay=True)
+
+
+def test_bad_arguments_raise(cooking):
+    with pytest.raises(KeyError, match="no problem `nowhere`"):
+        cooking.plan("nowhere")
+    with pytest.raises(ValueError, match="beliefs"):
+        cooking.plan("scenario_a", beliefs="telepathic")
+    with pytest.raises(ValueError, match="timeout"):
+        cooking.plan("scenario_a", timeout=-1)
+    with pytest.raises(TypeError):
+        cooking.plan("scenario_a", "observed")  # options are keyword-only
+
+
+def test_repr_svg_draws_the_policy(cooking):
+    svg = cooking.plan("scenario_b")._repr_svg_()
+    assert svg is not None and "<svg" in svg and "</svg>" in svg
+    assert "COM" in svg
+    cli = run_cli("plan", "examples/cooking.hatp", "--problem", "scenario_b", "--format", "svg")
+    assert svg == cli.stdout
+
+
+def test_overrides_from_dicts(cooking):
+    # Scenario A with the human first is scenario B; scenario B with the pasta in the kitchen and
+    # the human believing it in the room is scenario C.
+    assert cooking.plan("scenario_a", first="human").plans() == cooking.plan("scenario_b").plans()
+    for beliefs in ("observed", "omniscient"):
+        derived = cooking.plan("scenario_b", beliefs=beliefs, init={"pasta_at": "kitchen"}, belief={"pasta_at": "room"})
+        written = cooking.plan("scenario_c", beliefs=beliefs)
+        assert derived.to_tree() == written.to_tree()
+    policy = cooking.plan("scenario_a", init={"salt_in_pot": True, "stove": "on"})
+    assert all("add_salt" not in plan and "turn_on_stove" not in plan for plan in policy.plans())
+    policy = cooking.plan("scenario_a", agenda={"robot": ["move(room)"], "human": []})
+    assert policy.plans() == ["R:move(room)"]
+
+
+def test_bad_overrides_raise_value_error(cooking):
+    with pytest.raises(ValueError, match="no attribute instance `at\\(dog\\)`"):
+        cooking.plan("scenario_a", init={"at(dog)": "room"})
+    with pytest.raises(ValueError, match="`maybe` is not a value of `salt_in_pot`"):
+        cooking.plan("scenario_a", belief={"salt_in_pot": "maybe"})
+    with pytest.raises(ValueError, match="no task or action `dance`"):
+        cooking.plan("scenario_a", agenda={"human": ["dance()"]})
+    with pytest.raises(ValueError, match="agent"):
+        cooking.plan("scenario_a", first="dog")
+    with pytest.raises(TypeError):
+        cooking.plan("scenario_a", init={"stove": 1.5})
+    with pytest.raises(TypeError):
+        cooking.plan("scenario_a", agenda={"robot": "cook()"})
+    assert cooking.check_overrides("scenario_a", init={"stove": "on"}) == ""
+    assert "lit" in cooking.check_overrides("scenario_a", init={"stove": "lit"})
