@@ -60,6 +60,39 @@ const char* severity_word(Severity severity) {
     return "error";
 }
 
+// Pickling (a CheckError raised on a Dask worker travels to the client): the fields Python
+// sees; the byte spans are not among them and come back empty.
+py::tuple diagnostic_state(const DiagnosticView& v) {
+    py::list notes;
+    for (std::size_t k = 0; k < v.diagnostic.notes.size(); ++k) {
+        const auto& at = v.note_positions[k];
+        notes.append(py::make_tuple(v.diagnostic.notes[k].message, at ? py::cast(at->line) : py::none(),
+                                    at ? py::cast(at->column) : py::none()));
+    }
+    return py::make_tuple(static_cast<int>(v.diagnostic.severity), v.diagnostic.code, v.diagnostic.message, v.file,
+                          py::make_tuple(v.begin.line, v.begin.column, v.end.line, v.end.column), notes,
+                          v.diagnostic.at_end_of_input);
+}
+
+DiagnosticView diagnostic_from(const py::tuple& t) {
+    DiagnosticView v;
+    v.diagnostic.severity = static_cast<Severity>(t[0].cast<int>());
+    v.diagnostic.code = t[1].cast<std::string>();
+    v.diagnostic.message = t[2].cast<std::string>();
+    v.file = t[3].cast<std::string>();
+    const auto at = t[4].cast<py::tuple>();
+    v.begin = {at[0].cast<std::uint32_t>(), at[1].cast<std::uint32_t>()};
+    v.end = {at[2].cast<std::uint32_t>(), at[3].cast<std::uint32_t>()};
+    for (const py::handle note : t[5]) {
+        const auto n = note.cast<py::tuple>();
+        v.diagnostic.notes.push_back({n[0].cast<std::string>(), std::nullopt});
+        v.note_positions.push_back(n[1].is_none() ? std::nullopt
+                                                  : std::optional(LineColumn{n[1].cast<std::uint32_t>(), n[2].cast<std::uint32_t>()}));
+    }
+    v.diagnostic.at_end_of_input = t[6].cast<bool>();
+    return v;
+}
+
 DiagnosticStyle diagnostic_style(const std::string& word) {
     if (word == "human") return DiagnosticStyle::human;
     if (word == "gnu") return DiagnosticStyle::gnu;
@@ -203,15 +236,7 @@ void bind_domain(py::module_& m) {
         .def_property_readonly("column", [](const DiagnosticView& v) { return v.begin.column; })
         .def_property_readonly("end_line", [](const DiagnosticView& v) { return v.end.line; })
         .def_property_readonly("end_column", [](const DiagnosticView& v) { return v.end.column; })
-        .def_property_readonly("notes", [](const DiagnosticView& v) {
-            py::list notes;
-            for (std::size_t k = 0; k < v.diagnostic.notes.size(); ++k) {
-                const auto& at = v.note_positions[k];
-                notes.append(py::make_tuple(v.diagnostic.notes[k].message, at ? py::cast(at->line) : py::none(),
-                                            at ? py::cast(at->column) : py::none()));
-            }
-            return notes;
-        }, "(message, line, column) per note; line and column are None for a note without a position.")
+        .def_property_readonly("notes", [](const DiagnosticView& v) { return py::object(diagnostic_state(v)[5]); }, "(message, line, column) per note; line and column are None for a note without a position.")
         .def("__str__", [](const DiagnosticView& v) {
             return v.file + ":" + std::to_string(v.begin.line) + ":" + std::to_string(v.begin.column) + ": " +
                    severity_word(v.diagnostic.severity) + ": " + v.diagnostic.message + " [" + v.diagnostic.code + "]";
@@ -219,7 +244,11 @@ void bind_domain(py::module_& m) {
         .def("__repr__", [](const DiagnosticView& v) {
             return "<Diagnostic " + v.diagnostic.code + " at " + v.file + ":" + std::to_string(v.begin.line) + ":" +
                    std::to_string(v.begin.column) + ">";
-        });
+        })
+        .def("__eq__", [](const DiagnosticView& a, const DiagnosticView& b) {
+            return diagnostic_state(a).equal(diagnostic_state(b));
+        })
+        .def(py::pickle(&diagnostic_state, &diagnostic_from));
 
     py::class_<LoadReport>(m, "_LoadReport")
         .def_readonly("domain", &LoadReport::domain)

@@ -55,12 +55,19 @@ __all__ = [
 class CheckError(ValueError):
     """A domain has errors: ``diagnostics`` lists every error and warning (each a Diagnostic
     with file, line, column, code and message); ``str()`` is one ``FILE:LINE:COL: error: …
-    [CODE]`` line each."""
+    [CODE]`` line each. It pickles (a Dask worker's CheckError reaches the client)."""
 
-    def __init__(self, report: "_hatp._LoadReport"):
-        self._report = report
-        self.diagnostics: list[Diagnostic] = list(report.diagnostics)
-        super().__init__(report.render("gnu").rstrip("\n"))
+    def __init__(self, diagnostics, renderings: dict):
+        self.diagnostics: list[Diagnostic] = list(diagnostics)
+        self._renderings = dict(renderings)
+        super().__init__(self._renderings["gnu"].rstrip("\n"))
+
+    @classmethod
+    def _from_report(cls, report: "_hatp._LoadReport") -> "CheckError":
+        return cls(report.diagnostics, {style: report.render(style) for style in ("human", "gnu", "json")})
+
+    def __reduce__(self):
+        return (CheckError, (self.diagnostics, self._renderings))
 
     @property
     def errors(self) -> list[Diagnostic]:
@@ -73,16 +80,18 @@ class CheckError(ValueError):
         return [d for d in self.diagnostics if d.severity == "warning"]
 
     def render(self, style: str = "human") -> str:
-        """The diagnostics as ``hatp check`` prints them: style 'human' (source line and caret),
-        'gnu' or 'json'."""
-        return self._report.render(style)
+        """The diagnostics as ``hatp check`` prints them: style 'human' (source line and caret,
+        no colour), 'gnu' or 'json'."""
+        if style not in self._renderings:
+            raise ValueError(f"style must be 'human', 'gnu' or 'json', not {style!r}")
+        return self._renderings[style]
 
 
 def _domain_of(report: "_hatp._LoadReport") -> Domain:
     if report.io_error is not None:
         raise OSError(report.io_error)
     if report.domain is None:
-        raise CheckError(report)
+        raise CheckError._from_report(report)
     return report.domain
 
 

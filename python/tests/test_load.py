@@ -94,3 +94,16 @@ def test_unreadable_files_raise_oserror(tmp_path):
         hatp.load(tmp_path / "missing.hatp")
     with pytest.raises(OSError, match="directory"):
         hatp.load(tmp_path)
+
+
+def test_check_errors_pickle():
+    import pickle
+
+    with pytest.raises(hatp.CheckError) as raised:
+        hatp.loads(BROKEN, name="broken.hatp")
+    again = pickle.loads(pickle.dumps(raised.value))
+    assert isinstance(again, hatp.CheckError)
+    assert str(again) == str(raised.value)
+    assert again.diagnostics == raised.value.diagnostics
+    assert (again.errors[0].line, again.errors[0].column, again.errors[0].code) == (6, 50, "E0201")
+    assert again.render("human") == raised.value.render("human")
