@@ -232,10 +232,10 @@ void bind_domain(py::module_& m) {
         .def_property_readonly("code", [](const DiagnosticView& v) { return v.diagnostic.code; }, "The stable code, e.g. 'E0201' (docs/diagnostics.md).")
         .def_property_readonly("message", [](const DiagnosticView& v) { return v.diagnostic.message; }, "What is wrong.")
         .def_readonly("file", &DiagnosticView::file, "The file's path, or '<string>'.")
-        .def_property_readonly("line", [](const DiagnosticView& v) { return v.begin.line; })
-        .def_property_readonly("column", [](const DiagnosticView& v) { return v.begin.column; })
-        .def_property_readonly("end_line", [](const DiagnosticView& v) { return v.end.line; })
-        .def_property_readonly("end_column", [](const DiagnosticView& v) { return v.end.column; })
+        .def_property_readonly("line", [](const DiagnosticView& v) { return v.begin.line; }, "The line where it starts (1-based).")
+        .def_property_readonly("column", [](const DiagnosticView& v) { return v.begin.column; }, "The column where it starts (1-based, in bytes).")
+        .def_property_readonly("end_line", [](const DiagnosticView& v) { return v.end.line; }, "The line where it ends.")
+        .def_property_readonly("end_column", [](const DiagnosticView& v) { return v.end.column; }, "The column just past its end.")
         .def_property_readonly("notes", [](const DiagnosticView& v) { return py::object(diagnostic_state(v)[5]); }, "(message, line, column) per note; line and column are None for a note without a position.")
         .def("__str__", [](const DiagnosticView& v) {
             return v.file + ":" + std::to_string(v.begin.line) + ":" + std::to_string(v.begin.column) + ": " +
@@ -278,10 +278,10 @@ void bind_domain(py::module_& m) {
     }, py::arg("text"), py::arg("name") = "<string>");
 
     py::class_<FunctionSignature>(m, "FunctionSignature", "An `extern function` declaration, types written as in the language.")
-        .def_readonly("name", &FunctionSignature::name)
-        .def_readonly("parameter_names", &FunctionSignature::parameter_names)
-        .def_readonly("parameter_types", &FunctionSignature::parameter_types)
-        .def_readonly("result_type", &FunctionSignature::result_type)
+        .def_readonly("name", &FunctionSignature::name, "The function's name.")
+        .def_readonly("parameter_names", &FunctionSignature::parameter_names, "Its parameters' names.")
+        .def_readonly("parameter_types", &FunctionSignature::parameter_types, "Its parameters' types: 'place', 'int', 'place | agent' …")
+        .def_readonly("result_type", &FunctionSignature::result_type, "Its result's type.")
         .def("__repr__", [](const FunctionSignature& f) {
             std::string text = "<FunctionSignature " + f.name + "(";
             for (std::size_t k = 0; k < f.parameter_types.size(); ++k)

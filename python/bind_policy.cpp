@@ -101,10 +101,10 @@ void bind_policy(py::module_& m) {
     py::class_<Metrics>(m, "Metrics",
                         "The 2023 rules' branch metrics: communications, human WAITs, length (steps that are not "
                         "communications) and DELAYs; means over a human choice's children.")
-        .def_readonly("com", &Metrics::com)
-        .def_readonly("human_wait", &Metrics::human_wait)
-        .def_readonly("length", &Metrics::length)
-        .def_readonly("delay", &Metrics::delay)
+        .def_readonly("com", &Metrics::com, "Communications along the branch(es).")
+        .def_readonly("human_wait", &Metrics::human_wait, "Human WAITs along the branch(es).")
+        .def_readonly("length", &Metrics::length, "Steps that are not communications.")
+        .def_readonly("delay", &Metrics::delay, "DELAYs along the branch(es).")
         .def("__repr__", [](const Metrics& x) {
             return py::str("<Metrics com={} human_wait={} length={} delay={}>").format(x.com, x.human_wait, x.length, x.delay);
         });

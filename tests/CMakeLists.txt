@@ -32,3 +32,12 @@ add_test(NAME "install: find_package(hatp) consumer"
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test -DSANITIZE=${HATP_SANITIZE}
     -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
+
+# The shared-library build (-DBUILD_SHARED_LIBS=ON), built from scratch beside this one and
+# installed. Not under the sanitizers (the plain run covers it), nor when this build is shared.
+if(NOT HATP_SANITIZE AND NOT BUILD_SHARED_LIBS)
+  add_test(NAME "install: shared library (BUILD_SHARED_LIBS=ON)"
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/shared-library-test
+      -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -P ${PROJECT_SOURCE_DIR}/cmake/shared_library_test.cmake)
+endif()
