@@ -176,7 +176,7 @@ HostFunction python_host_function(const Domain& domain, const FunctionSignature&
     };
 }
 
-// How a progress callback's exception gets out of a sweep: kept here (it is a Python object)
+// How a progress or on_row callback's exception gets out of a sweep: kept here (it is a Python object)
 // while a plain C++ exception stops the sweep, then raised again once the GIL is back.
 struct ProgressStopped {};
 
@@ -344,7 +344,8 @@ void bind_domain(py::module_& m) {
            "without writing .hatp text. Raises KeyError for an unknown problem, ValueError for bad options.")
         .def("sweep", [](const DomainHandle& d, const std::string& name, const py::object& beliefs, unsigned jobs,
                          const py::object& semantics_value, bool delay, std::uint64_t max_nodes, double timeout,
-                         const std::optional<std::pair<std::uint64_t, std::uint64_t>>& shard, py::object progress) {
+                         const std::optional<std::pair<std::uint64_t, std::uint64_t>>& shard, py::object progress,
+                         py::object on_row) {
             if (!d.domain->has_sweep(name)) throw py::key_error("domain `" + d.domain->name() + "` has no sweep `" + name + "`");
             SweepOptions options;
             options.models = belief_models(beliefs);
@@ -373,6 +374,17 @@ void bind_domain(py::module_& m) {
                     }
                 };
             }
+            if (!on_row.is_none()) {
+                options.on_row = [&on_row, &progress_error](const SweepRow& row) {
+                    py::gil_scoped_acquire gil;
+                    try {
+                        on_row(row);
+                    } catch (py::error_already_set& error) {
+                        progress_error = error;
+                        throw ProgressStopped{};
+                    }
+                };
+            }
             SweepResult result;
             try {
                 py::gil_scoped_release release;
@@ -380,15 +392,18 @@ void bind_domain(py::module_& m) {
             } catch (const ProgressStopped&) {
                 throw *progress_error;
             }
+            if (!result.error.empty()) throw std::runtime_error("sweep `" + name + "`: " + result.error);
             return result;
         }, py::arg("name"), py::kw_only(), py::arg("beliefs") = "both", py::arg("jobs") = 0u, py::arg("semantics") = "2022",
            py::arg("delay") = false, py::arg("max_nodes") = 0, py::arg("timeout") = 0.0, py::arg("shard") = py::none(),
-           py::arg("progress") = py::none(),
+           py::arg("progress") = py::none(), py::arg("on_row") = py::none(),
            "Plans every problem of a sweep; returns a SweepResult (iterate for its rows, to_pandas() for a "
            "DataFrame). beliefs: 'both' (omniscient then observed), 'observed', 'omniscient' or a list; jobs: "
            "problems planned in parallel (0: one per hardware thread; results do not depend on it); max_nodes/"
            "timeout: per problem; shard=(k, n): only the problems whose number is k modulo n; progress: called "
-           "with (done, total) after each problem.")
+           "with (done, total) after each problem; on_row: called with each SweepRow in problem order as soon as "
+           "it is planned, the result then keeping no rows (memory stays bounded however large the sweep). An "
+           "exception raised by progress or on_row stops the sweep and is raised again.")
         .def("__repr__", [](const DomainHandle& d) {
             return "<hatp.Domain " + d.domain->name() + (d.path.empty() ? "" : " from " + d.path) + ">";
         });

@@ -216,6 +216,7 @@ void bind_policy(py::module_& m) {
         }, "The belief models run, in outcome order.")
         .def_readonly("rows", &SweepResult::rows, "The SweepRows, by problem number.")
         .def_readonly("millis", &SweepResult::millis, "Wall-clock time of the sweep in milliseconds.")
+        .def_readonly("problems", &SweepResult::problems, "The problems planned (a shard's: only its own).")
         .def("outcome", [](const SweepResult& r, const SweepRow& row, const std::string& model) { return outcome_of(r, row, model); },
              py::arg("row"), py::arg("beliefs"), "The outcome of `row` in belief model `beliefs`.")
         .def("__len__", [](const SweepResult& r) { return r.rows.size(); })
@@ -227,7 +228,8 @@ void bind_policy(py::module_& m) {
         })
         .def("__iter__", [](const SweepResult& r) { return py::make_iterator(r.rows.begin(), r.rows.end()); }, py::keep_alive<0, 1>())
         .def("__eq__", [](const SweepResult& a, const SweepResult& b) {
-            if (a.name != b.name || a.dimension_headers != b.dimension_headers || a.models != b.models || a.rows.size() != b.rows.size())
+            if (a.name != b.name || a.dimension_headers != b.dimension_headers || a.models != b.models ||
+                a.problems != b.problems || a.rows.size() != b.rows.size())
                 return false;
             for (std::size_t k = 0; k < a.rows.size(); ++k)
                 if (!same_row(a.rows[k], b.rows[k])) return false;
@@ -245,7 +247,7 @@ void bind_policy(py::module_& m) {
                 for (const auto& row : r.rows) rows.append(row_state(row));
                 std::vector<int> models;
                 for (BeliefModel model : r.models) models.push_back(static_cast<int>(model));
-                return py::make_tuple(r.name, r.dimension_headers, models, rows, r.millis);
+                return py::make_tuple(r.name, r.dimension_headers, models, rows, r.millis, r.problems);
             },
             [](const py::tuple& t) {
                 SweepResult r;
@@ -254,6 +256,7 @@ void bind_policy(py::module_& m) {
                 for (int model : t[2].cast<std::vector<int>>()) r.models.push_back(static_cast<BeliefModel>(model));
                 for (const py::handle row : t[3]) r.rows.push_back(row_from(row.cast<py::tuple>()));
                 r.millis = t[4].cast<double>();
+                r.problems = t[5].cast<std::uint64_t>();
                 return r;
             }));
 
@@ -267,6 +270,7 @@ void bind_policy(py::module_& m) {
             if (shard.name != merged.name || shard.models != merged.models)
                 throw py::value_error("the shards come from different sweeps or belief models");
             merged.rows.insert(merged.rows.end(), shard.rows.begin(), shard.rows.end());
+            merged.problems += shard.problems;
             merged.millis = std::max(merged.millis, shard.millis);
         }
         std::sort(merged.rows.begin(), merged.rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.index < b.index; });

@@ -208,7 +208,8 @@ void bind_stepper(py::module_& m) {
         .def("values", [](StepperHandle& h, const std::string& instance) { return h.stepper->values(instance); },
              py::arg("instance"), "The values an instance can take (empty for int).")
         .def("__repr__", [](StepperHandle& h) {
-            return "<hatp.Stepper " + h.stepper->problem() + " at step " + std::to_string(h.stepper->step_number()) + ">";
+            const auto number = locked(h, [](Stepper& s) { return s.step_number(); });
+            return "<hatp.Stepper " + h.stepper->problem() + " at step " + std::to_string(number) + ">";
         });
 
     auto domain_class = py::reinterpret_borrow<py::class_<DomainHandle>>(m.attr("Domain"));

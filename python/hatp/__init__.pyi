@@ -237,6 +237,9 @@ class SweepResult:
     def rows(self) -> list[SweepRow]: ...
     @property
     def millis(self) -> float: ...
+    @property
+    def problems(self) -> int:
+        """The problems planned (a shard's: only its own)."""
     def outcome(self, row: SweepRow, beliefs: BeliefWord) -> SweepOutcome: ...
     def __len__(self) -> int: ...
     def __getitem__(self, index: int) -> SweepRow: ...
@@ -381,7 +384,8 @@ class Domain:
     def sweep(self, name: str, *, beliefs: SweepBeliefs = "both", jobs: int = 0, semantics: SemanticsWord = "2022",
               delay: bool = False, max_nodes: int = 0, timeout: float = 0.0,
               shard: Optional[tuple[int, int]] = None,
-              progress: Optional[Callable[[int, int], Any]] = None) -> SweepResult:
+              progress: Optional[Callable[[int, int], Any]] = None,
+              on_row: Optional[Callable[[SweepRow], Any]] = None) -> SweepResult:
         """Plans every problem of a sweep (the GIL is released meanwhile)."""
     def stepper(self, problem: str, *, beliefs: BeliefWord = "observed", semantics: SemanticsWord = "2022",
                 delay: bool = False, max_nodes: int = 0, timeout: float = 0.0,

@@ -179,6 +179,26 @@ def test_shards_merge_into_the_whole_sweep(box):
     if len(shards[0]) == len(whole):
         pytest.skip("this build of the library does not split sweeps into shards yet (SweepOptions::shard_index)")
     assert [row.index % 3 for row in shards[1]] == [1] * len(shards[1])
+    assert sum(shard.problems for shard in shards) == whole.problems == len(whole)
     assert hatp._hatp._merge_sweep_shards(shards) == whole
+    assert hatp._hatp._merge_sweep_shards(shards).to_tsv() == whole.to_tsv()
+    # The library's shards are the CLI's `--shard K/N`.
+    cli = run_cli("sweep", "examples/box.hatp", "--sweep", "full", "--shard", "1/3", "--format", "tsv")
+    assert cli.stdout == shards[1].to_tsv()
+    with pytest.raises(ValueError):
+        hatp._hatp._merge_sweep_shards([shards[0], shards[0]])
     with pytest.raises(ValueError):
         box.sweep("full", shard=(3, 3))
+
+
+def test_rows_stream_to_on_row(box):
+    streamed = []
+    result = box.sweep("full", jobs=2, on_row=streamed.append)
+    assert len(result) == 0 and result.problems == 512
+    assert streamed == list(box.sweep("full"))
+
+    def stop(row):
+        if row.index == 3:
+            raise RuntimeError("disk full")
+    with pytest.raises(RuntimeError, match="disk full"):
+        box.sweep("full", jobs=2, on_row=stop)
