@@ -60,11 +60,14 @@ def main():
     print(f"{'plan (us per call)':24} {cxx_plan_us:10.2f} {python_plan_us:10.2f} {100 * (python_plan_us / cxx_plan_us - 1):8.1f}%")
     print(f"{'sweep paper (ms)':24} {cxx_sweep_ms:10.2f} {python_sweep_ms:10.2f} {100 * (python_sweep_ms / cxx_sweep_ms - 1):8.1f}%")
 
-    # Threads: the same total work on 1 and on 4 threads.
+    # Threads: the same total work (8 box `full` sweeps, each large enough to dwarf starting a
+    # thread) on 1 and on 4 threads.
+    box = hatp.load(REPO / "examples" / "box.hatp")
+
     def threaded(thread_count, sweeps_in_total=8):
         def worker():
             for _ in range(sweeps_in_total // thread_count):
-                domain.sweep("paper", jobs=1)
+                box.sweep("full", jobs=1)
         threads = [threading.Thread(target=worker) for _ in range(thread_count)]
         start = time.perf_counter()
         for thread in threads:
@@ -75,7 +78,7 @@ def main():
 
     one = min(threaded(1) for _ in range(3))
     four = min(threaded(4) for _ in range(3))
-    print(f"8 sweeps on 1 thread: {one * 1e3:.1f} ms; on 4 threads: {four * 1e3:.1f} ms "
+    print(f"8 box sweeps on 1 thread: {one * 1e3:.1f} ms; on 4 threads: {four * 1e3:.1f} ms "
           f"(speed-up {one / four:.2f}x; {len(__import__('os').sched_getaffinity(0))} cores available)")
 
 
