@@ -39,7 +39,7 @@ def box() -> hatp.Domain:
 
 def big_domain_text(flags: int = 18) -> str:
     """A domain whose search is far too large to finish: the human sets `flags` booleans in any
-    order (2**flags states). Planned with a timeout, one call lasts as long as the timeout."""
+    order (2**flags states). Planned with a node limit, one call lasts as long as that work takes."""
     lines = ["domain big;", "place here;", "agent robot controllable;", "agent human uncontrollable;",
              "attribute at(a: agent) : place observable position;"]
     for k in range(flags):

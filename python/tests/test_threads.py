@@ -40,16 +40,17 @@ def test_four_threads_plan_at_once_with_the_single_thread_results():
 
 
 def test_python_runs_while_a_plan_is_computed():
-    """A plan that lasts its whole timeout runs in a thread; meanwhile the main thread counts. Had
-    the plan kept the GIL, the main thread could not run until the plan returned, so it could not
-    finish counting while the planning thread is still inside plan()."""
+    """A long plan (stopped by a node limit, about a second of work) runs in a thread; meanwhile
+    the main thread counts. Had the plan kept the GIL, the main thread could not run until the
+    plan returned, so it could not finish counting while the planning thread is still inside
+    plan()."""
     domain = hatp.loads(big_domain_text())
     entered = threading.Event()
     outcome = {}
 
     def plan():
         entered.set()
-        outcome["policy"] = domain.plan("p", timeout=2)
+        outcome["policy"] = domain.plan("p", max_nodes=300_000)
 
     thread = threading.Thread(target=plan)
     thread.start()
