@@ -89,9 +89,11 @@ def test_communicate_false_forbids_communication(cooking):
 
 
 def test_semantics_and_delay_options(cooking):
-    # The 2023 rules are bound (their results appear once the engine implements them).
-    assert cooking.plan("scenario_a", semantics="2023").status in ("solved", "unsolved", "limit")
-    assert cooking.plan("scenario_a", semantics=2023, delay=True).status in ("solved", "unsolved", "limit")
+    # The 2023 rules are reached through the same call (what they compute is the engine's,
+    # tested in C++); the words and their combinations are checked here.
+    for policy in (cooking.plan("scenario_a", semantics="2023"), cooking.plan("scenario_a", semantics=2023, delay=True)):
+        assert isinstance(policy, hatp.Policy) and policy.nodes
+    assert cooking.plan("scenario_a", semantics="2022").to_tree() == cooking.plan("scenario_a").to_tree()
     with pytest.raises(ValueError, match="semantics"):
         cooking.plan("scenario_a", semantics="2024")
     with pytest.raises(ValueError, match="delay"):
