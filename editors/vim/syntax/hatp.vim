@@ -1,4 +1,4 @@
-" Syntax highlighting for .hatp domains (the language of /work/shared/spec/language.md §1).
+" Syntax highlighting for .hatp domains (the language of docs/language.md).
 if exists("b:current_syntax")
   finish
 endif
