@@ -94,7 +94,7 @@ TEST_CASE("a request about a changed document analyses it first and publishes th
     CHECK(answered);
 }
 
-TEST_CASE("$/cancelRequest cancels a request of the same batch; other requests are answered") {
+TEST_CASE("$/cancelRequest cancels a request of the same batch and the others are answered") {
     Server server = opened_server();
     const Json position = {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 5}, {"character", 8}}}};
     const auto out = server.handle_batch({body(request(7, "textDocument/hover", position)),

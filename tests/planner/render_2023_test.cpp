@@ -39,6 +39,7 @@ hatp::Policy delayed_policy() {
     root.selected = 2;
     root.solved = true;
     root.value = 3;
+    root.choice_value = 3;  // no steps of its own
     root.metrics = hatp::Metrics{0, 0, 4.5, 1};
 
     hatp::PolicyNode act_now;
@@ -59,6 +60,7 @@ hatp::Policy delayed_policy() {
     delay.children = {3, 4};
     delay.solved = true;
     delay.value = 3;
+    delay.choice_value = 2;  // 3 less its own steps (DELAY 0, move 1)
     delay.metrics = hatp::Metrics{0, 0, 4.5, 1};
 
     hatp::PolicyNode short_end;
