@@ -148,3 +148,23 @@ def test_bad_overrides_raise_value_error(cooking):
         cooking.plan("scenario_a", agenda={"robot": "cook()"})
     assert cooking.check_overrides("scenario_a", init={"stove": "on"}) == ""
     assert "lit" in cooking.check_overrides("scenario_a", init={"stove": "lit"})
+
+
+@pytest.mark.parametrize("delay", [False, True])
+@pytest.mark.parametrize("example,problem", [("salt_delay.hatp", None), ("cooking.hatp", "scenario_b"),
+                                              ("box.hatp", "miscount")])
+def test_2023_plans_equal_the_cli_json(example, problem, delay):
+    # The 2023 rules through Python: the same policy, metrics and flags as `hatp plan --semantics 2023`.
+    domain = hatp.load(EXAMPLES / example)
+    problem = problem or domain.problems[0]
+    policy = domain.plan(problem, semantics="2023", delay=delay)
+    args = ["plan", f"examples/{example}", "--problem", problem, "--semantics", "2023", "--format", "json"]
+    cli = run_cli(*(args + (["--delay"] if delay else [])))
+    assert cli.returncode in (0, 3), cli.stderr
+    as_dict = without_timing(policy.to_dict())
+    assert as_dict == without_timing(json.loads(cli.stdout))
+    assert "metrics" in as_dict and policy.metrics is not None
+    assert policy.delayed == as_dict["delayed"]
+    # `delayed`: a branch of the policy (the robot's selected alternatives) delays; the tree in
+    # `nodes` also holds the alternatives the robot did not take.
+    assert any("R:DELAY" in plan for plan in policy.plans()) == policy.delayed
