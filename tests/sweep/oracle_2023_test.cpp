@@ -7,6 +7,7 @@
 // `delayed`, `non_rel_div`, the root's metrics (as binary64 values), the policy's branches and every
 // branch of the whole tree, each as a list in tree order and as a multiset, after translating
 // the reference's names to the examples' names.
+#include "oracle_vocabulary.hpp"
 #include "sweep_support.hpp"
 
 #include "api/domain_impl.hpp"
@@ -20,104 +21,7 @@
 
 namespace {
 
-using sweep_test::split;
-
-struct Vocabulary {
-    std::map<std::string, std::string> names;       // attributes and actions
-    std::map<std::string, std::string> dimensions;  // reference column -> our sweep header
-};
-
-Vocabulary cooking_vocabulary() {
-    Vocabulary v;
-    v.names = {{"at_robot", "at(robot)"},     {"at_human", "at(human)"}, {"at_pasta", "pasta_at"},
-               {"salt_added", "salt_in_pot"}, {"pot_fire", "stove"},     {"turn_on_pot_fire", "turn_on_stove"}};
-    v.dimensions = {{"at_robot", "at(robot)"},
-                    {"at_human", "at(human)"},
-                    {"at_pasta", "pasta_at"},
-                    {"salt_added", "salt_in_pot"},
-                    {"pot_fire", "stove"},
-                    {"h_at_pasta", "belief human pasta_at"},
-                    {"h_salt_added", "belief human salt_in_pot"},
-                    {"h_pot_fire", "belief human stove"},
-                    {"starting_agent", "first"}};
-    return v;
-}
-
-Vocabulary box_vocabulary(bool inert_dimensions) {
-    Vocabulary v;
-    v.names = {{"nb_bucket", "bucket"}, {"at_bucket", "bucket_at"}};
-    for (const std::string box : {"box1", "box2", "box3"}) {
-        v.names["nb_" + box] = "balls(" + box + ")";
-        v.names["stick_" + box] = "sticker(" + box + ")";
-        v.names[box + "_sent"] = "sent(" + box + ")";
-    }
-    v.dimensions = {{"nb_bucket", "bucket"},
-                    {"nb_box1", "balls(box1)"},
-                    {"nb_box2", "balls(box2)"},
-                    {"stick_box1", "sticker(box1)"},
-                    {"h_stick_box1", "belief human sticker(box1)"},
-                    {"h_nb_box1", "belief human balls(box1)"},
-                    {"starting_agent", "first"}};
-    if (inert_dimensions) {
-        v.dimensions["nb_ball"] = "ball_setting";
-        v.dimensions["h_nb_box2"] = "box2_belief_setting";
-    }
-    return v;
-}
-
-std::string translate_name(const Vocabulary& v, const std::string& name) {
-    const auto found = v.names.find(name);
-    return found == v.names.end() ? name : found->second;
-}
-
-std::string translate_value(const std::string& value) {
-    if (value == "True") return "true";
-    if (value == "False") return "false";
-    return value;
-}
-
-std::string translate_step(const Vocabulary& v, const std::string& step) {
-    const std::string com = "R:COM(";
-    if (step.rfind(com, 0) == 0 && step.back() == ')') {
-        std::string out = com;
-        const std::vector<std::string> items = split(step.substr(com.size(), step.size() - com.size() - 1), ",");
-        for (std::size_t i = 0; i < items.size(); ++i) {
-            const std::size_t eq = items[i].find('=');
-            if (i > 0) out += ",";
-            out += translate_name(v, items[i].substr(0, eq)) + "=" + translate_value(items[i].substr(eq + 1));
-        }
-        return out + ")";
-    }
-    const std::size_t colon = step.find(':');
-    const std::size_t open = step.find('(');
-    if (colon == std::string::npos || open == std::string::npos) return step;
-    return step.substr(0, colon + 1) + translate_name(v, step.substr(colon + 1, open - colon - 1)) + step.substr(open);
-}
-
-// The branches of a cell, in the cell's order.
-std::vector<std::string> translate_plans(const Vocabulary& v, const std::string& cell) {
-    std::vector<std::string> branches;
-    for (const std::string& branch : split(cell, " / ")) {
-        std::string out;
-        for (const std::string& step : split(branch, " ")) {
-            if (!out.empty()) out += " ";
-            out += translate_step(v, step);
-        }
-        branches.push_back(out);
-    }
-    return branches;
-}
-
-std::vector<std::string> sorted(std::vector<std::string> plans) {
-    std::sort(plans.begin(), plans.end());
-    return plans;
-}
-
-std::string joined(const std::vector<std::string>& plans) {
-    std::string out;
-    for (const std::string& plan : plans) out += "\n      " + plan;
-    return out;
-}
+using namespace sweep_test;
 
 // Every branch of the whole tree (every child of every choice, selected or not), in tree order.
 std::vector<std::string> whole_tree(const hatp::Policy& policy) {

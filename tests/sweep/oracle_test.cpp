@@ -5,6 +5,7 @@
 // outcome in both models, the failing action of an omniscient failure, whether the observed
 // policy communicates or makes the human wait, and the plans themselves as multisets of
 // branches, after translating the reference's names to the examples' names.
+#include "oracle_vocabulary.hpp"
 #include "sweep_support.hpp"
 
 #include "api/domain_impl.hpp"
@@ -18,103 +19,7 @@
 
 namespace {
 
-using sweep_test::split;
-
-// How the reference spells what the examples call otherwise.
-struct Vocabulary {
-    std::map<std::string, std::string> names;       // attributes, actions and dimension columns
-    std::map<std::string, std::string> dimensions;  // reference column -> our sweep header
-};
-
-Vocabulary cooking_vocabulary() {
-    Vocabulary v;
-    v.names = {{"at_robot", "at(robot)"},     {"at_human", "at(human)"}, {"at_pasta", "pasta_at"},
-               {"salt_added", "salt_in_pot"}, {"pot_fire", "stove"},     {"turn_on_pot_fire", "turn_on_stove"}};
-    v.dimensions = {{"at_robot", "at(robot)"},
-                    {"at_human", "at(human)"},
-                    {"at_pasta", "pasta_at"},
-                    {"salt_added", "salt_in_pot"},
-                    {"pot_fire", "stove"},
-                    {"h_at_pasta", "belief human pasta_at"},
-                    {"h_salt_added", "belief human salt_in_pot"},
-                    {"h_pot_fire", "belief human stove"},
-                    {"starting_agent", "first"}};
-    return v;
-}
-
-Vocabulary box_vocabulary() {
-    Vocabulary v;
-    v.names = {{"nb_bucket", "bucket"}, {"at_bucket", "bucket_at"}};
-    for (const std::string box : {"box1", "box2", "box3"}) {
-        v.names["nb_" + box] = "balls(" + box + ")";
-        v.names["stick_" + box] = "sticker(" + box + ")";
-        v.names[box + "_sent"] = "sent(" + box + ")";
-    }
-    v.dimensions = {{"nb_bucket", "bucket"},
-                    {"nb_box1", "balls(box1)"},
-                    {"nb_box2", "balls(box2)"},
-                    {"stick_box1", "sticker(box1)"},
-                    {"h_stick_box1", "belief human sticker(box1)"},
-                    {"h_nb_box1", "belief human balls(box1)"},
-                    {"starting_agent", "first"}};
-    return v;
-}
-
-std::string translate_name(const Vocabulary& v, const std::string& name) {
-    const auto found = v.names.find(name);
-    return found == v.names.end() ? name : found->second;
-}
-
-// Python prints booleans capitalised.
-std::string translate_value(const std::string& value) {
-    if (value == "True") return "true";
-    if (value == "False") return "false";
-    return value;
-}
-
-// One reference step (`R:COM(at_pasta=room)`, `H:move(kitchen)`, `H:WAIT`) in our spelling.
-std::string translate_step(const Vocabulary& v, const std::string& step) {
-    const std::string com = "R:COM(";
-    if (step.rfind(com, 0) == 0 && step.back() == ')') {
-        std::string out = com;
-        const std::vector<std::string> items = split(step.substr(com.size(), step.size() - com.size() - 1), ",");
-        for (std::size_t i = 0; i < items.size(); ++i) {
-            const std::size_t eq = items[i].find('=');
-            if (i > 0) out += ",";
-            out += translate_name(v, items[i].substr(0, eq)) + "=" + translate_value(items[i].substr(eq + 1));
-        }
-        return out + ")";
-    }
-    const std::size_t colon = step.find(':');
-    const std::size_t open = step.find('(');
-    if (colon == std::string::npos || open == std::string::npos) return step;
-    return step.substr(0, colon + 1) + translate_name(v, step.substr(colon + 1, open - colon - 1)) + step.substr(open);
-}
-
-std::vector<std::string> translate_plans(const Vocabulary& v, const std::string& cell) {
-    std::vector<std::string> branches;
-    for (const std::string& branch : split(cell, " / ")) {
-        std::string out;
-        for (const std::string& step : split(branch, " ")) {
-            if (!out.empty()) out += " ";
-            out += translate_step(v, step);
-        }
-        branches.push_back(out);
-    }
-    std::sort(branches.begin(), branches.end());
-    return branches;
-}
-
-std::vector<std::string> sorted(std::vector<std::string> plans) {
-    std::sort(plans.begin(), plans.end());
-    return plans;
-}
-
-std::string joined(const std::vector<std::string>& plans) {
-    std::string out;
-    for (const std::string& plan : plans) out += "\n      " + plan;
-    return out;
-}
+using namespace sweep_test;
 
 // `FAIL H:grab_pasta RNA` names the failing action (`H:grab_pasta`); a deadlock is just `FAIL`.
 std::string reference_failing_action(const Vocabulary& v, const std::string& cell) {
@@ -171,7 +76,7 @@ std::vector<std::string> compare_with_oracle(const std::string& example, const s
             differences.push_back(where + "omniscient " + omniscient.result + ", reference " + reference_omniscient +
                                   " (" + oracle.cell(r, "omniscient_plans") + ")" + joined(omniscient.plans));
         } else if (reference_omniscient == "S") {
-            const auto expected = translate_plans(vocabulary, oracle.cell(r, "omniscient_plans"));
+            const auto expected = sorted(translate_plans(vocabulary, oracle.cell(r, "omniscient_plans")));
             if (sorted(omniscient.plans) != expected)
                 differences.push_back(where + "omniscient plans differ:\n    ours:" + joined(sorted(omniscient.plans)) +
                                       "\n    reference:" + joined(expected));
@@ -196,7 +101,7 @@ std::vector<std::string> compare_with_oracle(const std::string& example, const s
             differences.push_back(where + "observed_com differs");
         if ((observed.human_waits ? "1" : "0") != oracle.cell(r, "observed_human_wait"))
             differences.push_back(where + "observed_human_wait differs");
-        const auto expected = translate_plans(vocabulary, oracle.cell(r, "observed_plans"));
+        const auto expected = sorted(translate_plans(vocabulary, oracle.cell(r, "observed_plans")));
         if (sorted(observed.plans) != expected)
             differences.push_back(where + "observed plans differ:\n    ours:" + joined(sorted(observed.plans)) +
                                   "\n    reference:" + joined(expected));
