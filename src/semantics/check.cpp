@@ -12,6 +12,7 @@
 #include "semantics/suggest.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <functional>
 #include <map>
 #include <memory>
@@ -1200,8 +1201,13 @@ void Checker::lower_attributes() {
         std::uint64_t product = 1;
         for (auto& p : attr.params) product = limits::saturating_product(product, p.domain.size());  // 0 when a type failed
         if (product > limits::max_instances) {
-            error("E0305", "attribute `" + attr.name + "` would have " + limits::count_text(product) +
-                               " instances; at most " + std::to_string(limits::max_instances) + " are supported",
+            // Say where the number comes from: one factor per parameter, its type's size.
+            std::string factors;
+            for (auto& p : attr.params) factors += (factors.empty() ? "" : " × ") + std::to_string(p.domain.size());
+            error("E0305", "attribute `" + attr.name + "` would have " + factors +
+                               (product == std::numeric_limits<std::uint64_t>::max() ? " instances (more than 18446744073709551615)"
+                                                                                    : " = " + std::to_string(product) + " instances") +
+                               "; at most " + std::to_string(limits::max_instances) + " are supported",
                   decl.name.span);
             product = 0;
             info->refused = true;
