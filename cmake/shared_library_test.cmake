@@ -2,7 +2,10 @@
 # -DBUILD_SHARED_LIBS=ON in a scratch directory, builds the library and the program, then runs
 # install_test.cmake on it (install, find_package(hatp) consumer, run) and checks that what was
 # installed is libhatp.so and that the installed program runs with it.
-# Run as `cmake -DSOURCE_DIR=… -DWORK_DIR=… [-DLAUNCHER=ccache] [-DBUILD_TYPE=…] -P shared_library_test.cmake`.
+# Run as `cmake -DSOURCE_DIR=… -DWORK_DIR=… [-DLAUNCHER=ccache] [-DBUILD_TYPE=…] [-DWERROR=ON]
+# -P shared_library_test.cmake`. With the same compiler flags as the main build (WERROR) and
+# ccache ignoring the build directory (CCACHE_NOHASHDIR, as setup.sh sets it), the scratch build
+# reuses the main build's objects instead of compiling the library again.
 foreach(var SOURCE_DIR WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "shared_library_test.cmake needs -D${var}=…")
@@ -10,6 +13,9 @@ foreach(var SOURCE_DIR WORK_DIR)
 endforeach()
 if(NOT BUILD_TYPE)
   set(BUILD_TYPE RelWithDebInfo)
+endif()
+if(NOT WERROR)
+  set(WERROR OFF)
 endif()
 
 function(run_step what)
@@ -22,12 +28,13 @@ endfunction()
 
 set(build "${WORK_DIR}/build")
 set(configure_args -S "${SOURCE_DIR}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
-  -DBUILD_SHARED_LIBS=ON -DBUILD_TESTING=OFF -DHATP_PYTHON=OFF)
+  -DBUILD_SHARED_LIBS=ON -DBUILD_TESTING=OFF -DHATP_PYTHON=OFF -DHATP_WERROR=${WERROR})
 if(LAUNCHER)
   list(APPEND configure_args -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
 endif()
 run_step("configuring the shared-library build" ${CMAKE_COMMAND} ${configure_args})
-run_step("building the shared library and the program" ${CMAKE_COMMAND} --build "${build}" --target hatp_cli)
+run_step("building the shared library and the program"
+  ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1 ${CMAKE_COMMAND} --build "${build}" --target hatp_cli)
 if(NOT EXISTS "${build}/libhatp.so")
   message(FATAL_ERROR "BUILD_SHARED_LIBS=ON did not build libhatp.so")
 endif()

@@ -34,7 +34,7 @@ done
 # The Python module needs python3-dev and pybind11; its tests use pytest, pandas, Dask
 # (python3-distributed) and matplotlib (docs/python.md's examples).
 packages=(
-  cmake ninja-build g++ pkg-config git
+  cmake ninja-build g++ pkg-config git ccache
   tao-pegtl-dev libfmt-dev catch2 libcli11-dev nlohmann-json3-dev libedit-dev
   tmux neovim graphviz
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pandas python3-distributed python3-matplotlib
@@ -67,8 +67,10 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 # directory (say, -DHATP_WERROR=ON) does not leak into this one.
 # ccache, where installed, makes rebuilds of unchanged files (another build directory, a re-run
 # of CI on the same machine) nearly free; it is optional.
+# CCACHE_NOHASHDIR: an object does not depend on which build directory compiled it, so the
+# shared-library test's scratch build (tests/CMakeLists.txt) reuses this build's objects.
 launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); export CCACHE_NOHASHDIR=1; fi
 # The Python module is left out of a sanitizer build: an ASan-instrumented extension loads only
 # into a Python started with the sanitizer runtime preloaded.
 python_module=ON
