@@ -119,6 +119,11 @@ void Search::robot_turn_2023(const Key& key, Frame2023& frame) {
         failures_.push_back(FailureRec{FailureKind::ERROR, "R", e.message});
         frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
+    } catch (const ActionError& e) {
+        // X8.8: an error while comparing an action's effects is that action's (its step is named).
+        failures_.push_back(FailureRec{FailureKind::ERROR, step_text(ir::robot, e.call), e.message});
+        frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
+        return;
     }
     frame.turn_key = current;
     // No alternative's effects differ any more: taking one never communicates.

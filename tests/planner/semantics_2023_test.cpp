@@ -444,3 +444,27 @@ TEST_CASE("2023 rules: a tree too large to explore stops at the node limit or th
     REQUIRE(by_time.failure);
     CHECK(by_time.failure->kind == FailureKind::LIMIT);
 }
+
+// Found by fuzz_plan (docs/fuzzing.md): a run-time error while the robot's turn compares an
+// action's effects (here an extern function without implementation in its precondition) ended
+// the process under the 2023 rules; it ends the branch with ERROR naming the action (X8.8).
+TEST_CASE("2023 rules: an error while comparing the robot's action ends the branch with ERROR, not the process") {
+    const std::string text = R"(domain d;
+place kitchen, room;
+agent robot controllable;
+agent human uncontrollable;
+attribute at(a: agent) : place observable position;
+extern function distance(a: place, b: place) : int;
+action go(p: place) by robot { pre distance(at(self), p) < 3; effect at(self) = p; }
+task t() by robot { method m { go(room); } }
+problem p { init { at(robot) = kitchen; at(human) = room; } agenda robot { t(); } }
+)";
+    for (const bool delay : {false, true}) {
+        const hatp::Policy policy = plan_2023(text, "p", delay);
+        CHECK(policy.status == hatp::PlanStatus::unsolved);
+        REQUIRE(policy.failure);
+        CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+        CHECK(policy.failure->step == "R:go(room)");
+        CHECK(policy.failure->message.find("`distance` has no implementation") != std::string::npos);
+    }
+}
