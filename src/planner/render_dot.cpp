@@ -63,7 +63,7 @@ std::string dot(const Policy& policy) {
         }
         if (node.choice != ChoiceKind::none) {
             out += "  " + prefix + "end [label=\"" + std::string(node.choice == ChoiceKind::robot ? "robot" : "human") +
-                   " choice\\nvalue " + number(node.value) +
+                   " choice\\nvalue " + number(node.choice_value) +
                    (node.metrics ? "\\nmetrics " + metrics_tuple(*node.metrics) : std::string()) +
                    "\", shape=diamond, fillcolor=\"" +
                    (node.choice == ChoiceKind::robot ? "#9ec5fe" : "#a3d9a5") + "\"];\n";
