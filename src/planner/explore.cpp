@@ -97,6 +97,29 @@ std::vector<std::string> Search::explore_agenda(std::uint32_t state, int agent) 
     return calls;
 }
 
+Search::ExploreAlternative Search::explore_alternative(const Edge& edge, std::vector<Step> steps_before,
+                                                       std::uint32_t truth_before, std::uint32_t belief_before) const {
+    ExploreAlternative alternative;
+    alternative.steps = std::move(steps_before);
+    for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(edge.steps[s]));
+    alternative.truth = edge.step_count ? edge.steps[edge.step_count - 1].truth : truth_before;
+    alternative.belief = edge.step_count ? edge.steps[edge.step_count - 1].belief : belief_before;
+    switch (edge.outcome) {
+    case Outcome::child:
+        alternative.end = ExploreAlternative::End::state;
+        alternative.state = edge.target;
+        break;
+    case Outcome::success: alternative.end = ExploreAlternative::End::success; break;
+    case Outcome::failure: {
+        alternative.end = ExploreAlternative::End::failure;
+        const FailureRec& f = failures_[edge.target];
+        alternative.failure = Failure{f.kind, f.step, f.message};
+        break;
+    }
+    }
+    return alternative;
+}
+
 bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying) {
     if (options_.semantics == Semantics::v2023) return explore_turn_2023(state, out, error, delaying);
     out = ExploreTurn{};
@@ -152,23 +175,7 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
         }
         for (std::size_t k = 0; k < edges.size(); ++k) {
             const Edge& edge = edges[k];
-            ExploreAlternative alternative;
-            for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(edge.steps[s]));
-            alternative.truth = edge.step_count ? edge.steps[edge.step_count - 1].truth : out.truth;
-            alternative.belief = edge.step_count ? edge.steps[edge.step_count - 1].belief : out.belief;
-            switch (edge.outcome) {
-            case Outcome::child:
-                alternative.end = ExploreAlternative::End::state;
-                alternative.state = edge.target;
-                break;
-            case Outcome::success: alternative.end = ExploreAlternative::End::success; break;
-            case Outcome::failure: {
-                alternative.end = ExploreAlternative::End::failure;
-                const FailureRec& f = failures_[edge.target];
-                alternative.failure = Failure{f.kind, f.step, f.message};
-                break;
-            }
-            }
+            ExploreAlternative alternative = explore_alternative(edge, {}, out.truth, out.belief);
             if (k < heads.size()) {
                 alternative.solved = links_[heads[k]].solved;
                 alternative.value = links_[heads[k]].value.to_double();

@@ -789,14 +789,7 @@ std::uint32_t Search::finish_frame(Frame& frame) {
             }
             link.value = sum.divided_by(static_cast<std::int64_t>(count));
         }
-        if (!link.solved) {
-            // A failure on an alternative's own first step comes first, in alternative order; then
-            // the alternatives' deeper failures, one alternative after the other.
-            for (std::size_t k = 0; k < count && link.first_failure < 0; ++k)
-                if (heads[k].direct_failure) link.first_failure = links_[heads[k].link].first_failure;
-            for (std::size_t k = 0; k < count && link.first_failure < 0; ++k)
-                if (!links_[heads[k].link].solved) link.first_failure = links_[heads[k].link].first_failure;
-        }
+        if (!link.solved) link.first_failure = choice_first_failure(heads, count);
         choices_.push_back(std::move(choice));
         link.ref = static_cast<std::uint32_t>(choices_.size() - 1);
         links_.push_back(link);

@@ -229,12 +229,28 @@ private:
     std::uint32_t terminal_link(Link::Kind kind, std::uint32_t ref, bool solved);
     std::uint32_t edge_chain(const Edge& edge, std::uint32_t tail);
     std::uint32_t finish_frame(Frame& frame);
+    // The failure an unsolved choice names (planning.md §6): a failure on an alternative's own
+    // first step comes first, in alternative order; then the alternatives' deeper failures, one
+    // alternative after the other. `heads` are the 2022 or the 2023 search's (link, direct_failure).
+    template <class ChoiceHead>
+    std::int32_t choice_first_failure(const ChoiceHead* heads, std::size_t count) const {
+        for (std::size_t k = 0; k < count; ++k)
+            if (heads[k].direct_failure && links_[heads[k].link].first_failure >= 0) return links_[heads[k].link].first_failure;
+        for (std::size_t k = 0; k < count; ++k)
+            if (!links_[heads[k].link].solved && links_[heads[k].link].first_failure >= 0)
+                return links_[heads[k].link].first_failure;
+        return -1;
+    }
     std::uint32_t search_from(std::uint32_t root);
     template <class Push>
     std::uint32_t search_loop(Push& push, std::uint32_t root);
     Policy build_policy(std::uint32_t root_link, std::uint32_t root_state);
     void abandon_turn(std::size_t edges_before);  // after a limit in explore_turn
     Step make_step(const StepRec& step) const;
+    // A turn's alternative as the stepper shows it: `steps_before` (the turn's shared
+    // communications), then the edge's own steps, and where they lead.
+    ExploreAlternative explore_alternative(const Edge& edge, std::vector<Step> steps_before, std::uint32_t truth_before,
+                                           std::uint32_t belief_before) const;
 
     // ---- the 2023 rules (planning.md §9), in search_2023.cpp
     // Branch counts from the root (§9.3.1).

@@ -376,13 +376,7 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
             link.value = value.divided_by(static_cast<std::int64_t>(count));
             metrics = Metrics{sum.com / n, sum.human_wait / n, sum.length / n, sum.delay / n};
         }
-        if (!link.solved) {
-            // As in 2022: a failure on an alternative's own first step first, then deeper ones.
-            for (std::size_t k = 0; k < count && link.first_failure < 0; ++k)
-                if (heads[k].direct_failure) link.first_failure = links_[heads[k].link].first_failure;
-            for (std::size_t k = 0; k < count && link.first_failure < 0; ++k)
-                if (!links_[heads[k].link].solved) link.first_failure = links_[heads[k].link].first_failure;
-        }
+        if (!link.solved) link.first_failure = choice_first_failure(heads, count);  // as in 2022
         choices_.push_back(std::move(choice));
         link.ref = static_cast<std::uint32_t>(choices_.size() - 1);
         links_.push_back(link);
@@ -552,24 +546,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
     }
     for (std::size_t k = 0; k < root.edges.size(); ++k) {
         const Edge& edge = root.edges[k];
-        ExploreAlternative alternative;
-        alternative.steps = shared;
-        for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(edge.steps[s]));
-        alternative.truth = edge.step_count ? edge.steps[edge.step_count - 1].truth : out.truth;
-        alternative.belief = edge.step_count ? edge.steps[edge.step_count - 1].belief : out.belief;
-        switch (edge.outcome) {
-        case Outcome::child:
-            alternative.end = ExploreAlternative::End::state;
-            alternative.state = edge.target;
-            break;
-        case Outcome::success: alternative.end = ExploreAlternative::End::success; break;
-        case Outcome::failure: {
-            alternative.end = ExploreAlternative::End::failure;
-            const FailureRec& f = failures_[edge.target];
-            alternative.failure = Failure{f.kind, f.step, f.message};
-            break;
-        }
-        }
+        ExploreAlternative alternative = explore_alternative(edge, shared, out.truth, out.belief);
         if (k < root.heads.size()) {
             alternative.solved = links_[root.heads[k].link].solved;
             alternative.value = links_[root.heads[k].link].value.to_double();
