@@ -66,20 +66,6 @@ std::string metrics_text(const std::optional<hatp::Metrics>& m) {
 
 std::string bit(bool value) { return value ? "1" : "0"; }
 
-void compare_dimensions(const hatp::SweepResult& result, const hatp::SweepRow& row, const sweep_test::Table& oracle,
-                        std::size_t r, const Vocabulary& vocabulary, std::vector<std::string>& differences) {
-    const std::string where = "problem " + std::to_string(r) + ": ";
-    if (oracle.cell(r, "n") != std::to_string(row.index)) differences.push_back(where + "numbering differs");
-    for (std::size_t d = 0; d < result.dimension_headers.size(); ++d) {
-        std::string reference_column;
-        for (const auto& [column, header] : vocabulary.dimensions)
-            if (header == result.dimension_headers[d]) reference_column = column;
-        const std::string expected = translate_value(oracle.cell(r, reference_column));
-        if (reference_column.empty() || expected != row.dimension_values[d])
-            differences.push_back(where + result.dimension_headers[d] + " = " + row.dimension_values[d] +
-                                  ", reference " + reference_column + " = " + expected);
-    }
-}
 
 struct Agreement {
     std::vector<std::string> differences;

@@ -57,17 +57,7 @@ std::vector<std::string> compare_with_oracle(const std::string& example, const s
     for (std::size_t r = 0; r < oracle.rows.size(); ++r) {
         const hatp::SweepRow& row = result.rows[r];
         const std::string where = "problem " + std::to_string(r) + ": ";
-        if (oracle.cell(r, "n") != std::to_string(row.index)) differences.push_back(where + "numbering differs");
-
-        for (std::size_t d = 0; d < result.dimension_headers.size(); ++d) {
-            std::string reference_column;
-            for (const auto& [column, header] : vocabulary.dimensions)
-                if (header == result.dimension_headers[d]) reference_column = column;
-            const std::string expected = translate_value(oracle.cell(r, reference_column));
-            if (reference_column.empty() || expected != row.dimension_values[d])
-                differences.push_back(where + result.dimension_headers[d] + " = " + row.dimension_values[d] +
-                                      ", reference " + reference_column + " = " + expected);
-        }
+        compare_dimensions(result, row, oracle, r, vocabulary, differences);
 
         const hatp::SweepRow::Outcome& omniscient = row.outcomes[0];
         const hatp::SweepRow::Outcome& observed = row.outcomes[1];

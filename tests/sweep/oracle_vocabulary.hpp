@@ -5,6 +5,8 @@
 
 #include "sweep_support.hpp"
 
+#include <hatp/hatp.hpp>
+
 #include <algorithm>
 #include <map>
 #include <string>
@@ -112,6 +114,22 @@ inline std::string joined(const std::vector<std::string>& plans) {
     std::string out;
     for (const std::string& plan : plans) out += "\n      " + plan;
     return out;
+}
+
+// Problem r of our sweep has the reference's numbering and dimension values (differences are listed).
+inline void compare_dimensions(const hatp::SweepResult& result, const hatp::SweepRow& row, const Table& oracle,
+                        std::size_t r, const Vocabulary& vocabulary, std::vector<std::string>& differences) {
+    const std::string where = "problem " + std::to_string(r) + ": ";
+    if (oracle.cell(r, "n") != std::to_string(row.index)) differences.push_back(where + "numbering differs");
+    for (std::size_t d = 0; d < result.dimension_headers.size(); ++d) {
+        std::string reference_column;
+        for (const auto& [column, header] : vocabulary.dimensions)
+            if (header == result.dimension_headers[d]) reference_column = column;
+        const std::string expected = translate_value(oracle.cell(r, reference_column));
+        if (reference_column.empty() || expected != row.dimension_values[d])
+            differences.push_back(where + result.dimension_headers[d] + " = " + row.dimension_values[d] +
+                                  ", reference " + reference_column + " = " + expected);
+    }
 }
 
 } // namespace sweep_test
