@@ -128,8 +128,8 @@ std::vector<std::string> policy_communications(const Policy& policy) {
         for (const Step& step : node.steps)
             if (step.kind == StepKind::communicate && std::find(found.begin(), found.end(), step.text()) == found.end())
                 found.push_back(step.text());
-        if (node.choice == ChoiceKind::robot && node.solved && node.selected) {
-            pending.push_back(*node.selected);
+        if (node.choice == ChoiceKind::robot && node.solved && node.selected_child) {
+            pending.push_back(node.children[*node.selected_child]);
         } else {
             for (std::size_t k = node.children.size(); k-- > 0;) pending.push_back(node.children[k]);
         }

@@ -137,7 +137,7 @@ void bind_policy(py::module_& m) {
         .def_property_readonly("choice", [](const PolicyNode& n) { return choice_word(n.choice); },
                                "'none' (a leaf), 'robot' or 'human': who chooses between the children.")
         .def_readonly("children", &PolicyNode::children, "Indices into Policy.nodes.")
-        .def_readonly("selected", &PolicyNode::selected, "At a robot choice: the index (into Policy.nodes) of the child the robot picks.")
+        .def_readonly("selected_child", &PolicyNode::selected_child, "At a robot choice: the position in `children` of the alternative the robot takes (the node is nodes[children[selected_child]]), else None.")
         .def_readonly("failure", &PolicyNode::failure, "A failing leaf's Failure, else None.")
         .def_readonly("solved", &PolicyNode::solved, "Whether the policy from this node on is solved.")
         .def_readonly("value", &PolicyNode::value, "The cost of this node's steps plus the value of what follows.")

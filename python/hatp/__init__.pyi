@@ -132,8 +132,8 @@ class PolicyNode:
     def children(self) -> list[int]:
         """Indices into Policy.nodes."""
     @property
-    def selected(self) -> Optional[int]:
-        """At a robot choice: the index (into Policy.nodes) of the child the robot picks."""
+    def selected_child(self) -> Optional[int]:
+        """At a robot choice: the position in `children` of the alternative the robot takes (the node is nodes[children[selected_child]]), else None."""
     @property
     def failure(self) -> Optional[Failure]: ...
     @property

@@ -71,8 +71,8 @@ def test_choices_and_failures(cooking):
     assert any(node.failure is not None and node.failure.kind == "NA" for node in leaves)
     for node in policy.nodes:
         assert all(0 <= child < len(policy.nodes) for child in node.children)
-        if node.choice == "robot" and node.selected is not None:
-            assert node.selected in node.children
+        if node.choice == "robot" and node.selected_child is not None:
+            assert node.selected_child < len(node.children)
 
 
 def test_limits_give_status_limit(cooking):

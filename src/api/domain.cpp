@@ -255,7 +255,7 @@ Policy Domain::plan(std::string_view problem, const PlanOptions& options) const 
     auto error_policy = [](std::string message) {
         Policy policy;
         policy.status = PlanStatus::unsolved;
-        policy.failure = Failure{FailureKind::ERROR, {}, std::move(message)};
+        policy.failure = Failure{FailureKind::error, {}, std::move(message)};
         return policy;
     };
     int index = impl_->problem_index(problem);

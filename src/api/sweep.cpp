@@ -96,8 +96,8 @@ struct PrintedPolicyScan {
                 if (step.kind == StepKind::communicate) communicates = true;
                 if (step.kind == StepKind::wait && step.agent == AgentRole::human) human_waits = true;
             }
-            if (node.choice == ChoiceKind::robot && node.solved && node.selected) {
-                pending.push_back(*node.selected);
+            if (node.choice == ChoiceKind::robot && node.solved && node.selected_child) {
+                pending.push_back(node.children[*node.selected_child]);
             } else {
                 pending.insert(pending.end(), node.children.begin(), node.children.end());
             }
@@ -108,7 +108,7 @@ struct PrintedPolicyScan {
 std::string result_text(const Policy& policy) {
     if (policy.status == PlanStatus::solved) return "S";
     if (policy.failure) return to_string(policy.failure->kind);
-    return to_string(policy.status == PlanStatus::limit ? FailureKind::LIMIT : FailureKind::ERROR);
+    return to_string(policy.status == PlanStatus::limit ? FailureKind::limit : FailureKind::error);
 }
 
 }  // namespace
@@ -388,8 +388,8 @@ bool has_2023_results(const SweepResult& result, std::size_t model_index) {
 const std::vector<std::string>& failure_kinds() {
     static const std::vector<std::string> kinds = [] {
         std::vector<std::string> names;
-        for (FailureKind kind : {FailureKind::NA, FailureKind::IDL, FailureKind::UNRESOLVED, FailureKind::LOOP,
-                                 FailureKind::ERROR, FailureKind::LIMIT})
+        for (FailureKind kind : {FailureKind::na, FailureKind::idl, FailureKind::unresolved, FailureKind::loop,
+                                 FailureKind::error, FailureKind::limit})
             names.emplace_back(to_string(kind));
         return names;
     }();

@@ -28,9 +28,9 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
         try {
             situation_assessment(truth, belief);
         } catch (const RuntimeError& e) {
-            error = Failure{FailureKind::ERROR, "", e.message};
+            error = Failure{FailureKind::error, "", e.message};
         } catch (const LimitReached& e) {
-            error = Failure{FailureKind::LIMIT, "", e.message};
+            error = Failure{FailureKind::limit, "", e.message};
         }
     }
     Key key{};
@@ -56,10 +56,10 @@ std::uint32_t Search::explore_replace(std::uint32_t state, const std::vector<Val
         try {
             situation_assessment(truth, belief);
         } catch (const RuntimeError& e) {
-            error = Failure{FailureKind::ERROR, "", e.message};
+            error = Failure{FailureKind::error, "", e.message};
             return state;
         } catch (const LimitReached& e) {
-            error = Failure{FailureKind::LIMIT, "", e.message};
+            error = Failure{FailureKind::limit, "", e.message};
             return state;
         }
     }
@@ -160,7 +160,7 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
             link = links_[link].next;  // the chain starts with the communication
         }
         if (edges.empty()) {
-            out.failure = Failure{FailureKind::ERROR, "", "no alternative to refine"};
+            out.failure = Failure{FailureKind::error, "", "no alternative to refine"};
             return true;
         }
         // The alternatives' chains, in the order of the edges (as `finish_frame` collected them).
@@ -208,7 +208,7 @@ namespace {
 Policy limit_policy(const std::string& message) {
     Policy policy;
     policy.status = PlanStatus::limit;
-    policy.failure = Failure{FailureKind::LIMIT, "", message};
+    policy.failure = Failure{FailureKind::limit, "", message};
     PolicyNode node;
     node.failure = policy.failure;
     policy.nodes.push_back(std::move(node));

@@ -69,7 +69,7 @@ std::string dot(const Policy& policy) {
                    (node.choice == ChoiceKind::robot ? "#9ec5fe" : "#a3d9a5") + "\"];\n";
             for (std::size_t k = 0; k < node.children.size(); ++k) {
                 const std::uint32_t child = node.children[k];
-                const bool selected = node.selected && *node.selected == child;
+                const bool selected = node.selected_child && node.children[*node.selected_child] == child;
                 // Under 2023 each alternative's metrics label its edge: they decide a robot choice.
                 const auto& metrics = policy.nodes[child].metrics;
                 out += "  " + prefix + "end -> " + first_vertex(child) + " [label=\"" + std::to_string(k + 1) +

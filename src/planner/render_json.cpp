@@ -129,10 +129,7 @@ std::string json(const Policy& policy) {
             out += ",\"choice\":\"";
             out += choice_name(node.choice);
             out += '"';
-            if (node.selected) {
-                for (std::size_t k = 0; k < node.children.size(); ++k)
-                    if (node.children[k] == *node.selected) out += ",\"selected\":" + std::to_string(k);
-            }
+            if (node.selected_child) out += ",\"selected_child\":" + std::to_string(*node.selected_child);
             out += ",\"children\":[";
             stack.push_back(Item{0, true, false});
             for (std::size_t k = node.children.size(); k-- > 0;) stack.push_back(Item{node.children[k], false, k > 0});

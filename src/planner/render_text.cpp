@@ -17,12 +17,13 @@ namespace hatp {
 
 const char* to_string(FailureKind kind) {
     switch (kind) {
-    case FailureKind::NA: return "NA";
-    case FailureKind::IDL: return "IDL";
-    case FailureKind::UNRESOLVED: return "UNRESOLVED";
-    case FailureKind::LOOP: return "LOOP";
-    case FailureKind::ERROR: return "ERROR";
-    case FailureKind::LIMIT: return "LIMIT";
+    case FailureKind::na: return "NA";
+    case FailureKind::idl: return "IDL";
+    case FailureKind::unresolved: return "UNRESOLVED";
+    case FailureKind::loop: return "LOOP";
+    case FailureKind::error: return "ERROR";
+    case FailureKind::limit: return "LIMIT";
+    case FailureKind::goal: return "GOAL";
     }
     return "ERROR";
 }
@@ -93,8 +94,8 @@ std::vector<std::string> Policy::plans() const {
             continue;
         }
         // At a solved robot choice only the selected child's branches; every child elsewhere.
-        if (node.choice == ChoiceKind::robot && node.selected) {
-            stack.push_back(Item{*node.selected, current.size()});
+        if (node.choice == ChoiceKind::robot && node.selected_child) {
+            stack.push_back(Item{node.children[*node.selected_child], current.size()});
             continue;
         }
         for (std::size_t k = node.children.size(); k-- > 0;) stack.push_back(Item{node.children[k], current.size()});
@@ -208,7 +209,7 @@ std::string tree(const Policy& policy) {
         for (std::size_t k = node.children.size(); k-- > 0;) {
             const PolicyNode& child = policy.nodes[node.children[k]];
             std::string heading = "alternative " + std::to_string(k + 1);
-            if (node.selected && *node.selected == node.children[k]) heading += " (selected)";
+            if (node.selected_child == k) heading += " (selected)";
             heading += ", value " + number(child.value);
             // Under 2023 the metrics decide a robot choice (planning.md §9.3): show what each alternative had.
             if (child.metrics) heading += ", metrics " + metrics_tuple(*child.metrics);

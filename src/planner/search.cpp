@@ -498,7 +498,7 @@ void Search::human_turn(const Key& key, Expansion& out) {
                     chosen_);
                 if (!found) {
                     const Alt& first = alts_believed_.front();
-                    failures_.push_back(FailureRec{FailureKind::UNRESOLVED,
+                    failures_.push_back(FailureRec{FailureKind::unresolved,
                                                    first.kind == AltKind::action ? step_text(ir::human, head(first.list))
                                                                                  : std::string("H:WAIT"),
                                                    "the human's relevant belief divergence cannot be communicated"});
@@ -513,11 +513,11 @@ void Search::human_turn(const Key& key, Expansion& out) {
             }
         }
     } catch (const RuntimeError& e) {
-        failures_.push_back(FailureRec{FailureKind::ERROR, "H", e.message});
+        failures_.push_back(FailureRec{FailureKind::error, "H", e.message});
         out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
     } catch (const ActionError& e) {
-        failures_.push_back(FailureRec{FailureKind::ERROR, step_text(ir::human, e.call), e.message});
+        failures_.push_back(FailureRec{FailureKind::error, step_text(ir::human, e.call), e.message});
         out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
     }
@@ -539,7 +539,7 @@ void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) 
         edge.outcome = Outcome::success;
         return;
     case AltKind::error:
-        fail_edge(edge, FailureKind::ERROR, "H:" + call_text(head(alt.list)), messages_[static_cast<std::size_t>(alt.error)]);
+        fail_edge(edge, FailureKind::error, "H:" + call_text(head(alt.list)), messages_[static_cast<std::size_t>(alt.error)]);
         return;
     case AltKind::empty:
         step.kind = StepKind::idle;
@@ -566,7 +566,7 @@ void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) 
         }
         load_call(call);
         if (!eval_.holds(action.pre, next_truth_.data(), slots_.data(), self)) {
-            fail_edge(edge, FailureKind::NA, step_text(ir::human, call),
+            fail_edge(edge, FailureKind::na, step_text(ir::human, call),
                       "`" + call_text(call) + "` is not applicable in the true state");
             return;
         }
@@ -582,7 +582,7 @@ void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) 
         step.cost = action.cost;
         finish_step(key, ir::human, step, false, next_truth_, next_belief_, tail(alt.list), false, edge);
     } catch (const RuntimeError& e) {
-        fail_edge(edge, FailureKind::ERROR, step_text(ir::human, call), e.message);
+        fail_edge(edge, FailureKind::error, step_text(ir::human, call), e.message);
     }
 }
 
@@ -591,7 +591,7 @@ void Search::robot_turn(const Key& key, Expansion& out) {
     try {
         refine(ir::robot, truth_, key.agenda[ir::robot], key.agenda[ir::human] == empty_list_, alts_believed_);
     } catch (const RuntimeError& e) {
-        failures_.push_back(FailureRec{FailureKind::ERROR, "R", e.message});
+        failures_.push_back(FailureRec{FailureKind::error, "R", e.message});
         out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
     }
@@ -611,7 +611,7 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
         edge.outcome = Outcome::success;
         return;
     case AltKind::error:
-        fail_edge(edge, FailureKind::ERROR, "R:" + call_text(head(alt.list)), messages_[static_cast<std::size_t>(alt.error)]);
+        fail_edge(edge, FailureKind::error, "R:" + call_text(head(alt.list)), messages_[static_cast<std::size_t>(alt.error)]);
         return;
     case AltKind::empty:
         step.kind = StepKind::idle;
@@ -634,7 +634,7 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
                 truth, next_belief_,
                 [&](const std::vector<Value>& aligned) { return effects_differ(call, truth, aligned); }, chosen_);
             if (!found) {
-                fail_edge(edge, FailureKind::UNRESOLVED, step_text(ir::robot, call),
+                fail_edge(edge, FailureKind::unresolved, step_text(ir::robot, call),
                           "the effects of `" + call_text(call) +
                               "` differ in the human's belief, and no communication can align them");
                 return;
@@ -654,7 +654,7 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
         }
         load_call(call);
         if (!eval_.holds(action.pre, next_belief_.data(), slots_.data(), self)) {
-            fail_edge(edge, FailureKind::NA, step_text(ir::robot, call),
+            fail_edge(edge, FailureKind::na, step_text(ir::robot, call),
                       "`" + call_text(call) + "` is not applicable in the human's belief");
             return;
         }
@@ -673,10 +673,10 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
         finish_step(key, ir::robot, step, false, next_truth_, next_belief_, tail(alt.list), communicated, edge);
     } catch (const RuntimeError& e) {
         edge.step_count = 0;
-        fail_edge(edge, FailureKind::ERROR, step_text(ir::robot, call), e.message);
+        fail_edge(edge, FailureKind::error, step_text(ir::robot, call), e.message);
     } catch (const ActionError& e) {
         edge.step_count = 0;
-        fail_edge(edge, FailureKind::ERROR, step_text(ir::robot, call), e.message);
+        fail_edge(edge, FailureKind::error, step_text(ir::robot, call), e.message);
     }
 }
 
@@ -703,11 +703,11 @@ void Search::finish_step(const Key& key, int actor, StepRec step, bool inactive,
             }
         }
     } catch (const RuntimeError& e) {
-        fail_edge(edge, FailureKind::ERROR, make_step(step).text(), e.message);
+        fail_edge(edge, FailureKind::error, make_step(step).text(), e.message);
         return;
     }
     if (next.inactive[ir::robot] >= 2 && next.inactive[ir::human] >= 2) {
-        fail_edge(edge, FailureKind::IDL, make_step(step).text(), "both agents are inactive");
+        fail_edge(edge, FailureKind::idl, make_step(step).text(), "both agents are inactive");
         return;
     }
     next.truth = step.truth;
@@ -756,7 +756,7 @@ std::uint32_t Search::finish_frame(Frame& frame) {
     if (e.pre_failure >= 0) {
         head_link = terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(e.pre_failure), false);
     } else if (count == 0) {
-        failures_.push_back(FailureRec{FailureKind::ERROR, "", "no alternative to refine"});
+        failures_.push_back(FailureRec{FailureKind::error, "", "no alternative to refine"});
         head_link = terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
     } else if (count == 1) {
         head_link = heads[0].link;
@@ -847,7 +847,7 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
             if (edge.outcome == Outcome::child) {
                 const std::uint32_t child = edge.target;
                 if (status_[child] == Status::on_stack) {
-                    failures_.push_back(FailureRec{FailureKind::LOOP,
+                    failures_.push_back(FailureRec{FailureKind::loop,
                                                    edge.step_count ? make_step(edge.steps[edge.step_count - 1]).text() : "",
                                                    "the branch comes back to a state already on its path"});
                     const std::uint32_t leaf =
@@ -971,13 +971,13 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
             const ChoiceRec& choice = choices_[terminal.ref];
             kind = choice.kind;
             for (const auto h : choice.heads) children.push_back(node_for(h));
-            if (choice.selected >= 0) selected = children[static_cast<std::size_t>(choice.selected)];
+            if (choice.selected >= 0) selected = static_cast<std::uint32_t>(choice.selected);
         }
         PolicyNode& node = policy.nodes[index];
         node.steps = std::move(steps);
         node.choice = kind;
         node.children = std::move(children);
-        node.selected = selected;
+        node.selected_child = selected;
         node.failure = std::move(failure);
         node.solved = links_[head_link].solved;
         node.value = links_[head_link].value.to_double();
@@ -1008,7 +1008,7 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
 Policy Search::run() {
     Policy policy;
     if (const std::string invalid = invalid_2023_options(); !invalid.empty()) {
-        policy.failure = Failure{FailureKind::ERROR, "", invalid};
+        policy.failure = Failure{FailureKind::error, "", invalid};
         PolicyNode node;
         node.failure = policy.failure;
         policy.nodes.push_back(std::move(node));
@@ -1017,7 +1017,7 @@ Policy Search::run() {
     try {
         std::optional<Failure> initial_error;
         const std::uint32_t root = explore_root(initial_error);
-        if (initial_error && initial_error->kind == FailureKind::LIMIT) throw LimitReached{initial_error->message};
+        if (initial_error && initial_error->kind == FailureKind::limit) throw LimitReached{initial_error->message};
         std::uint32_t root_link = 0;
         if (initial_error) {
             failures_.push_back(FailureRec{initial_error->kind, initial_error->step, initial_error->message});
@@ -1030,7 +1030,7 @@ Policy Search::run() {
     } catch (const LimitReached& stopped) {  // RationalOverflow included
         policy = Policy{};
         policy.status = PlanStatus::limit;
-        policy.failure = Failure{FailureKind::LIMIT, "", stopped.what()};
+        policy.failure = Failure{FailureKind::limit, "", stopped.what()};
         PolicyNode node;
         node.failure = policy.failure;
         policy.nodes.push_back(std::move(node));
@@ -1052,7 +1052,7 @@ Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOpti
         // The search is gone with its memory, so there is room to say what happened.
         Policy policy;
         policy.status = PlanStatus::limit;
-        policy.failure = Failure{FailureKind::LIMIT, "", out_of_memory_message("planning `" + problem.name + "`")};
+        policy.failure = Failure{FailureKind::limit, "", out_of_memory_message("planning `" + problem.name + "`")};
         PolicyNode node;
         node.failure = policy.failure;
         policy.nodes.push_back(std::move(node));

@@ -206,7 +206,7 @@ private:
         std::int32_t selected = -1;
     };
     struct FailureRec {
-        FailureKind kind = FailureKind::NA;
+        FailureKind kind = FailureKind::na;
         std::string step;
         std::string message;
     };

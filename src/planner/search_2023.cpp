@@ -103,7 +103,7 @@ void Search::robot_turn_2023(const Key& key, Frame2023& frame) {
                 const auto call = static_cast<std::uint32_t>(differing);
                 const bool found = action_alignment(call, truth_, belief_, chosen_);
                 if (!found) {
-                    failures_.push_back(FailureRec{FailureKind::UNRESOLVED, step_text(ir::robot, call),
+                    failures_.push_back(FailureRec{FailureKind::unresolved, step_text(ir::robot, call),
                                                    "the effects of `" + call_text(call) +
                                                        "` differ in the human's belief, and no communication can "
                                                        "align them"});
@@ -116,12 +116,12 @@ void Search::robot_turn_2023(const Key& key, Frame2023& frame) {
             }
         }
     } catch (const RuntimeError& e) {
-        failures_.push_back(FailureRec{FailureKind::ERROR, "R", e.message});
+        failures_.push_back(FailureRec{FailureKind::error, "R", e.message});
         frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
     } catch (const ActionError& e) {
         // X8.8: an error while comparing an action's effects is that action's (its step is named).
-        failures_.push_back(FailureRec{FailureKind::ERROR, step_text(ir::robot, e.call), e.message});
+        failures_.push_back(FailureRec{FailureKind::error, step_text(ir::robot, e.call), e.message});
         frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
         return;
     }
@@ -288,7 +288,7 @@ void Search::abandon_delay_2023() {
         // The search started inside a delaying branch (the stepper's) and the DELAY alternative
         // that branch belongs to is above it: end this alternative in a failure that says so.
         Frame2023& top = frames_2023_.back();
-        failures_.push_back(FailureRec{FailureKind::ERROR, "R:DELAY", "the DELAY alternative is abandoned here"});
+        failures_.push_back(FailureRec{FailureKind::error, "R:DELAY", "the DELAY alternative is abandoned here"});
         const std::uint32_t leaf = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1),
                                                  false, top.after_pre.metrics(), false);
         const std::size_t own = top.edges_end - top.edges_begin;
@@ -329,7 +329,7 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
         head_link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(frame.pre_failure), false, metrics,
                                   false);
     } else if (count == 0) {
-        failures_.push_back(FailureRec{FailureKind::ERROR, "", "no alternative to refine"});
+        failures_.push_back(FailureRec{FailureKind::error, "", "no alternative to refine"});
         head_link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false,
                                   metrics, false);
     } else if (count == 1) {
@@ -394,7 +394,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
         if (!push_2023(root, delaying, Counts{})) {
             // Only the stepper starts a search inside a delaying branch, and only inside a DELAY
             // alternative that was not abandoned; should it be, say so rather than plan nothing.
-            failures_.push_back(FailureRec{FailureKind::ERROR, "R:DELAY", "the DELAY alternative is abandoned here"});
+            failures_.push_back(FailureRec{FailureKind::error, "R:DELAY", "the DELAY alternative is abandoned here"});
             root_turn_2023_ = RootTurn2023{};
             root_turn_2023_.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
             root_turn_2023_.link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1),
@@ -417,7 +417,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                     const bool child_delaying = is_delay || frame.children_delaying;
                     if (on_path_2023_.count(path_key(edge.target, child_delaying)) != 0) {
                         failures_.push_back(
-                            FailureRec{FailureKind::LOOP, edge.step_count ? make_step(edge.steps[edge.step_count - 1]).text() : "",
+                            FailureRec{FailureKind::loop, edge.step_count ? make_step(edge.steps[edge.step_count - 1]).text() : "",
                                        "the branch comes back to a state already on its path"});
                         const std::uint32_t leaf = terminal_2023(
                             Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false, counts.metrics(), false);
@@ -495,7 +495,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
     started_ = std::chrono::steady_clock::now();
     nodes_ = 0;
     if (const std::string invalid = invalid_2023_options(); !invalid.empty()) {
-        out.failure = Failure{FailureKind::ERROR, "", invalid};
+        out.failure = Failure{FailureKind::error, "", invalid};
         return true;
     }
     try {
@@ -532,7 +532,7 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
         return true;
     }
     if (root.edges.empty()) {
-        out.failure = Failure{FailureKind::ERROR, "", "no alternative to refine"};
+        out.failure = Failure{FailureKind::error, "", "no alternative to refine"};
         return true;
     }
     // The chain after the communications ends in the root's choice, or is its only alternative's.

@@ -251,7 +251,7 @@ TEST_CASE("rules: plan --format json adds metrics, com, human_wait, delayed and 
     CHECK(policy["delayed"] == true);
     CHECK(policy["non_rel_div"] == false);
     CHECK(policy["root"]["choice"] == "robot");
-    CHECK(policy["root"]["selected"] == 1);
+    CHECK(policy["root"]["selected_child"] == 1);
     CHECK(policy["root"]["children"][0]["metrics"]["com"] == 1);
     CHECK(policy["root"]["children"][1]["steps"][0]["kind"] == "delay");
 

@@ -100,7 +100,7 @@ public:
                     error = true;
                 }
             }
-            root = error ? leaf_failure(FailureKind::ERROR) : search(start);
+            root = error ? leaf_failure(FailureKind::error) : search(start);
         } catch (const OutOfBudget&) {
             out.finished = false;
             return out;
@@ -340,7 +340,7 @@ private:
         std::vector<std::string> steps;
         Fraction cost;
         enum class End { state, success, failure } end = End::state;
-        FailureKind failure = FailureKind::ERROR;
+        FailureKind failure = FailureKind::error;
         State next;
     };
 
@@ -366,12 +366,12 @@ private:
             }
         } catch (const hatp::RuntimeError&) {
             branch.end = Branch::End::failure;
-            branch.failure = FailureKind::ERROR;
+            branch.failure = FailureKind::error;
             return;
         }
         if (next.inactive[0] >= 2 && next.inactive[1] >= 2) {
             branch.end = Branch::End::failure;
-            branch.failure = FailureKind::IDL;
+            branch.failure = FailureKind::idl;
             return;
         }
         next.turn = 1 - actor;
@@ -393,7 +393,7 @@ private:
         State next = s;
         switch (alt.kind) {
         case Kind::both_empty: branch.end = Branch::End::success; return branch;
-        case Kind::error: fail(branch, FailureKind::ERROR); return branch;
+        case Kind::error: fail(branch, FailureKind::error); return branch;
         case Kind::empty:  // the agenda is what the refinement left: nothing
             add_step(branch, "H:IDLE", d_.idle_cost[1]);
             next.agenda[1].clear();
@@ -418,14 +418,14 @@ private:
             }
             bind(a);
             if (!holds(action.pre, s.truth, 1)) {
-                fail(branch, FailureKind::NA);
+                fail(branch, FailureKind::na);
                 return branch;
             }
             next.belief = apply(a, s.belief, s.belief);
             next.truth = apply(a, s.truth, s.truth);
             if (observed_) assess(next.truth, next.belief);
         } catch (const hatp::RuntimeError&) {
-            fail(branch, FailureKind::ERROR);
+            fail(branch, FailureKind::error);
             return branch;
         }
         add_step(branch, "H:" + name_of(a), action.cost);
@@ -439,7 +439,7 @@ private:
         State next = s;
         switch (alt.kind) {
         case Kind::both_empty: branch.end = Branch::End::success; return branch;
-        case Kind::error: fail(branch, FailureKind::ERROR); return branch;
+        case Kind::error: fail(branch, FailureKind::error); return branch;
         case Kind::empty:  // the agenda is what the refinement left: nothing
             add_step(branch, "R:IDLE", d_.idle_cost[0]);
             next.agenda[0].clear();
@@ -460,7 +460,7 @@ private:
                     return !effects_differ(a, next.truth, aligned);
                 });
                 if (!set) {
-                    fail(branch, FailureKind::UNRESOLVED);
+                    fail(branch, FailureKind::unresolved);
                     return branch;
                 }
                 add_step(branch, com_text(*set, next.truth), d_.channel.cost);
@@ -476,7 +476,7 @@ private:
             }
             bind(a);
             if (!holds(action.pre, next.belief, 0)) {
-                fail(branch, FailureKind::NA);
+                fail(branch, FailureKind::na);
                 return branch;
             }
             const auto truth = apply(a, next.truth, next.truth);
@@ -487,7 +487,7 @@ private:
         } catch (const hatp::RuntimeError&) {
             branch.steps.clear();
             branch.cost = Fraction{};
-            fail(branch, FailureKind::ERROR);
+            fail(branch, FailureKind::error);
             return branch;
         }
         add_step(branch, "R:" + name_of(a), action.cost);
@@ -529,7 +529,7 @@ private:
                             return !refinements_differ(refine(1, aligned, here.agenda[1], here.agenda[0].empty()), rw,
                                                        here.truth, aligned);
                         });
-                        if (!set) return leaf_failure(FailureKind::UNRESOLVED);
+                        if (!set) return leaf_failure(FailureKind::unresolved);
                         pre_steps.push_back(com_text(*set, here.truth));
                         pre_cost = Fraction{d_.channel.cost, 1};
                         for (const auto i : *set) here.belief[i] = here.truth[i];
@@ -543,7 +543,7 @@ private:
                     branches.push_back(robot_branch(here, alt));
             }
         } catch (const hatp::RuntimeError&) {
-            return leaf_failure(FailureKind::ERROR);
+            return leaf_failure(FailureKind::error);
         }
 
         std::vector<Node> children;
@@ -558,7 +558,7 @@ private:
                 child = leaf_failure(branch.failure);
                 at_once = true;
             } else if (std::find(path_.begin(), path_.end(), branch.next) != path_.end()) {
-                child = leaf_failure(FailureKind::LOOP);
+                child = leaf_failure(FailureKind::loop);
                 at_once = true;
             } else {
                 child = search(branch.next);

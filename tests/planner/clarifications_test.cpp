@@ -124,7 +124,7 @@ TEST_CASE("X8.8: an assignment whose value leaves the attribute's type ends the 
         const auto policy = plan(text, "pr", model);
         CHECK(policy.status == hatp::PlanStatus::unsolved);
         REQUIRE(policy.failure);
-        CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+        CHECK(policy.failure->kind == hatp::FailureKind::error);
         CHECK(policy.failure->step == "H:sit()");
         CHECK(policy.failure->message.find("`seat` cannot be human") != std::string::npos);
     }
@@ -139,7 +139,7 @@ TEST_CASE("X8.8: an assignment whose value leaves the attribute's type ends the 
         diverging += "communicate robot -> human;\n";
         const auto policy = plan(diverging, "pr", BeliefModel::observed);
         REQUIRE(policy.failure);
-        CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+        CHECK(policy.failure->kind == hatp::FailureKind::error);
         CHECK(policy.failure->step == "H:sit()");
     }
 }

@@ -72,7 +72,7 @@ TEST_CASE("scenario_c (oracle row 9): omniscient fails NA, observed sees the pas
     const auto omniscient = plan(cooking(), "scenario_c", BeliefModel::omniscient);
     CHECK(omniscient.status == hatp::PlanStatus::unsolved);
     REQUIRE(omniscient.failure);
-    CHECK(omniscient.failure->kind == hatp::FailureKind::NA);
+    CHECK(omniscient.failure->kind == hatp::FailureKind::na);
     CHECK(omniscient.failure->step == "H:grab_pasta()");
     CHECK(joined(omniscient) == "H:move(room) R:add_salt() FAIL:NA");
     CHECK(omniscient.initial_divergences == std::vector<std::string>{"pasta_at: room (kitchen)"});

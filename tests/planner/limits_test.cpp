@@ -42,7 +42,7 @@ TEST_CASE("the node limit holds inside one expression evaluation", "[planner][li
     const hatp::Policy stopped = domain->plan("p", limited(3, 0));
     CHECK(stopped.status == PlanStatus::limit);
     REQUIRE(stopped.failure);
-    CHECK(stopped.failure->kind == FailureKind::LIMIT);
+    CHECK(stopped.failure->kind == FailureKind::limit);
     CHECK(stopped.failure->message.find("node limit of 3 reached") == 0);
     CHECK(stopped.stats.nodes <= 1);  // stopped inside the first node's evaluation
 
@@ -104,7 +104,7 @@ TEST_CASE("a host function that throws ends its branch with ERROR", "[planner][l
     const hatp::Policy policy = domain->plan("p");
     CHECK(policy.status == PlanStatus::unsolved);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::ERROR);
+    CHECK(policy.failure->kind == FailureKind::error);
     CHECK(policy.failure->message.find("extern function `lucky` failed: sensor offline") == 0);
 }
 
@@ -120,7 +120,7 @@ TEST_CASE("running out of memory is reported as that, from the planner and the s
     const hatp::Policy policy = domain->plan("p");
     CHECK(policy.status == PlanStatus::limit);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::LIMIT);
+    CHECK(policy.failure->kind == FailureKind::limit);
     CHECK(policy.failure->message == "out of memory (std::bad_alloc) while planning `p`");
 
     std::string error;

@@ -36,7 +36,7 @@ hatp::Policy delayed_policy() {
     hatp::PolicyNode root;
     root.choice = hatp::ChoiceKind::robot;
     root.children = {1, 2};
-    root.selected = 2;
+    root.selected_child = 1;
     root.solved = true;
     root.value = 3;
     root.choice_value = 3;  // no steps of its own
@@ -113,7 +113,7 @@ TEST_CASE("2023 json: metrics, com, human_wait, delayed, non_rel_div, and per-no
     CHECK(json["delayed"] == true);
     CHECK(json["non_rel_div"] == true);
     const auto& root = json["root"];
-    CHECK(root["selected"] == 1);
+    CHECK(root["selected_child"] == 1);
     CHECK(root["children"][0]["metrics"]["com"] == 1);
     const auto& delay = root["children"][1];
     CHECK(delay["steps"][0]["kind"] == "delay");

@@ -35,7 +35,7 @@ TEST_CASE("a trigger that always fires is stopped by the node limit") {
     const auto policy = plan_with(domain_with(ever_growing), "p", 5000, 0);
     CHECK(policy.status == PlanStatus::limit);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::LIMIT);
+    CHECK(policy.failure->kind == FailureKind::limit);
     CHECK(policy.stats.nodes == 5000);
     CHECK(policy.stats.states >= 5000);
 }
@@ -45,7 +45,7 @@ TEST_CASE("a trigger that always fires is stopped by the timeout") {
     const auto policy = plan_with(domain_with(ever_growing), "p", 0, 0.2);
     CHECK(policy.status == PlanStatus::limit);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::LIMIT);
+    CHECK(policy.failure->kind == FailureKind::limit);
     CHECK(policy.failure->message.find("timeout") != std::string::npos);
 }
 
@@ -102,7 +102,7 @@ TEST_CASE("a refinement that expands more than 10,000 tasks ends in ERROR") {
     )");
     const auto policy = plan(text, "p");
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::ERROR);
+    CHECK(policy.failure->kind == FailureKind::error);
     CHECK(policy.failure->message.find("10000") != std::string::npos);
 }
 
@@ -140,7 +140,7 @@ TEST_CASE("run-time errors end the branch in ERROR with a message") {
         INFO(problem);
         CHECK(policy.status == PlanStatus::unsolved);
         REQUIRE(policy.failure);
-        CHECK(policy.failure->kind == FailureKind::ERROR);
+        CHECK(policy.failure->kind == FailureKind::error);
         return policy.failure->message;
     };
     CHECK(error_of("overflow").find("overflow") != std::string::npos);

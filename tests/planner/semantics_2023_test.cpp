@@ -57,7 +57,7 @@ TEST_CASE("2023 rules: delay without them, or with the omniscient model, is an E
     const auto a = domain->plan("p", delay_alone);
     CHECK(a.status == PlanStatus::unsolved);
     REQUIRE(a.failure);
-    CHECK(a.failure->kind == FailureKind::ERROR);
+    CHECK(a.failure->kind == FailureKind::error);
     CHECK(a.failure->message.find("2023") != std::string::npos);
     hatp::PlanOptions omniscient;
     omniscient.semantics = hatp::Semantics::v2023;
@@ -65,7 +65,7 @@ TEST_CASE("2023 rules: delay without them, or with the omniscient model, is an E
     const auto b = domain->plan("p", omniscient);
     CHECK(b.status == PlanStatus::unsolved);
     REQUIRE(b.failure);
-    CHECK(b.failure->kind == FailureKind::ERROR);
+    CHECK(b.failure->kind == FailureKind::error);
     CHECK_FALSE(b.metrics);
     // The stepper refuses them the same way, with the message.
     std::string error;
@@ -84,8 +84,8 @@ TEST_CASE("2023 rules: at a dominance tie the robot keeps the first alternative 
     REQUIRE(policy.status == PlanStatus::solved);
     const auto& root = policy.nodes[policy.root];
     CHECK(root.choice == ChoiceKind::robot);
-    REQUIRE(root.selected);
-    CHECK(*root.selected == root.children[0]);
+    REQUIRE(root.selected_child);
+    CHECK(*root.selected_child == 0);
     // The second is longer and would cost more, but length and cost never decide; equal
     // (com, h_wait) keeps the first.
     CHECK(policy.plans() == std::vector<std::string>{"R:a()"});
@@ -377,7 +377,7 @@ TEST_CASE("2023 rules: the node limit holds in the tree search, with and without
         const auto limited = domain->plan("extra", options);
         CHECK(limited.status == PlanStatus::limit);
         REQUIRE(limited.failure);
-        CHECK(limited.failure->kind == FailureKind::LIMIT);
+        CHECK(limited.failure->kind == FailureKind::limit);
         options.max_nodes = whole.stats.nodes;
         CHECK(domain->plan("extra", options).status == PlanStatus::solved);
     }
@@ -442,7 +442,7 @@ TEST_CASE("2023 rules: a tree too large to explore stops at the node limit or th
     const auto by_time = domain->plan("p", options);
     CHECK(by_time.status == PlanStatus::limit);
     REQUIRE(by_time.failure);
-    CHECK(by_time.failure->kind == FailureKind::LIMIT);
+    CHECK(by_time.failure->kind == FailureKind::limit);
 }
 
 // Found by fuzz_plan (docs/fuzzing.md): a run-time error while the robot's turn compares an
@@ -463,7 +463,7 @@ problem p { init { at(robot) = kitchen; at(human) = room; } agenda robot { t(); 
         const hatp::Policy policy = plan_2023(text, "p", delay);
         CHECK(policy.status == hatp::PlanStatus::unsolved);
         REQUIRE(policy.failure);
-        CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+        CHECK(policy.failure->kind == hatp::FailureKind::error);
         CHECK(policy.failure->step == "R:go(room)");
         CHECK(policy.failure->message.find("`distance` has no implementation") != std::string::npos);
     }

@@ -137,12 +137,12 @@ TEST_CASE("UNRESOLVED when the channel may not talk about the attribute") {
     const auto restricted = plan(domain_with(two_facts + "communicate robot -> human { about a, c; }"), "p");
     CHECK(restricted.status == PlanStatus::unsolved);
     REQUIRE(restricted.failure);
-    CHECK(restricted.failure->kind == FailureKind::UNRESOLVED);
+    CHECK(restricted.failure->kind == FailureKind::unresolved);
     CHECK(joined(restricted) == "FAIL:UNRESOLVED");
 
     const auto silent = plan(domain_with(two_facts), "p");  // no channel at all
     REQUIRE(silent.failure);
-    CHECK(silent.failure->kind == FailureKind::UNRESOLVED);
+    CHECK(silent.failure->kind == FailureKind::unresolved);
 }
 
 TEST_CASE("deadlock after each agent's last two steps are inactive") {
@@ -158,7 +158,7 @@ TEST_CASE("deadlock after each agent's last two steps are inactive") {
     for (auto model : {BeliefModel::omniscient, BeliefModel::observed}) {
         const auto policy = plan(text, "p", model);
         REQUIRE(policy.failure);
-        CHECK(policy.failure->kind == FailureKind::IDL);
+        CHECK(policy.failure->kind == FailureKind::idl);
         CHECK(policy.failure->step == "H:WAIT");
         CHECK(joined(policy) == "R:WAIT H:WAIT R:WAIT H:WAIT FAIL:IDL");
     }
@@ -207,8 +207,8 @@ TEST_CASE("a robot choice takes the cheapest solved child, a human choice is wor
     const auto& root = r.nodes[r.root];
     CHECK(root.choice == hatp::ChoiceKind::robot);
     REQUIRE(root.children.size() == 2);
-    REQUIRE(root.selected);
-    CHECK(*root.selected == root.children[1]);
+    REQUIRE(root.selected_child);
+    CHECK(*root.selected_child == 1);
     CHECK(r.nodes[root.children[0]].value == 5);
     CHECK(r.nodes[root.children[1]].value == 1);
     CHECK(r.cost == 1);
@@ -255,7 +255,7 @@ TEST_CASE("LIMIT: the node limit stops the search with the statistics so far") {
     const auto policy = plan(domain_with(countdown), "short_plan", BeliefModel::observed, 10);
     CHECK(policy.status == PlanStatus::limit);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::LIMIT);
+    CHECK(policy.failure->kind == FailureKind::limit);
     CHECK(policy.stats.nodes == 10);
     CHECK(joined(policy) == "FAIL:LIMIT");
     CHECK(plan(domain_with(countdown), "short_plan").status == PlanStatus::solved);
@@ -288,7 +288,7 @@ TEST_CASE("a self-expanding task ends in ERROR, not in a stack overflow") {
     const auto policy = plan(text, "p");
     CHECK(policy.status == PlanStatus::unsolved);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::ERROR);
+    CHECK(policy.failure->kind == FailureKind::error);
     CHECK(policy.failure->message.find("forever") != std::string::npos);
 }
 
@@ -307,7 +307,7 @@ TEST_CASE("a branch that comes back to a state on its own path ends in LOOP") {
     )");
     const auto policy = plan(text, "p");
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::LOOP);
+    CHECK(policy.failure->kind == FailureKind::loop);
     // The history of inactive steps is part of the state: the first repeat comes one round later.
     CHECK(joined(policy) ==
           "R:move(there) H:IDLE R:move(here) H:IDLE R:move(there) H:IDLE R:move(here) H:IDLE FAIL:LOOP");
@@ -405,7 +405,7 @@ TEST_CASE("the failure reported: first steps of every alternative before anythin
     const auto policy = plan(text, "p", BeliefModel::omniscient);
     CHECK(policy.status == PlanStatus::unsolved);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == FailureKind::NA);
+    CHECK(policy.failure->kind == FailureKind::na);
     CHECK(policy.failure->step == "H:early()");
     CHECK(policy.plans() == std::vector<std::string>{"H:fine() R:IDLE FAIL:NA", "FAIL:NA"});
 }

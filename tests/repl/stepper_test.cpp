@@ -98,7 +98,7 @@ TEST_CASE("why replans without communication: IDL for the salt, NA for the door"
         CHECK(why.fixed[0].truth == "true");
         CHECK(why.without.status == hatp::PlanStatus::unsolved);
         REQUIRE(why.without.failure);
-        CHECK(why.without.failure->kind == hatp::FailureKind::IDL);
+        CHECK(why.without.failure->kind == hatp::FailureKind::idl);
     }
     SECTION("the door: the human would walk into it") {
         auto stepper = start(load("tests/repl/choices.hatp"), "door");
@@ -108,7 +108,7 @@ TEST_CASE("why replans without communication: IDL for the salt, NA for the door"
         CHECK(why.communication.text() == "R:COM(door=false)");
         CHECK(why.replanned_from == 0);
         REQUIRE(why.without.failure);
-        CHECK(why.without.failure->kind == hatp::FailureKind::NA);
+        CHECK(why.without.failure->kind == hatp::FailureKind::na);
         CHECK(why.without.failure->step == "H:go_through()");
     }
 }

@@ -48,7 +48,7 @@ TEST_CASE("a missing host function ends the branch with ERROR", "[embedding]") {
     auto policy = r.domain->plan("p");
     CHECK(policy.status == hatp::PlanStatus::unsolved);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+    CHECK(policy.failure->kind == hatp::FailureKind::error);
 }
 
 TEST_CASE("a host function that throws ends the branch with ERROR and its message", "[embedding]") {
@@ -60,7 +60,7 @@ TEST_CASE("a host function that throws ends the branch with ERROR and its messag
     auto policy = r.domain->plan("p");
     CHECK(policy.status == hatp::PlanStatus::unsolved);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+    CHECK(policy.failure->kind == hatp::FailureKind::error);
     CHECK(policy.failure->message.find("extern function `distance` failed: sensor offline") == 0);
 }
 

@@ -116,6 +116,6 @@ TEST_CASE("bad overrides are messages, and plan to an ERROR", "[overrides]") {
     const auto policy = domain->plan("scenario_a", with(unknown_instance));
     CHECK(policy.status == hatp::PlanStatus::unsolved);
     REQUIRE(policy.failure);
-    CHECK(policy.failure->kind == hatp::FailureKind::ERROR);
+    CHECK(policy.failure->kind == hatp::FailureKind::error);
     CHECK(policy.failure->message == "init: there is no attribute instance `at(dog)`");
 }

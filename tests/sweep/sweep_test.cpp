@@ -346,7 +346,7 @@ TEST_CASE("the cooking scenarios behave as the examples describe", "[sweep][exam
     const hatp::Policy c_omniscient = loaded.domain->plan("scenario_c", omniscient);
     CHECK(c_omniscient.status == hatp::PlanStatus::unsolved);
     REQUIRE(c_omniscient.failure);
-    CHECK(c_omniscient.failure->kind == hatp::FailureKind::NA);
+    CHECK(c_omniscient.failure->kind == hatp::FailureKind::na);
     const hatp::Policy c_observed = loaded.domain->plan("scenario_c", observed);
     CHECK(c_observed.status == hatp::PlanStatus::solved);
     CHECK_FALSE(hatp::sweeps::summarise(c_observed).communicates);

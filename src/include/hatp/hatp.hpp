@@ -70,7 +70,9 @@ void sort_diagnostics(std::vector<Diagnostic>& diagnostics);
 enum class BeliefModel : std::uint8_t { observed, omniscient };
 enum class AgentRole : std::uint8_t { robot, human };
 enum class StepKind : std::uint8_t { action, wait, idle, communicate, delay };  // delay: 2023 rules, R:DELAY
-enum class FailureKind : std::uint8_t { NA, IDL, UNRESOLVED, LOOP, ERROR, LIMIT };
+// The failure kinds of planning.md §6 (printed in capitals: `NA`, `IDL`, …; see to_string) and X3's GOAL.
+// Lower-case enumerators: `ERROR` is a macro under <windows.h>.
+enum class FailureKind : std::uint8_t { na, idl, unresolved, loop, error, limit, goal };
 enum class ChoiceKind : std::uint8_t { none, robot, human };
 
 const char* to_string(FailureKind kind);
@@ -102,7 +104,7 @@ struct Step {
 };
 
 struct Failure {
-    FailureKind kind = FailureKind::NA;
+    FailureKind kind = FailureKind::na;
     std::string step;     // the failing step or task, e.g. `H:pour_pasta()`
     std::string message;  // for ERROR and LIMIT: what happened
 };
@@ -124,7 +126,9 @@ struct PolicyNode {
     std::vector<Step> steps;
     ChoiceKind choice = ChoiceKind::none;
     std::vector<std::uint32_t> children;  // indices into Policy::nodes
-    std::optional<std::uint32_t> selected;  // robot choice: the child the robot picks
+    // A robot choice: the position in `children` (not an index into Policy::nodes) of the
+    // alternative the robot takes, `nodes[children[*selected_child]]`; empty when no alternative works.
+    std::optional<std::uint32_t> selected_child;
     std::optional<Failure> failure;         // a leaf that fails
     bool solved = false;
     double value = 0;  // cost of the steps of this node plus the value of what follows
