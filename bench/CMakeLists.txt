@@ -1,4 +1,5 @@
-# Each bench/*.cpp is one benchmark program printing its figures.
+# Each bench/*.cpp is one benchmark program printing its figures (bench_scale: the generated
+# families of docs/performance.md).
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
