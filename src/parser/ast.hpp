@@ -33,7 +33,7 @@ struct Expr {
         self,      // `self`
         call,      // `name(args)`: an attribute instance read or an extern function call
         unary,     // unary_op args[0]
-        binary,    // args[0] binary_op args[1]
+        binary,    // args[0] binary_op args[1]; `and`/`or`: a flat chain args[0] op args[1] op … (n >= 2)
         exists,    // `exists name : type_name ( args[0] )`
         forall,    // `forall name : type_name ( args[0] )`
     };

@@ -94,12 +94,15 @@ void append_expr(std::string& out, const Expr& e) {
         break;
     case Expr::Kind::binary: {
         const int p = binary_precedence(e.binary_op);
-        if (e.args.size() == 2) {
-            append_operand(out, e.args[0], p);
-            out += ' ';
-            out += binary_op_text(e.binary_op);
-            out += ' ';
-            append_operand(out, e.args[1], p + 1);  // left-associative: a right operand of equal rank needs parentheses
+        // Left-associative: a right operand of equal rank needs parentheses (a flat `and`/`or`
+        // chain has n operands, each after the first a right operand).
+        for (std::size_t k = 0; k < e.args.size() && e.args.size() >= 2; ++k) {
+            if (k > 0) {
+                out += ' ';
+                out += binary_op_text(e.binary_op);
+                out += ' ';
+            }
+            append_operand(out, e.args[k], k == 0 ? p : p + 1);
         }
         break;
     }

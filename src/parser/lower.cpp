@@ -177,11 +177,30 @@ private:
             depth = d + 1;
             break;
         }
-        case NodeKind::product:
-        case NodeKind::sum:
-        case NodeKind::comparison:
         case NodeKind::conjunction:
         case NodeKind::disjunction: {
+            // A flat chain `a and b and …` is one n-ary node, evaluated left to right: a long
+            // chain is not nesting, so no length limit applies to it.
+            auto c = children(i);
+            if (c.size() == 1) {
+                e = expr(c[0], depth);
+                break;
+            }
+            e.kind = Expr::Kind::binary;
+            e.binary_op = binary_op(text(c[1]));
+            int deepest = 0;
+            for (std::size_t k = 0; k < c.size(); k += 2) {
+                int d = 0;
+                e.args.push_back(expr(c[k], d));
+                deepest = std::max(deepest, d);
+            }
+            e.span = {e.args.front().span.begin, e.args.back().span.end};
+            depth = deepest + 1;
+            break;
+        }
+        case NodeKind::product:
+        case NodeKind::sum:
+        case NodeKind::comparison: {
             // operand {op operand}, folded to the left
             auto c = children(i);
             int d = 0;

@@ -146,8 +146,30 @@ Value Evaluator::eval_at(ir::ExprId id, const Value* state, Value* slots, ir::Co
     case Expr::Op::le: return sub(0) <= sub(1);
     case Expr::Op::gt: return sub(0) > sub(1);
     case Expr::Op::ge: return sub(0) >= sub(1);
-    case Expr::Op::logical_and: return sub(0) != 0 && sub(1) != 0;
-    case Expr::Op::logical_or: return sub(0) != 0 || sub(1) != 0;
+    case Expr::Op::logical_and:
+    case Expr::Op::logical_or: {
+        // A flat chain, left to right, stopping at the first operand that decides it. Reads of a
+        // fixed instance (and their negations), the usual guard literals, are taken inline.
+        const bool is_and = e.op == Expr::Op::logical_and;
+        for (std::int32_t k = 0; k < e.child_count; ++k) {
+            const Expr& operand = domain_.exprs[static_cast<std::size_t>(child(k))];
+            bool value;
+            if (operand.op == Expr::Op::read) {
+                count_step();
+                value = state[operand.value] != 0;
+            } else if (operand.op == Expr::Op::logical_not &&
+                       domain_.exprs[static_cast<std::size_t>(domain_.expr_children[static_cast<std::size_t>(operand.first_child)])].op ==
+                           Expr::Op::read) {
+                count_step();
+                count_step();
+                value = state[domain_.exprs[static_cast<std::size_t>(domain_.expr_children[static_cast<std::size_t>(operand.first_child)])].value] == 0;
+            } else {
+                value = sub(k) != 0;
+            }
+            if (value != is_and) return is_and ? 0 : 1;
+        }
+        return is_and ? 1 : 0;
+    }
     case Expr::Op::exists:
     case Expr::Op::forall: {
         const bool want = e.op == Expr::Op::exists;

@@ -928,13 +928,17 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         switch (e.binary_op) {
         case BinaryOp::logical_or:
         case BinaryOp::logical_and: {
-            bool ok = need(a, 0, false, op) & need(b, 1, false, op);
-            node.op = e.binary_op == BinaryOp::logical_or ? Op::logical_or : Op::logical_and;
+            // A flat chain of n operands (the parser's n-ary `and`/`or`), one n-ary IR node.
+            const bool is_or = e.binary_op == BinaryOp::logical_or;
+            bool ok = true, all_constant = true, folded = !is_or;
+            for (std::size_t k = 0; k < kids.size(); ++k) {
+                ok = need(kids[k], k, false, op) && ok;
+                all_constant = all_constant && kids[k].is_constant;
+                folded = is_or ? (folded || kids[k].constant_value) : (folded && kids[k].constant_value);
+            }
+            node.op = is_or ? Op::logical_or : Op::logical_and;
             out.type = single(ir::type_bool);
-            if (ok && both_constant)
-                return constant(e.binary_op == BinaryOp::logical_or ? (a.constant_value || b.constant_value)
-                                                                    : (a.constant_value && b.constant_value),
-                                single(ir::type_bool));
+            if (ok && all_constant) return constant(folded ? 1 : 0, single(ir::type_bool));
             break;
         }
         case BinaryOp::eq:
@@ -1864,12 +1868,15 @@ std::optional<ir::Value> Checker::partial_eval(ir::ExprId id, const std::vector<
         return *a ? 0 : 1;
     }
     case Op::logical_and:
-    case Op::logical_or: {
-        auto a = partial_eval(child(0), slots, self);
-        auto b = partial_eval(child(1), slots, self);
-        bool is_and = e.op == Op::logical_and;
-        if ((a && *a == (is_and ? 0 : 1)) || (b && *b == (is_and ? 0 : 1))) return is_and ? 0 : 1;
-        if (a && b) return is_and ? 1 : 0;
+    case Op::logical_or: {  // n children
+        const bool is_and = e.op == Op::logical_and;
+        bool all_known = true;
+        for (std::int32_t k = 0; k < e.child_count; ++k) {
+            const auto v = partial_eval(child(k), slots, self);
+            if (v && *v == (is_and ? 0 : 1)) return is_and ? 0 : 1;
+            all_known = all_known && v.has_value();
+        }
+        if (all_known) return is_and ? 1 : 0;
         return std::nullopt;
     }
     case Op::eq:

@@ -119,11 +119,12 @@ public:
                 seq.push_back({child(0), 0});
                 text(")");
                 break;
-            default:
+            default:  // binary; `and`/`or` have n children
                 text("(");
-                seq.push_back({child(0), 0});
-                text(std::string(" ") + op_text(e.op) + " ");
-                seq.push_back({child(1), 0});
+                for (int k = 0; k < e.child_count; ++k) {
+                    if (k) text(std::string(" ") + op_text(e.op) + " ");
+                    seq.push_back({child(k), 0});
+                }
                 text(")");
                 break;
             }

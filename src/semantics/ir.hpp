@@ -101,7 +101,7 @@ struct Expr {
         negate,
         add, sub, mul,
         eq, ne, lt, le, gt, ge,
-        logical_and, logical_or,   // short-circuit, two children
+        logical_and, logical_or,   // short-circuit, left to right, two or more children (a flat chain)
         exists, forall,            // slot = variable, value = BaseTypeId... see `quantifier_domain`
     };
     Op op = Op::constant;

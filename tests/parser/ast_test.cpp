@@ -278,6 +278,18 @@ TEST_CASE("precedence: or < and < comparisons < + - < * < unary", "[ast]") {
         CHECK(e.args[0].args[1].binary_op == BinaryOp::mul);
         CHECK(e.args[1].binary_op == BinaryOp::sub);
     }
+    SECTION("an `and` or `or` chain is one flat node with its operands in order") {
+        const Expr e = pre_of("a and b and not c and d");
+        CHECK(e.binary_op == BinaryOp::logical_and);
+        REQUIRE(e.args.size() == 4);
+        CHECK(e.args[0].name.text == "a");
+        CHECK(e.args[2].kind == Expr::Kind::unary);
+        CHECK(e.args[3].name.text == "d");
+        const Expr grouped = pre_of("(a or b) or c");
+        REQUIRE(grouped.args.size() == 2);
+        CHECK(grouped.args[0].parenthesised);
+        CHECK(grouped.args[0].args.size() == 2);
+    }
     SECTION("binary operators associate to the left") {
         const Expr e = pre_of("a - b - c");
         CHECK(e.binary_op == BinaryOp::sub);

@@ -280,6 +280,14 @@ TEST_CASE("hostile input: deep nesting is refused, not recursed into", "[hostile
         text += " == 1; }\n";
         CHECK(codes(parse_text(text).diagnostics) == "E0110");
     }
+    SECTION("a long `and` or `or` chain is not nesting: it is accepted whatever its length") {
+        for (const char* op : {" and x", " or x"}) {
+            std::string text = "action a() by r { pre x";
+            for (int i = 0; i < 5000; ++i) text += op;
+            text += "; }\n";
+            CHECK(parse_text(text).diagnostics.empty());
+        }
+    }
 }
 
 TEST_CASE("hostile input: an unterminated block comment", "[hostile]") {
