@@ -1,0 +1,330 @@
+// Stage 3 of the checker (see checker.hpp): attributes, actions, tasks and triggers, checked and
+// lowered to IR.
+#include "semantics/checker.hpp"
+
+#include "semantics/limits.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+
+namespace hatp::sema::detail {
+
+void Checker::lower_attributes() {
+    std::vector<AttributeInfo*> ordered;
+    for (auto& [_, a] : attributes_) ordered.push_back(&a);
+    std::sort(ordered.begin(), ordered.end(), [](auto* a, auto* b) { return a->decl->name.span.begin < b->decl->name.span.begin; });
+    const syntax::AttributeDecl* position = nullptr;
+    // The sizes first: every attribute's instance count (saturated: 16 parameters over 16
+    // constants do not wrap around) and their total, so that a domain past the total limit is
+    // refused before a single instance is built (E0601, reported once, where the total crosses).
+    std::vector<ir::Attribute> resolved;
+    std::vector<std::uint64_t> counts;
+    std::uint64_t total = 0;
+    bool too_many_in_all = false;
+    for (auto* info : ordered) {
+        const auto& decl = *info->decl;
+        ir::Attribute attr;
+        attr.name = decl.name.text;
+        Scope scope;
+        attr.params = resolve_params(decl.params, "attribute", scope, false);
+        attr.type = resolve_type(decl.type, true);
+        attr.observability = static_cast<ir::Observability>(decl.observability);
+        std::uint64_t product = 1;
+        for (auto& p : attr.params) product = limits::saturating_product(product, p.domain.size());  // 0 when a type failed
+        if (product > limits::max_instances) {
+            // Say where the number comes from: one factor per parameter, its type's size.
+            std::string factors;
+            for (auto& p : attr.params) factors += (factors.empty() ? "" : " × ") + std::to_string(p.domain.size());
+            error("E0305", "attribute `" + attr.name + "` would have " + factors +
+                               (product == std::numeric_limits<std::uint64_t>::max() ? " instances (more than 18446744073709551615)"
+                                                                                    : " = " + std::to_string(product) + " instances") +
+                               "; at most " + std::to_string(limits::max_instances) + " are supported",
+                  decl.name.span);
+            product = 0;
+            info->refused = true;
+        } else if (!too_many_in_all && total + product > limits::max_instances) {
+            error("E0601", "attribute `" + attr.name + "` brings the domain to " + std::to_string(total + product) +
+                               " attribute instances; at most " + std::to_string(limits::max_instances) +
+                               " are supported in all",
+                  decl.name.span);
+            too_many_in_all = true;
+        }
+        total += product;
+        resolved.push_back(std::move(attr));
+        counts.push_back(product);
+    }
+    // Types and instances, so that locations and defaults may read any attribute.
+    for (std::size_t a = 0; a < ordered.size(); ++a) {
+        AttributeInfo* info = ordered[a];
+        const auto& decl = *info->decl;
+        ir::Attribute attr = std::move(resolved[a]);
+        attr.first_instance = static_cast<ir::InstanceId>(ir_->instances.size());
+        if (too_many_in_all) info->refused = true;
+        const std::int64_t count = info->refused ? 0 : static_cast<std::int64_t>(counts[a]);
+        attr.instance_count = static_cast<std::int32_t>(count);
+        // Each parameter's table from constant id to position in its domain, as long as its
+        // largest id needs (ids beyond it are outside the type); none for a refused attribute.
+        for (auto& p : attr.params) {
+            std::vector<std::int32_t> pos;
+            if (!info->refused) {
+                std::size_t size = 0;
+                for (const auto c : p.domain) size = std::max(size, static_cast<std::size_t>(c) + 1);
+                pos.assign(size, -1);
+                for (std::size_t k = 0; k < p.domain.size(); ++k) pos[static_cast<std::size_t>(p.domain[k])] = static_cast<std::int32_t>(k);
+            }
+            attr.domain_position.push_back(std::move(pos));
+        }
+        info->id = static_cast<ir::AttrId>(ir_->attributes.size());
+        // Instances: first parameter most significant.
+        for (std::int64_t n = 0; n < count; ++n) {
+            ir::Instance inst;
+            inst.attribute = info->id;
+            std::int64_t rest = n;
+            inst.args.resize(attr.params.size());
+            for (std::size_t k = attr.params.size(); k-- > 0;) {
+                auto size = static_cast<std::int64_t>(attr.params[k].domain.size());
+                inst.args[k] = attr.params[k].domain[static_cast<std::size_t>(rest % size)];
+                rest /= size;
+            }
+            inst.text = attr.name;
+            if (!inst.args.empty()) {
+                inst.text += "(";
+                for (std::size_t k = 0; k < inst.args.size(); ++k) inst.text += (k ? "," : "") + ir_->constants[static_cast<std::size_t>(inst.args[k])].name;
+                inst.text += ")";
+            }
+            ir_->instances.push_back(std::move(inst));
+        }
+        std::string detail = "attribute " + attr.name;
+        if (decl.has_parens) {
+            detail += "(";
+            for (std::size_t k = 0; k < attr.params.size(); ++k) detail += (k ? ", " : "") + attr.params[k].name + ": " + type_text(attr.params[k].type);
+            detail += ")";
+        }
+        static const char* obs[] = {"observable", "observable position", "inferable", "hidden"};
+        detail += " : " + type_text(attr.type) + " " + obs[static_cast<int>(decl.observability)];
+        index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
+        if (decl.location) index_.symbols[static_cast<std::size_t>(info->symbol)].location_span = decl.location->span;
+        if (decl.observability == syntax::Observability::position) {
+            if (position) {
+                auto& d = error("E0406", "a second position attribute `" + attr.name + "`: exactly one attribute is `observable position`", decl.observability_span);
+                d.notes.push_back({"the position attribute is declared here", position->name.span});
+            } else {
+                position = &decl;
+                ir_->position_attribute = info->id;
+                bool right = attr.params.size() == 1 && attr.params[0].type.bases == std::vector<ir::BaseTypeId>{ir::type_agent} &&
+                             attr.type.bases == std::vector<ir::BaseTypeId>{ir::type_place};
+                if (!right) error("E0407", "the position attribute must have the signature `(a: agent) : place`", decl.name.span);
+            }
+        }
+        ir_->attributes.push_back(std::move(attr));
+    }
+    if (!position) error("E0405", "no position attribute: declare one as `attribute at(a: agent) : place observable position;`", Span{});
+    else if (have_agents_ && !errors_) {
+        const ir::Attribute& pos = ir_->attributes[static_cast<std::size_t>(ir_->position_attribute)];
+        for (int r = 0; r < 2; ++r)
+            ir_->position_instance[r] = pos.first_instance + pos.domain_position[0][static_cast<std::size_t>(ir_->agent_constant[r])];
+    }
+    // Locations and defaults.
+    for (auto* info : ordered) {
+        const auto& decl = *info->decl;
+        const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info->id)];
+        if (decl.location) {
+            Scope scope;
+            scope.self_context = "an attribute's location";
+            for (std::size_t k = 0; k < decl.params.size(); ++k)
+                scope.variables.push_back({decl.params[k].name.text, static_cast<std::int32_t>(k), attr.params[k].type, -1});
+            scope.next_slot = scope.max_slot = static_cast<std::int32_t>(decl.params.size());
+            Typed loc = compile_expr(*decl.location, scope);
+            if (!loc.type.bases.empty() && !loc.type.contains(ir::type_place) && !loc.type.contains(ir::type_agent)) {
+                // X8.7: an `inferable at` location is checked like an observable one.
+                const bool inferable = decl.observability == syntax::Observability::inferable;
+                if (decl.observability == syntax::Observability::observable || inferable)
+                    report(Severity::warning, "W0002", "the location of " + std::string(inferable ? "inferable" : "observable") +
+                               " attribute `" + attr.name + "` is " + a_type(loc.type) +
+                               ", which can never be an agent's position" +
+                               (inferable ? "" : ": no one will ever see it"),
+                           decl.location->span);
+                else
+                    error("E0301", "a location must be a `place` or an `agent`, found `" + type_text(loc.type) + "`", decl.location->span);
+            }
+            if (decl.observability == syntax::Observability::observable)
+                for (std::int32_t n = 0; n < attr.instance_count; ++n)
+                    ir_->instances[static_cast<std::size_t>(attr.first_instance + n)].location = loc.id;
+        }
+    }
+}
+
+void Checker::lower_actions() {
+    std::vector<ActionInfo*> ordered;
+    for (auto& [_, a] : actions_) ordered.push_back(&a);
+    std::sort(ordered.begin(), ordered.end(), [](auto* a, auto* b) { return a->decl->name.span.begin < b->decl->name.span.begin; });
+    for (auto* info : ordered) {
+        const auto& decl = *info->decl;
+        std::vector<int> roles = resolve_agents(decl.agents);
+        auto twice = [&](std::size_t n, const char* clause, Span second) {
+            if (n > 1) error("E0408", std::string("`") + clause + "` is given twice in action `" + decl.name.text + "`", second);
+        };
+        if (decl.pre.size() > 1) twice(decl.pre.size(), "pre", decl.pre[1].span);
+        if (decl.done.size() > 1) twice(decl.done.size(), "done", decl.done[1].span);
+        if (decl.cost.size() > 1) twice(decl.cost.size(), "cost", decl.cost[1].span);
+        if (decl.effects.size() > 1) twice(decl.effects.size(), "effect", decl.effect_spans[1]);
+        std::int64_t cost = decl.cost.empty() ? 1 : decl.cost[0].value;
+        if (cost < 0) {
+            error("E0307", "a cost must be 0 or more, found " + std::to_string(cost), decl.cost[0].span);
+            cost = 0;
+        }
+        std::string detail = "action " + decl.name.text + "(";
+        for (std::size_t k = 0; k < decl.params.size(); ++k) detail += (k ? ", " : "") + decl.params[k].name.text + ": " +
+                                                                     (decl.params[k].type.alternatives.empty() ? "?" : decl.params[k].type.alternatives[0].text);
+        detail += ") by";
+        for (std::size_t k = 0; k < decl.agents.size(); ++k) detail += (k ? ", " : " ") + decl.agents[k].text;
+        index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
+        bool first_role = true;
+        for (int role : roles) {
+            // Diagnostics are reported once: the second agent's copy compiles silently.
+            std::size_t diag_mark = diagnostics_.size();
+            bool errors_before = errors_;
+            ir::Action action;
+            action.name = decl.name.text;
+            action.agent = role;
+            action.cost = cost;
+            Scope scope;
+            scope.self_role = role;
+            action.params = resolve_params(decl.params, "action", scope, false);
+            if (!decl.pre.empty()) action.pre = expect_bool(decl.pre[0], scope, "a precondition").id;
+            if (!decl.done.empty()) action.done = expect_bool(decl.done[0], scope, "a `done` condition").id;
+            for (const auto& block : decl.effects) {
+                auto ids = compile_effects(block, scope);
+                action.effects.insert(action.effects.end(), ids.begin(), ids.end());
+            }
+            action.slot_count = scope.max_slot;
+            info->index[role] = static_cast<std::int32_t>(ir_->actions.size());
+            ir_->actions.push_back(std::move(action));
+            if (!first_role) {
+                diagnostics_.resize(diag_mark);
+                errors_ = errors_before || errors_;
+            }
+            first_role = false;
+        }
+    }
+}
+
+void Checker::lower_tasks() {
+    // Number every (task, agent) first so that bodies can refer to tasks declared later.
+    std::vector<std::pair<const std::pair<std::string, int>*, TaskInfo*>> ordered;
+    for (auto& [key, info] : tasks_) ordered.push_back({&key, &info});
+    std::sort(ordered.begin(), ordered.end(), [](auto& a, auto& b) {
+        if (a.second->decl->name.span.begin != b.second->decl->name.span.begin)
+            return a.second->decl->name.span.begin < b.second->decl->name.span.begin;
+        return a.first->second < b.first->second;
+    });
+    for (auto& [key, info] : ordered) {
+        task_index_[*key] = static_cast<std::int32_t>(ir_->tasks.size());
+        ir::Task t;
+        t.name = key->first;
+        t.agent = key->second;
+        ir_->tasks.push_back(std::move(t));
+    }
+    // Parameters first (a body may call a task declared further down).
+    for (auto& [key, info] : ordered) {
+        Scope scope;
+        ir::Task& t = ir_->tasks[static_cast<std::size_t>(task_index_[*key])];
+        std::size_t mark = diagnostics_.size();
+        t.params = resolve_params(info->decl->params, "task", scope, false);
+        if (key->second == ir::human && tasks_.count({key->first, ir::robot}) &&
+            tasks_[{key->first, ir::robot}].decl == info->decl)
+            diagnostics_.resize(mark);
+    }
+    std::set<const syntax::TaskDecl*> diagnosed;
+    for (const auto& decl : module_.decls) {
+        const auto* task = std::get_if<syntax::TaskDecl>(&decl.body);
+        if (!task) continue;
+        std::vector<int> roles = resolve_agents(task->agents);
+        std::string detail = "task " + task->name.text + "(";
+        for (std::size_t k = 0; k < task->params.size(); ++k) detail += (k ? ", " : "") + task->params[k].name.text + ": " +
+                                                                     (task->params[k].type.alternatives.empty() ? "?" : task->params[k].type.alternatives[0].text);
+        detail += ") by";
+        for (std::size_t k = 0; k < task->agents.size(); ++k) detail += (k ? ", " : " ") + task->agents[k].text;
+        detail += ", methods:";
+        for (auto& m : task->methods) detail += " " + m.name.text;
+        auto sym = task_symbol_by_name_.find(task->name.text);
+        for (auto& s : index_.symbols)
+            if (s.kind == SymbolKind::task && s.name_span.begin == task->name.span.begin) s.detail = detail;
+        (void)sym;
+        if (task->methods.empty())
+            error("E0404", "task `" + task->name.text + "` has no method: give it at least one `method NAME { ... }` (an empty body `{ }` means nothing to do)", task->name.span);
+        if (task->done.size() > 1) error("E0408", "`done` is given twice in task `" + task->name.text + "`", task->done[1].span);
+        std::set<std::string> method_names;
+        for (auto& m : task->methods) {
+            if (!method_names.insert(m.name.text).second)
+                error("E0205", "duplicate method `" + m.name.text + "` in task `" + task->name.text + "`", m.name.span);
+            add_symbol(SymbolKind::method, m.name, m.span, "method " + m.name.text + " of task " + task->name.text, m.doc);
+            symbol_used_.back() = true;
+        }
+        bool first_role = true;
+        for (int role : roles) {
+            auto it = task_index_.find({task->name.text, role});
+            if (it == task_index_.end() || tasks_[{task->name.text, role}].decl != task) continue;
+            std::size_t mark = diagnostics_.size();
+            bool errors_before = errors_;
+            ir::Task& t = ir_->tasks[static_cast<std::size_t>(it->second)];
+            Scope scope;
+            scope.self_role = role;
+            for (std::size_t k = 0; k < t.params.size(); ++k)
+                scope.variables.push_back({t.params[k].name, static_cast<std::int32_t>(k), t.params[k].type, -1});
+            scope.next_slot = scope.max_slot = static_cast<std::int32_t>(t.params.size());
+            // Parameters were given symbols by resolve_params; reuse them for references.
+            for (auto& v : scope.variables)
+                for (std::size_t s = index_.symbols.size(); s-- > 0;)
+                    if (index_.symbols[s].kind == SymbolKind::parameter && index_.symbols[s].name == v.name &&
+                        index_.symbols[s].name_span.begin >= task->name.span.begin && index_.symbols[s].name_span.end <= decl.span.end) {
+                        v.symbol = static_cast<std::int32_t>(s);
+                        break;
+                    }
+            if (!task->done.empty()) {
+                Typed d = expect_bool(task->done[0], scope, "a `done` condition");
+                ir_->tasks[static_cast<std::size_t>(it->second)].done = d.id;
+            }
+            std::vector<ir::Method> methods;
+            for (const auto& m : task->methods) {
+                ir::Method method;
+                method.name = m.name.text;
+                if (m.guard) method.guard = expect_bool(*m.guard, scope, "a method guard").id;
+                for (const auto& call : m.body)
+                    if (auto st = compile_subtask(call, role, scope, "this method")) method.body.push_back(std::move(*st));
+                methods.push_back(std::move(method));
+            }
+            ir::Task& target = ir_->tasks[static_cast<std::size_t>(it->second)];
+            target.methods = std::move(methods);
+            target.slot_count = scope.max_slot;
+            if (!first_role) {
+                diagnostics_.resize(mark);
+                errors_ = errors_before || errors_;
+            }
+            first_role = false;
+        }
+        diagnosed.insert(task);
+    }
+}
+
+void Checker::lower_triggers() {
+    for (const auto& decl : module_.decls) {
+        const auto* trig = std::get_if<syntax::TriggerDecl>(&decl.body);
+        if (!trig) continue;
+        int role = resolve_agent(trig->agent);
+        Scope scope;
+        scope.self_role = role < 0 ? ir::robot : role;
+        ir::Trigger t;
+        t.name = trig->name.text;
+        t.agent = role < 0 ? ir::robot : role;
+        t.condition = expect_bool(trig->condition, scope, "a trigger condition").id;
+        for (const auto& call : trig->body)
+            if (role >= 0)
+                if (auto st = compile_subtask(call, role, scope, "this trigger")) t.body.push_back(std::move(*st));
+        t.slot_count = scope.max_slot;
+        ir_->triggers.push_back(std::move(t));
+    }
+}
+
+} // namespace hatp::sema::detail
