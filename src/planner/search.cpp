@@ -187,11 +187,6 @@ std::uint32_t Search::push_subtasks(const std::vector<ir::Subtask>& body, const 
     return list;
 }
 
-void Search::load_vector(std::uint32_t id, std::vector<Value>& out) const {
-    const auto seq = vectors_.get(id);
-    out.assign(seq.begin(), seq.end());
-}
-
 // ---------------------------------------------------------------------------------------------
 // Refinement (planning.md §3)
 
@@ -392,7 +387,7 @@ bool Search::action_alignment(std::uint32_t call, const std::vector<Value>& trut
 }
 
 Search::StepRec Search::communication(const std::vector<ir::InstanceId>& chosen, const std::vector<Value>& truth,
-                                      std::vector<Value>& belief) {
+                                      std::vector<Value>& belief, std::int64_t truth_like, std::int64_t belief_like) {
     StepRec step;
     step.agent = ir::robot;
     step.kind = StepKind::communicate;
@@ -403,8 +398,8 @@ Search::StepRec Search::communication(const std::vector<ir::InstanceId>& chosen,
         belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
     }
     step.payload_end = static_cast<std::uint32_t>(payloads_.size());
-    step.truth = intern_vector(truth);
-    step.belief = intern_vector(belief);
+    step.truth = intern_vector(truth, truth_like);
+    step.belief = intern_vector(belief, belief_like);
     return step;
 }
 
@@ -506,7 +501,7 @@ void Search::human_turn(const Key& key, Expansion& out) {
                     return;
                 }
                 out.has_pre_step = true;
-                out.pre_step = communication(chosen_, truth_, belief_);
+                out.pre_step = communication(chosen_, truth_, belief_, key.truth, key.belief);
                 current.belief = out.pre_step.belief;
                 current.inactive[ir::robot] = 0;  // a communication is a robot step that is neither WAIT nor IDLE
                 refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_);
@@ -639,7 +634,7 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
                               "` differ in the human's belief, and no communication can align them");
                 return;
             }
-            edge.steps[0] = communication(chosen_, next_truth_, next_belief_);
+            edge.steps[0] = communication(chosen_, next_truth_, next_belief_, key.truth, key.belief);
             edge.step_count = 1;
             communicated = true;
         }
@@ -685,8 +680,8 @@ void Search::finish_step(const Key& key, int actor, StepRec step, bool inactive,
                          Edge& edge) {
     Key next = key;
     next.agenda[actor] = actor_agenda;
-    step.truth = intern_vector(truth);
-    step.belief = intern_vector(belief);
+    step.truth = intern_vector(truth, key.truth);
+    step.belief = intern_vector(belief, key.belief);
     edge.steps[edge.step_count++] = step;
     if (robot_communicated) next.inactive[ir::robot] = 0;
     next.inactive[actor] = inactive ? std::min(next.inactive[actor] + 1, 2) : 0;

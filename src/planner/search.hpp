@@ -17,6 +17,7 @@
 #include "planner/evaluator.hpp"
 #include "planner/interner.hpp"
 #include "planner/rational.hpp"
+#include "planner/vector_store.hpp"
 #include "semantics/ir.hpp"
 
 #include <hatp/hatp.hpp>
@@ -174,8 +175,9 @@ private:
     void fail_edge(Edge& edge, FailureKind kind, std::string step, std::string message = {});
     void situation_assessment(const std::vector<ir::Value>& truth, std::vector<ir::Value>& belief);
     bool copresent(const std::vector<ir::Value>& truth) const;
+    // `truth_like`/`belief_like`: stored vectors the results are computed from (VectorStore::intern).
     StepRec communication(const std::vector<ir::InstanceId>& chosen, const std::vector<ir::Value>& truth,
-                          std::vector<ir::Value>& belief);
+                          std::vector<ir::Value>& belief, std::int64_t truth_like = -1, std::int64_t belief_like = -1);
 
     // ---- calls and agendas
     std::uint32_t intern_call(bool is_action, std::int32_t target, const ir::Value* args, std::size_t count);
@@ -188,8 +190,11 @@ private:
                                 ir::ConstId self, std::uint32_t rest);
     std::string call_text(std::uint32_t call) const;
     std::string step_text(int agent, std::uint32_t call) const;
-    std::uint32_t intern_vector(const std::vector<ir::Value>& v) { return vectors_.intern(v.data(), v.size()); }
-    void load_vector(std::uint32_t id, std::vector<ir::Value>& out) const;
+    // `like`: a stored vector `v` was computed from, so that only the chunks that changed are hashed.
+    std::uint32_t intern_vector(const std::vector<ir::Value>& v, std::int64_t like = -1) {
+        return vectors_.intern(v.data(), v.size(), like);
+    }
+    void load_vector(std::uint32_t id, std::vector<ir::Value>& out) const { vectors_.load(id, out); }
 
     // ---- results (§6)
     struct Link {
@@ -323,7 +328,8 @@ private:
     bool observed_;
     std::chrono::steady_clock::time_point started_;
 
-    SequenceInterner vectors_, calls_, lists_, states_;
+    VectorStore vectors_;  // truths and beliefs
+    SequenceInterner calls_, lists_, states_;
     std::vector<std::uint32_t> list_length_;
     std::uint32_t empty_list_ = 0;
     std::vector<ir::InstanceId> observable_;        // instances situation assessment may update

@@ -1,0 +1,90 @@
+// Storage of the search's truth and belief vectors, shared between states chunk by chunk.
+//
+// A state's truth and belief hold one value per attribute instance (3N+4 values for N boxes),
+// but consecutive states differ in one to three of them. Storing and hashing whole vectors made
+// every step cost O(N) memory and hashing, and a plan O(N²). Here a vector is cut into fixed
+// chunks of `chunk_size` values; each chunk is hash-consed on its own, and a vector is the
+// interned sequence of its chunk ids. A vector interned `like` an earlier one (the state it was
+// computed from) compares its chunks with that one's and re-hashes only the chunks that changed,
+// so a step costs one new chunk per changed region plus a short sequence of ids, and equal
+// vectors still get equal ids (the id identifies the contents, whatever the hint was).
+#pragma once
+
+#include "planner/interner.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+namespace hatp::planner {
+
+class VectorStore {
+public:
+    static constexpr std::size_t chunk_size = 64;
+
+    // A read-only view of one stored vector (valid until the next `intern`).
+    class View {
+    public:
+        std::size_t size() const { return size_; }
+        std::int64_t operator[](std::size_t k) const {
+            return store_->chunks_.at(static_cast<std::uint32_t>(store_->vectors_.at(id_, k / chunk_size + 1)),
+                                      k % chunk_size);
+        }
+
+    private:
+        friend class VectorStore;
+        View(const VectorStore* store, std::uint32_t id, std::size_t size) : store_(store), id_(id), size_(size) {}
+        const VectorStore* store_;
+        std::uint32_t id_;
+        std::size_t size_;
+    };
+
+    // The id of the vector `[data, data + size)`; `like` (optional) is a stored vector of the same
+    // size to compare chunks with, so that unchanged chunks are not hashed again.
+    std::uint32_t intern(const std::int64_t* data, std::size_t size, std::int64_t like = -1) {
+        const std::size_t chunks = (size + chunk_size - 1) / chunk_size;
+        ids_.resize(chunks + 1);
+        ids_[0] = static_cast<std::int64_t>(size);  // vectors of different sizes never share an id
+        const bool hinted = like >= 0 && vectors_.at(static_cast<std::uint32_t>(like), 0) == static_cast<std::int64_t>(size);
+        for (std::size_t c = 0; c < chunks; ++c) {
+            const std::int64_t* begin = data + c * chunk_size;
+            const std::size_t length = std::min(chunk_size, size - c * chunk_size);
+            if (hinted) {
+                const auto old = static_cast<std::uint32_t>(vectors_.at(static_cast<std::uint32_t>(like), c + 1));
+                const auto stored = chunks_.get(old);
+                if (std::memcmp(stored.data(), begin, length * sizeof(std::int64_t)) == 0) {
+                    ids_[c + 1] = old;
+                    continue;
+                }
+            }
+            ids_[c + 1] = chunks_.intern(begin, length);
+        }
+        return vectors_.intern(ids_.data(), ids_.size());
+    }
+
+    View get(std::uint32_t id) const {
+        return View(this, id, static_cast<std::size_t>(vectors_.at(id, 0)));
+    }
+    std::int64_t at(std::uint32_t id, std::size_t k) const { return get(id)[k]; }
+
+    // Copies the vector into `out` (resized to its size).
+    void load(std::uint32_t id, std::vector<std::int64_t>& out) const {
+        const auto size = static_cast<std::size_t>(vectors_.at(id, 0));
+        out.resize(size);
+        for (std::size_t c = 0, chunks = (size + chunk_size - 1) / chunk_size; c < chunks; ++c) {
+            const auto chunk = chunks_.get(static_cast<std::uint32_t>(vectors_.at(id, c + 1)));
+            std::memcpy(out.data() + c * chunk_size, chunk.data(), chunk.size() * sizeof(std::int64_t));
+        }
+    }
+
+    std::size_t size() const { return vectors_.size(); }
+    std::size_t bytes() const { return chunks_.bytes() + vectors_.bytes() + ids_.capacity() * sizeof(std::int64_t); }
+
+private:
+    SequenceInterner chunks_;   // chunk contents
+    SequenceInterner vectors_;  // per vector: its size, then its chunk ids
+    std::vector<std::int64_t> ids_;  // scratch
+};
+
+} // namespace hatp::planner
