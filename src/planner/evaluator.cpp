@@ -242,6 +242,12 @@ void Evaluator::collect_effect(std::int32_t index, const Value* from, Value* slo
 void Evaluator::perform(const std::vector<Write>& writes, std::vector<Value>& target) const {
     for (const auto& w : writes) {
         auto& slot = target[static_cast<std::size_t>(w.instance)];
+        slot = result_of(w, slot);
+    }
+}
+
+Value Evaluator::result_of(const Write& w, Value slot) const {
+    {
         Value result = w.value;
         if (w.kind == ir::Effect::Kind::add && __builtin_add_overflow(slot, w.value, &result))
             throw RuntimeError{"arithmetic overflow in `" + domain_.instances[static_cast<std::size_t>(w.instance)].text +
@@ -253,7 +259,7 @@ void Evaluator::perform(const std::vector<Write>& writes, std::vector<Value>& ta
             throw RuntimeError{"`" + domain_.instances[static_cast<std::size_t>(w.instance)].text + "` cannot be " +
                                domain_.value_text(w.instance, result) + ", outside its type `" +
                                type_text(domain_.instance_type(w.instance)) + "`"};
-        slot = result;
+        return result;
     }
 }
 

@@ -52,6 +52,8 @@ public:
                         std::vector<Write>& out);
     // Performs `writes` on `target` (`+=`/`-=` relative to the target's own value).
     void perform(const std::vector<Write>& writes, std::vector<ir::Value>& target) const;
+    // The value `w` gives an instance whose value is `current` (throws as `perform` does).
+    ir::Value result_of(const Write& w, ir::Value current) const;
 
     // The instance of attribute `attribute` with argument values `args` (throws when a value is
     // outside its parameter's type).

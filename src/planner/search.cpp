@@ -42,6 +42,7 @@ Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanO
       problem_(problem),
       options_(options),
       eval_(domain, functions),
+      index_(domain),
       observed_(options.beliefs == BeliefModel::observed),
       started_(std::chrono::steady_clock::now()) {
     const std::int64_t sentinel[2] = {-1, -1};
@@ -52,12 +53,6 @@ Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanO
     role_of_constant_[static_cast<std::size_t>(domain.agent_constant[ir::robot])] = ir::robot;
     role_of_constant_[static_cast<std::size_t>(domain.agent_constant[ir::human])] = ir::human;
 
-    for (std::size_t i = 0; i < domain.instances.size(); ++i) {
-        const auto& attribute = domain.attributes[static_cast<std::size_t>(domain.instances[i].attribute)];
-        if (attribute.observability == ir::Observability::position ||
-            (attribute.observability == ir::Observability::observable && domain.instances[i].location != ir::no_expr))
-            observable_.push_back(static_cast<ir::InstanceId>(i));
-    }
     triggers_of_.resize(2);
     for (std::size_t t = 0; t < domain.triggers.size(); ++t)
         triggers_of_[static_cast<std::size_t>(domain.triggers[t].agent)].push_back(static_cast<std::int32_t>(t));
@@ -242,7 +237,14 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                                        " tasks before reaching an action (at `" + call_text(call) + "`)"};
                 const std::uint32_t rest = tail(frame.list);
                 method_frames_.clear();
-                for (const auto& method : task.methods) {
+                // The methods a parameter test does not rule out (DomainIndex), else all of them.
+                const auto args = calls_.get(call);
+                if (!index_.candidate_methods(target, args.data() + 1, args.size() - 1, method_order_)) {
+                    method_order_.resize(task.methods.size());
+                    for (std::size_t m = 0; m < task.methods.size(); ++m) method_order_[m] = static_cast<std::uint32_t>(m);
+                }
+                for (const auto m : method_order_) {
+                    const auto& method = task.methods[m];
                     load_call(call);
                     // A task taken from the agenda itself: its expansion ends where the agenda goes on.
                     RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
@@ -306,13 +308,33 @@ bool Search::effects_differ_unchecked(std::uint32_t call, const std::vector<Valu
     eval_.collect_writes(action, belief.data(), slots_.data(), self, writes_b_);
     load_call(call);
     eval_.collect_writes(action, truth.data(), slots_.data(), self, writes_a_);
-    // Δ(T, X) = Δ(T, Y) exactly when X = Y, so compare the two results directly.
+    // Δ(T, X) = Δ(T, Y) exactly when X = Y, so compare the two results directly: they can only
+    // differ where one of the write lists writes (each writes an instance at most once), so only
+    // those instances are computed, in the order performing the lists would compute them (the
+    // same run-time error first).
+    if (written_a_.size() != domain_.instances.size()) {
+        written_a_.assign(domain_.instances.size(), -1);
+        written_b_.assign(domain_.instances.size(), -1);
+    }
     for (const auto* target_state : {&truth, &belief}) {
-        scratch_a_ = *target_state;
-        scratch_b_ = *target_state;
-        eval_.perform(writes_b_, scratch_a_);
-        eval_.perform(writes_a_, scratch_b_);
-        if (scratch_a_ != scratch_b_) return true;
+        const std::vector<Value>& target = *target_state;
+        results_b_.clear();
+        for (const Write& w : writes_b_) results_b_.push_back(eval_.result_of(w, target[static_cast<std::size_t>(w.instance)]));
+        results_a_.clear();
+        for (const Write& w : writes_a_) results_a_.push_back(eval_.result_of(w, target[static_cast<std::size_t>(w.instance)]));
+        for (std::size_t k = 0; k < writes_a_.size(); ++k)
+            written_a_[static_cast<std::size_t>(writes_a_[k].instance)] = static_cast<std::int32_t>(k);
+        for (std::size_t k = 0; k < writes_b_.size(); ++k)
+            written_b_[static_cast<std::size_t>(writes_b_[k].instance)] = static_cast<std::int32_t>(k);
+        // The value of instance i in T with X's writes performed, and in T with Y's.
+        const auto with_b = [&](std::size_t i) { return written_b_[i] >= 0 ? results_b_[static_cast<std::size_t>(written_b_[i])] : target[i]; };
+        const auto with_a = [&](std::size_t i) { return written_a_[i] >= 0 ? results_a_[static_cast<std::size_t>(written_a_[i])] : target[i]; };
+        bool differ = false;
+        for (const Write& w : writes_b_) differ = differ || with_b(static_cast<std::size_t>(w.instance)) != with_a(static_cast<std::size_t>(w.instance));
+        for (const Write& w : writes_a_) differ = differ || with_b(static_cast<std::size_t>(w.instance)) != with_a(static_cast<std::size_t>(w.instance));
+        for (const Write& w : writes_a_) written_a_[static_cast<std::size_t>(w.instance)] = -1;
+        for (const Write& w : writes_b_) written_b_[static_cast<std::size_t>(w.instance)] = -1;
+        if (differ) return true;
     }
     return false;
 }
@@ -348,12 +370,16 @@ bool Search::minimal_alignment(const std::vector<Value>& truth, const std::vecto
                                StillDiffers still_differs, std::vector<ir::InstanceId>& chosen) {
     chosen.clear();
     if (!domain_.channel.exists) return false;
-    std::vector<ir::InstanceId> candidates;
+    // Only divergences the comparison can read (DomainIndex::readable): a minimal set holds no
+    // other, so leaving them out finds the same set in the same order.
+    std::vector<ir::InstanceId>& candidates = candidates_;
+    candidates.clear();
     for (std::size_t i = 0; i < truth.size(); ++i)
-        if (truth[i] != belief[i] && i < domain_.channel.about_instance.size() && domain_.channel.about_instance[i])
+        if (truth[i] != belief[i] && i < domain_.channel.about_instance.size() && domain_.channel.about_instance[i] &&
+            index_.readable(static_cast<ir::InstanceId>(i)))
             candidates.push_back(static_cast<ir::InstanceId>(i));
     const std::size_t n = candidates.size();
-    std::vector<std::size_t> pick;
+    std::vector<std::size_t>& pick = pick_;
     std::uint64_t trials = 0;
     for (std::size_t size = 1; size <= n; ++size) {
         pick.resize(size);
@@ -408,7 +434,12 @@ Search::StepRec Search::communication(const std::vector<ir::InstanceId>& chosen,
 
 void Search::situation_assessment(const std::vector<Value>& truth, std::vector<Value>& belief) {
     const Value here = truth[static_cast<std::size_t>(domain_.position_instance[ir::human])];
-    for (const auto i : observable_) {
+    // Instances observed at a fixed place or with an agent: a copy, no location to evaluate.
+    for (const auto i : index_.observed_at(here)) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
+    for (int role : {ir::robot, ir::human})
+        if (truth[static_cast<std::size_t>(domain_.position_instance[role])] == here)
+            for (const auto i : index_.observed_with(role)) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
+    for (const auto i : index_.observed_elsewhere()) {
         const auto& instance = domain_.instances[static_cast<std::size_t>(i)];
         Value location = truth[static_cast<std::size_t>(i)];
         if (instance.location != ir::no_expr) {

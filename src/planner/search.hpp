@@ -14,6 +14,7 @@
 // choices).
 #pragma once
 
+#include "planner/domain_index.hpp"
 #include "planner/evaluator.hpp"
 #include "planner/interner.hpp"
 #include "planner/rational.hpp"
@@ -325,6 +326,7 @@ private:
     const ir::Problem& problem_;
     PlanOptions options_;
     Evaluator eval_;
+    DomainIndex index_;
     bool observed_;
     std::chrono::steady_clock::time_point started_;
 
@@ -332,7 +334,6 @@ private:
     SequenceInterner calls_, lists_, states_;
     std::vector<std::uint32_t> list_length_;
     std::uint32_t empty_list_ = 0;
-    std::vector<ir::InstanceId> observable_;        // instances situation assessment may update
     std::vector<int> role_of_constant_;             // ConstId -> 0/1/-1
     std::vector<std::vector<std::int32_t>> triggers_of_;  // per agent, trigger indices in order
 
@@ -370,14 +371,19 @@ private:
 
     // Scratch, reused across steps (never held across a nested use).
     std::vector<ir::Value> slots_;
-    std::vector<ir::Value> truth_, belief_, next_truth_, next_belief_, aligned_, scratch_a_, scratch_b_;
+    std::vector<ir::Value> truth_, belief_, next_truth_, next_belief_, aligned_;
     std::vector<Write> writes_a_, writes_b_;
+    std::vector<ir::Value> results_a_, results_b_;     // effects_differ: the written values
+    std::vector<std::int32_t> written_a_, written_b_;  // ... per instance, its write's index or -1
     std::vector<Alt> alts_believed_, alts_truthful_, alts_trial_;
     std::vector<RefineFrame> refine_stack_;
     std::vector<Ancestor> ancestors_;
     std::vector<RefineFrame> method_frames_;
     std::vector<ir::InstanceId> chosen_;
     std::vector<std::uint32_t> subtask_calls_;
+    std::vector<std::uint32_t> method_order_;
+    std::vector<ir::InstanceId> candidates_;
+    std::vector<std::size_t> pick_;
 
     // The 2023 search's path and results (search_2023.cpp).
     std::vector<Frame2023> frames_2023_;

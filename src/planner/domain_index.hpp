@@ -1,0 +1,64 @@
+// What the search precomputes from a domain's IR once, so that a step costs what it changes.
+//
+// - Situation assessment (planning.md §5): the observable instances grouped by where they are
+//   observed, when that is a fixed place (`observable at kitchen`) or an agent (`at robot`), so
+//   that assessing a belief copies the instances at the human's place instead of evaluating every
+//   instance's location; only locations that are real expressions are evaluated.
+// - Method selection: a task's methods whose guard starts with `p == c` (a parameter compared
+//   with a constant), indexed by c, so that refining `prepare(box7)` tries the methods for box7
+//   and those without such a test, in declaration order, and not the other N.
+// - Readable instances: the instances any task or action of the domain can read (guards, `done`,
+//   subtask arguments, preconditions, effects). A minimal communication never contains another
+//   one (aligning it changes nothing the comparison reads, so a set without it is smaller), so the
+//   communication search leaves the others out and finds exactly the same set.
+#pragma once
+
+#include "semantics/ir.hpp"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace hatp::planner {
+
+class DomainIndex {
+public:
+    explicit DomainIndex(const ir::Domain& domain);
+
+    // ---- situation assessment
+    // Observable instances observed at the place with this ConstId (empty when none).
+    const std::vector<ir::InstanceId>& observed_at(ir::Value place) const {
+        static const std::vector<ir::InstanceId> none;
+        return place >= 0 && static_cast<std::size_t>(place) < at_place_.size() ? at_place_[static_cast<std::size_t>(place)]
+                                                                                 : none;
+    }
+    // ... observed where agent `role` is (`observable at robot`).
+    const std::vector<ir::InstanceId>& observed_with(int role) const { return with_agent_[static_cast<std::size_t>(role)]; }
+    // ... whose location must be evaluated (an expression, or the position attribute's own value).
+    const std::vector<ir::InstanceId>& observed_elsewhere() const { return elsewhere_; }
+
+    // ---- method selection
+    // The methods of `task` worth trying for the call with these arguments, in declaration
+    // order, into `out`; false when the task has no index (try them all).
+    bool candidate_methods(std::int32_t task, const ir::Value* args, std::size_t count,
+                           std::vector<std::uint32_t>& out) const;
+
+    // ---- communication
+    bool readable(ir::InstanceId instance) const { return readable_[static_cast<std::size_t>(instance)] != 0; }
+
+private:
+    std::vector<std::vector<ir::InstanceId>> at_place_;
+    std::vector<std::vector<ir::InstanceId>> with_agent_;
+    std::vector<ir::InstanceId> elsewhere_;
+
+    struct MethodSelection {
+        std::int32_t param = -1;  // -1: no index
+        std::vector<std::uint32_t> always;  // methods without a test on `param`
+        std::unordered_map<ir::Value, std::vector<std::uint32_t>> by_value;
+    };
+    std::vector<MethodSelection> selection_;  // per task
+
+    std::vector<std::uint8_t> readable_;  // per instance
+};
+
+} // namespace hatp::planner
