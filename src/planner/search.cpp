@@ -43,6 +43,7 @@ Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanO
       options_(options),
       eval_(domain, functions),
       index_(domain),
+      guards_(domain),
       observed_(options.beliefs == BeliefModel::observed),
       started_(std::chrono::steady_clock::now()) {
     const std::int64_t sentinel[2] = {-1, -1};
@@ -96,7 +97,7 @@ void Search::check_limits() {
                               choices_.capacity() * sizeof(ChoiceRec) + failures_.capacity() * sizeof(FailureRec) +
                               status_.capacity() * (sizeof(Status) + 6 * sizeof(std::uint32_t)) +
                               (visited_pool_.capacity() + visited_stack_.capacity()) * sizeof(std::uint32_t) +
-                              bytes_2023();
+                              guards_.bytes() + bytes_2023();
     if (bytes > memory_budget) throw LimitReached{"memory budget of the search exhausted"};
 }
 
@@ -186,7 +187,7 @@ std::uint32_t Search::push_subtasks(const std::vector<ir::Subtask>& body, const 
 // Refinement (planning.md §3)
 
 void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t agenda, bool other_empty,
-                    std::vector<Alt>& out) {
+                    std::vector<Alt>& out, std::int64_t state_id) {
     out.clear();
     ancestors_.clear();
     refine_stack_.clear();
@@ -238,19 +239,35 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                 const std::uint32_t rest = tail(frame.list);
                 method_frames_.clear();
                 // The methods a parameter test does not rule out (DomainIndex), else all of them.
+                // Or, for a task with many methods, those whose guard may hold (GuardCache).
                 const auto args = calls_.get(call);
+                const std::vector<std::uint32_t>* order = &method_order_;
+                const std::vector<std::uint8_t>* known = nullptr;
                 if (!index_.candidate_methods(target, args.data() + 1, args.size() - 1, method_order_)) {
-                    method_order_.resize(task.methods.size());
-                    for (std::size_t m = 0; m < task.methods.size(); ++m) method_order_[m] = static_cast<std::uint32_t>(m);
+                    GuardCache::Selection selection{nullptr, nullptr};
+                    if (state_id >= 0)
+                        selection = guards_.select(call, target, static_cast<std::uint32_t>(state_id), state, vectors_,
+                                                   [&](std::uint32_t m) {
+                                                       load_call(call);
+                                                       return eval_.holds(task.methods[m].guard, state.data(), slots_.data(), self);
+                                                   });
+                    if (selection.methods) {
+                        order = selection.methods;
+                        known = selection.known;
+                    } else {
+                        method_order_.resize(task.methods.size());
+                        for (std::size_t m = 0; m < task.methods.size(); ++m) method_order_[m] = static_cast<std::uint32_t>(m);
+                    }
                 }
-                for (const auto m : method_order_) {
+                for (const auto m : *order) {
                     const auto& method = task.methods[m];
+                    const bool known_to_hold = known && (*known)[m] == GuardCache::holds;
                     load_call(call);
                     // A task taken from the agenda itself: its expansion ends where the agenda goes on.
                     RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
                                      frame.base == frame.list ? rest : frame.base};
                     try {
-                        if (!eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
+                        if (!known_to_hold && !eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
                         if (!method.body.empty()) {
                             next.list = push_subtasks(method.body, state, self, rest);
                             ancestors_.push_back(Ancestor{call, list_length_[rest], frame.ancestry});
@@ -511,9 +528,9 @@ void Search::human_turn(const Key& key, Expansion& out) {
     Key current = key;
     const bool other_empty = key.agenda[ir::robot] == empty_list_;
     try {
-        refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_);
+        refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_, key.belief);
         if (observed_ && options_.communicate) {  // PlanOptions::communicate: the stepper's counterfactuals
-            refine(ir::human, truth_, key.agenda[ir::human], other_empty, alts_truthful_);
+            refine(ir::human, truth_, key.agenda[ir::human], other_empty, alts_truthful_, key.truth);
             if (refinements_differ(alts_believed_, alts_truthful_, truth_, belief_)) {
                 const bool found = minimal_alignment(
                     truth_, belief_,
@@ -535,7 +552,7 @@ void Search::human_turn(const Key& key, Expansion& out) {
                 out.pre_step = communication(chosen_, truth_, belief_, key.truth, key.belief);
                 current.belief = out.pre_step.belief;
                 current.inactive[ir::robot] = 0;  // a communication is a robot step that is neither WAIT nor IDLE
-                refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_);
+                refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_, out.pre_step.belief);
             }
         }
     } catch (const RuntimeError& e) {
@@ -615,7 +632,7 @@ void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) 
 void Search::robot_turn(const Key& key, Expansion& out) {
     load_vector(key.truth, truth_);
     try {
-        refine(ir::robot, truth_, key.agenda[ir::robot], key.agenda[ir::human] == empty_list_, alts_believed_);
+        refine(ir::robot, truth_, key.agenda[ir::robot], key.agenda[ir::human] == empty_list_, alts_believed_, key.truth);
     } catch (const RuntimeError& e) {
         failures_.push_back(FailureRec{FailureKind::error, "R", e.message});
         out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);

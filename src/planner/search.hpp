@@ -16,6 +16,7 @@
 
 #include "planner/domain_index.hpp"
 #include "planner/evaluator.hpp"
+#include "planner/guard_cache.hpp"
 #include "planner/interner.hpp"
 #include "planner/rational.hpp"
 #include "planner/vector_store.hpp"
@@ -114,8 +115,9 @@ private:
         std::uint32_t region_end = 0;  // the expansion is in progress while the list is longer than this
         std::int32_t parent = -1;
     };
+    // `state_id`: the stored vector whose values `state` holds, or -1 (then no GuardCache).
     void refine(int agent, const std::vector<ir::Value>& state, std::uint32_t agenda, bool other_empty,
-                std::vector<Alt>& out);
+                std::vector<Alt>& out, std::int64_t state_id = -1);
     bool refinements_differ(const std::vector<Alt>& believed, const std::vector<Alt>& truthful,
                             const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
     bool refined_lists_differ(const Alt& a, const Alt& b) const;
@@ -327,6 +329,7 @@ private:
     PlanOptions options_;
     Evaluator eval_;
     DomainIndex index_;
+    GuardCache guards_;
     bool observed_;
     std::chrono::steady_clock::time_point started_;
 

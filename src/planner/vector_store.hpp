@@ -78,6 +78,28 @@ public:
         }
     }
 
+    // The positions where vectors `a` and `b` (of one size) differ, in increasing order, into
+    // `out`; false (out incomplete) as soon as there are more than `limit`. Chunks with equal ids
+    // are equal, so only the chunks that differ are compared value by value.
+    bool differences(std::uint32_t a, std::uint32_t b, std::size_t limit, std::vector<std::uint32_t>& out) const {
+        out.clear();
+        const auto size = static_cast<std::size_t>(vectors_.at(a, 0));
+        if (static_cast<std::size_t>(vectors_.at(b, 0)) != size) return false;
+        for (std::size_t c = 0, chunks = (size + chunk_size - 1) / chunk_size; c < chunks; ++c) {
+            const auto x = static_cast<std::uint32_t>(vectors_.at(a, c + 1));
+            const auto y = static_cast<std::uint32_t>(vectors_.at(b, c + 1));
+            if (x == y) continue;
+            const auto first = chunks_.get(x);
+            const auto second = chunks_.get(y);
+            for (std::size_t k = 0; k < first.size(); ++k)
+                if (first[k] != second[k]) {
+                    if (out.size() >= limit) return false;
+                    out.push_back(static_cast<std::uint32_t>(c * chunk_size + k));
+                }
+        }
+        return true;
+    }
+
     std::size_t size() const { return vectors_.size(); }
     std::size_t bytes() const { return chunks_.bytes() + vectors_.bytes() + ids_.capacity() * sizeof(std::int64_t); }
 
