@@ -32,6 +32,7 @@ DomainIndex::DomainIndex(const ir::Domain& domain) {
     // ---- situation assessment
     at_place_.resize(domain.constants.size());
     with_agent_.resize(2);
+    fixed_location_.assign(domain.instances.size(), no_fixed_location);
     for (std::size_t i = 0; i < domain.instances.size(); ++i) {
         const auto& instance = domain.instances[i];
         const auto& attribute = domain.attributes[static_cast<std::size_t>(instance.attribute)];
@@ -52,6 +53,7 @@ DomainIndex::DomainIndex(const ir::Domain& domain) {
         const int role = domain.role_of_constant(static_cast<ir::ConstId>(location.value));
         if (role >= 0) with_agent_[static_cast<std::size_t>(role)].push_back(id);
         else at_place_[static_cast<std::size_t>(location.value)].push_back(id);
+        fixed_location_[i] = role >= 0 ? agent_location(role) : location.value;
     }
 
     // ---- method selection

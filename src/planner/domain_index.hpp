@@ -36,6 +36,11 @@ public:
     const std::vector<ir::InstanceId>& observed_with(int role) const { return with_agent_[static_cast<std::size_t>(role)]; }
     // ... whose location must be evaluated (an expression, or the position attribute's own value).
     const std::vector<ir::InstanceId>& observed_elsewhere() const { return elsewhere_; }
+    // Where an instance of the first two kinds is observed: a place (>= 0), an agent
+    // (`agent_location(role)`), or `no_fixed_location` (not observable, or observed elsewhere).
+    static constexpr ir::Value no_fixed_location = -1;
+    static constexpr ir::Value agent_location(int role) { return -2 - role; }
+    ir::Value fixed_location(ir::InstanceId instance) const { return fixed_location_[static_cast<std::size_t>(instance)]; }
 
     // ---- method selection
     // The methods of `task` worth trying for the call with these arguments, in declaration
@@ -50,6 +55,7 @@ private:
     std::vector<std::vector<ir::InstanceId>> at_place_;
     std::vector<std::vector<ir::InstanceId>> with_agent_;
     std::vector<ir::InstanceId> elsewhere_;
+    std::vector<ir::Value> fixed_location_;
 
     struct MethodSelection {
         std::int32_t param = -1;  // -1: no index

@@ -449,13 +449,24 @@ Search::StepRec Search::communication(const std::vector<ir::InstanceId>& chosen,
 // ---------------------------------------------------------------------------------------------
 // Observation
 
-void Search::situation_assessment(const std::vector<Value>& truth, std::vector<Value>& belief) {
+void Search::situation_assessment(const std::vector<Value>& truth, std::vector<Value>& belief,
+                                  const std::vector<std::uint32_t>* only) {
     const Value here = truth[static_cast<std::size_t>(domain_.position_instance[ir::human])];
     // Instances observed at a fixed place or with an agent: a copy, no location to evaluate.
-    for (const auto i : index_.observed_at(here)) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
-    for (int role : {ir::robot, ir::human})
-        if (truth[static_cast<std::size_t>(domain_.position_instance[role])] == here)
-            for (const auto i : index_.observed_with(role)) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
+    if (only) {
+        for (const auto i : *only) {
+            const Value at = index_.fixed_location(static_cast<ir::InstanceId>(i));
+            if (at == DomainIndex::no_fixed_location) continue;
+            const Value where =
+                at >= 0 ? at : truth[static_cast<std::size_t>(domain_.position_instance[at == DomainIndex::agent_location(ir::robot) ? ir::robot : ir::human])];
+            if (where == here) belief[i] = truth[i];
+        }
+    } else {
+        for (const auto i : index_.observed_at(here)) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
+        for (int role : {ir::robot, ir::human})
+            if (truth[static_cast<std::size_t>(domain_.position_instance[role])] == here)
+                for (const auto i : index_.observed_with(role)) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
+    }
     for (const auto i : index_.observed_elsewhere()) {
         const auto& instance = domain_.instances[static_cast<std::size_t>(i)];
         Value location = truth[static_cast<std::size_t>(i)];
@@ -470,6 +481,25 @@ void Search::situation_assessment(const std::vector<Value>& truth, std::vector<V
                 domain_.position_instance[role_of_constant_[static_cast<std::size_t>(location)]])];
         if (location == here) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
     }
+}
+
+const std::vector<std::uint32_t>* Search::assessment_candidates(const Key& key) {
+    // Beyond this many divergences, assessing everything is as cheap.
+    if (!vectors_.differences(key.truth, key.belief, domain_.instances.size() / 8 + 16, assess_only_)) return nullptr;
+    for (const Write& w : writes_a_) assess_only_.push_back(static_cast<std::uint32_t>(w.instance));
+    for (const Write& w : writes_b_) assess_only_.push_back(static_cast<std::uint32_t>(w.instance));
+    return &assess_only_;
+}
+
+void Search::load_into(std::uint32_t id, std::vector<Value>& buffer, std::int64_t* held) {
+    if (*held >= 0 && buffer.size() == vectors_.get(id).size() &&
+        vectors_.differences(static_cast<std::uint32_t>(*held), id, buffer.size() / 8 + 16, loaded_changes_)) {
+        const auto values = vectors_.get(id);
+        for (const auto i : loaded_changes_) buffer[i] = values[i];
+    } else {
+        vectors_.load(id, buffer);
+    }
+    *held = id;
 }
 
 bool Search::copresent(const std::vector<Value>& truth) const {
@@ -573,8 +603,10 @@ void Search::human_turn(const Key& key, Expansion& out) {
 }
 
 void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) {
-    load_vector(key.truth, next_truth_);
-    load_vector(key.belief, next_belief_);
+    // The buffers are about to change: until finish_step interns them, they hold no stored vector.
+    load_into(key.truth, next_truth_, &next_truth_held_);
+    load_into(key.belief, next_belief_, &next_belief_held_);
+    next_truth_held_ = next_belief_held_ = -1;
     StepRec step;
     step.agent = ir::human;
     switch (alt.kind) {
@@ -619,7 +651,7 @@ void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) 
         eval_.collect_writes(action, next_truth_.data(), slots_.data(), self, writes_a_);
         eval_.perform(writes_b_, next_belief_);
         eval_.perform(writes_a_, next_truth_);
-        if (observed_) situation_assessment(next_truth_, next_belief_);
+        if (observed_) situation_assessment(next_truth_, next_belief_, assessment_candidates(key));
         step.kind = StepKind::action;
         step.call = call;
         step.cost = action.cost;
@@ -645,8 +677,10 @@ void Search::robot_turn(const Key& key, Expansion& out) {
 }
 
 void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) {
-    load_vector(key.truth, next_truth_);
-    load_vector(key.belief, next_belief_);
+    // The buffers are about to change: until finish_step interns them, they hold no stored vector.
+    load_into(key.truth, next_truth_, &next_truth_held_);
+    load_into(key.belief, next_belief_, &next_belief_held_);
+    next_truth_held_ = next_belief_held_ = -1;
     StepRec step;
     step.agent = ir::robot;
     switch (alt.kind) {
@@ -709,7 +743,7 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
         eval_.perform(writes_a_, next_truth_);
         // Co-presence is judged after the action: the human never sees the robot leave.
         if (!observed_ || copresent(next_truth_)) eval_.perform(writes_b_, next_belief_);
-        if (observed_) situation_assessment(next_truth_, next_belief_);
+        if (observed_) situation_assessment(next_truth_, next_belief_, assessment_candidates(key));
         step.kind = StepKind::action;
         step.call = call;
         step.cost = action.cost;
@@ -730,6 +764,8 @@ void Search::finish_step(const Key& key, int actor, StepRec step, bool inactive,
     next.agenda[actor] = actor_agenda;
     step.truth = intern_vector(truth, key.truth);
     step.belief = intern_vector(belief, key.belief);
+    if (&truth == &next_truth_) next_truth_held_ = step.truth;
+    if (&belief == &next_belief_) next_belief_held_ = step.belief;
     edge.steps[edge.step_count++] = step;
     if (robot_communicated) next.inactive[ir::robot] = 0;
     next.inactive[actor] = inactive ? std::min(next.inactive[actor] + 1, 2) : 0;

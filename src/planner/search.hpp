@@ -176,7 +176,17 @@ private:
     void finish_step(const Key& key, int actor, StepRec step, bool inactive, std::vector<ir::Value>& truth,
                      std::vector<ir::Value>& belief, std::uint32_t actor_agenda, bool robot_communicated, Edge& edge);
     void fail_edge(Edge& edge, FailureKind kind, std::string step, std::string message = {});
-    void situation_assessment(const std::vector<ir::Value>& truth, std::vector<ir::Value>& belief);
+    // `only`: a list of instances outside which truth and belief already agree (or agreeing does
+    // not matter); then only those of them observed at a fixed place or with an agent are
+    // looked at (DomainIndex), besides the instances whose location is evaluated.
+    void situation_assessment(const std::vector<ir::Value>& truth, std::vector<ir::Value>& belief,
+                              const std::vector<std::uint32_t>* only = nullptr);
+    // The instances situation assessment must look at after a step from `key` that wrote
+    // `writes_a_` and `writes_b_`: where the key's truth and belief differ, and what was written.
+    const std::vector<std::uint32_t>* assessment_candidates(const Key& key);
+    // Loads stored vector `id` into `buffer`, which holds stored vector `*held` (or -1: unknown):
+    // only the positions where the two differ are copied. `*held` becomes `id`.
+    void load_into(std::uint32_t id, std::vector<ir::Value>& buffer, std::int64_t* held);
     bool copresent(const std::vector<ir::Value>& truth) const;
     // `truth_like`/`belief_like`: stored vectors the results are computed from (VectorStore::intern).
     StepRec communication(const std::vector<ir::InstanceId>& chosen, const std::vector<ir::Value>& truth,
@@ -387,6 +397,9 @@ private:
     std::vector<std::uint32_t> method_order_;
     std::vector<ir::InstanceId> candidates_;
     std::vector<std::size_t> pick_;
+    std::vector<std::uint32_t> assess_only_, loaded_changes_;
+    // The stored vectors next_truth_ and next_belief_ hold (finish_step interns them), or -1.
+    std::int64_t next_truth_held_ = -1, next_belief_held_ = -1;
 
     // The 2023 search's path and results (search_2023.cpp).
     std::vector<Frame2023> frames_2023_;
