@@ -63,7 +63,6 @@ public:
                         if (!reads.dynamic[m]) entry.known[m] = judge(evaluate, static_cast<std::uint32_t>(m));
                     rebuild(entry);
                 } else {
-                    bool any = false;
                     for (const auto instance : changed_) {
                         auto range = std::equal_range(reads.readers.begin(), reads.readers.end(),
                                                       std::pair<std::uint32_t, std::uint32_t>{instance, 0}, by_instance);
@@ -71,10 +70,15 @@ public:
                             const std::uint32_t m = it->second;
                             if (entry.known[m] == dynamic) continue;
                             const std::uint8_t now = judge(evaluate, m);
-                            if (now != entry.known[m]) entry.known[m] = now, any = true;
+                            if (now == entry.known[m]) continue;
+                            // Keep `methods` sorted: a method enters it or leaves it.
+                            const bool was_listed = entry.known[m] != fails, listed = now != fails;
+                            entry.known[m] = now;
+                            const auto at = std::lower_bound(entry.methods.begin(), entry.methods.end(), m);
+                            if (listed && !was_listed) entry.methods.insert(at, m);
+                            else if (!listed && was_listed) entry.methods.erase(at);
                         }
                     }
-                    if (any) rebuild(entry);
                 }
             }
         } catch (...) {

@@ -553,20 +553,20 @@ void Search::expand(std::uint32_t state, Expansion& out) {
 }
 
 void Search::human_turn(const Key& key, Expansion& out) {
-    load_vector(key.truth, truth_);
-    load_vector(key.belief, belief_);
+    load_into(key.truth, turn_truth_, &turn_truth_held_);
+    load_into(key.belief, turn_belief_, &turn_belief_held_);
     Key current = key;
     const bool other_empty = key.agenda[ir::robot] == empty_list_;
     try {
-        refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_, key.belief);
+        refine(ir::human, turn_belief_, key.agenda[ir::human], other_empty, alts_believed_, key.belief);
         if (observed_ && options_.communicate) {  // PlanOptions::communicate: the stepper's counterfactuals
-            refine(ir::human, truth_, key.agenda[ir::human], other_empty, alts_truthful_, key.truth);
-            if (refinements_differ(alts_believed_, alts_truthful_, truth_, belief_)) {
+            refine(ir::human, turn_truth_, key.agenda[ir::human], other_empty, alts_truthful_, key.truth);
+            if (refinements_differ(alts_believed_, alts_truthful_, turn_truth_, turn_belief_)) {
                 const bool found = minimal_alignment(
-                    truth_, belief_,
+                    turn_truth_, turn_belief_,
                     [&](const std::vector<Value>& aligned) {
                         refine(ir::human, aligned, key.agenda[ir::human], other_empty, alts_trial_);
-                        return refinements_differ(alts_trial_, alts_truthful_, truth_, aligned);
+                        return refinements_differ(alts_trial_, alts_truthful_, turn_truth_, aligned);
                     },
                     chosen_);
                 if (!found) {
@@ -579,10 +579,12 @@ void Search::human_turn(const Key& key, Expansion& out) {
                     return;
                 }
                 out.has_pre_step = true;
-                out.pre_step = communication(chosen_, truth_, belief_, key.truth, key.belief);
+                turn_belief_held_ = -1;
+                out.pre_step = communication(chosen_, turn_truth_, turn_belief_, key.truth, key.belief);
+                turn_belief_held_ = out.pre_step.belief;
                 current.belief = out.pre_step.belief;
                 current.inactive[ir::robot] = 0;  // a communication is a robot step that is neither WAIT nor IDLE
-                refine(ir::human, belief_, key.agenda[ir::human], other_empty, alts_believed_, out.pre_step.belief);
+                refine(ir::human, turn_belief_, key.agenda[ir::human], other_empty, alts_believed_, out.pre_step.belief);
             }
         }
     } catch (const RuntimeError& e) {
@@ -662,9 +664,9 @@ void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) 
 }
 
 void Search::robot_turn(const Key& key, Expansion& out) {
-    load_vector(key.truth, truth_);
+    load_into(key.truth, turn_truth_, &turn_truth_held_);
     try {
-        refine(ir::robot, truth_, key.agenda[ir::robot], key.agenda[ir::human] == empty_list_, alts_believed_, key.truth);
+        refine(ir::robot, turn_truth_, key.agenda[ir::robot], key.agenda[ir::human] == empty_list_, alts_believed_, key.truth);
     } catch (const RuntimeError& e) {
         failures_.push_back(FailureRec{FailureKind::error, "R", e.message});
         out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);

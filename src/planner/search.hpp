@@ -400,6 +400,10 @@ private:
     std::vector<std::uint32_t> assess_only_, loaded_changes_;
     // The stored vectors next_truth_ and next_belief_ hold (finish_step interns them), or -1.
     std::int64_t next_truth_held_ = -1, next_belief_held_ = -1;
+    // The 2022 turn's own copies of the state's truth and belief (human_turn, robot_turn), and
+    // the stored vectors they hold: only those functions touch them.
+    std::vector<ir::Value> turn_truth_, turn_belief_;
+    std::int64_t turn_truth_held_ = -1, turn_belief_held_ = -1;
 
     // The 2023 search's path and results (search_2023.cpp).
     std::vector<Frame2023> frames_2023_;
