@@ -5,6 +5,7 @@
 
 #include "api/domain_impl.hpp"
 #include "common/errors.hpp"
+#include "planner/domain_index.hpp"
 #include "planner/planner.hpp"
 #include "planner/render.hpp"
 
@@ -137,7 +138,7 @@ namespace {
 
 // Plans problem n of the sweep in every requested model.
 SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint64_t n,
-                     const SweepOptions& options) {
+                     const SweepOptions& options, const planner::DomainIndex& index) {
     SweepRow row;
     row.index = n;
     const std::vector<std::size_t> chosen = sweeps::digits(sweep, n);
@@ -156,7 +157,7 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
         }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
-        const Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions);
+        const Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions, &index);
         row.outcomes.push_back(sweeps::summarise(policy));
     }
     return row;
@@ -320,8 +321,10 @@ SweepResult Domain::sweep(std::string_view name, const SweepOptions& options) co
     const std::uint64_t count = result.problems;
     unsigned jobs = options.jobs;
     if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+    // What the planner derives from the domain alone, built once for every problem (and job).
+    const planner::DomainIndex index(*impl_->ir);
     auto produce = [&](std::uint64_t k) {
-        return run_problem(*impl_, sweep, options.shard_index + k * options.shard_count, options);
+        return run_problem(*impl_, sweep, options.shard_index + k * options.shard_count, options, index);
     };
     std::uint64_t delivered = 0;
     auto deliver = [&](SweepRow&& row) {

@@ -17,8 +17,11 @@ namespace hatp::planner {
 
 // `functions[i]` implements `domain.functions[i]` (an empty std::function: not provided; a call
 // then ends the branch with failure ERROR).
+// `index`: the domain's DomainIndex (planner/domain_index.hpp), when the caller plans many
+// problems of one domain (a sweep) and builds it once; null: the plan builds its own.
+class DomainIndex;
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-            const std::vector<HostFunction>& functions);
+            const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr);
 
 // Why `options` cannot be planned with, or empty: delay needs the 2023 rules, and the 2023 rules
 // the observed model (planning.md §9). `plan` then returns an unsolved policy whose failure is

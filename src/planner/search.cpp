@@ -37,12 +37,13 @@ constexpr std::size_t policy_nodes_per_check = 1024;
 } // namespace
 
 Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-               const std::vector<HostFunction>& functions)
+               const std::vector<HostFunction>& functions, const DomainIndex* index)
     : domain_(domain),
       problem_(problem),
       options_(options),
       eval_(domain, functions),
-      index_(domain),
+      own_index_(index ? nullptr : std::make_unique<DomainIndex>(domain)),
+      index_(index ? *index : *own_index_),
       guards_(domain),
       observed_(options.beliefs == BeliefModel::observed),
       started_(std::chrono::steady_clock::now()) {
@@ -1125,9 +1126,9 @@ Policy Search::run() {
 }
 
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-            const std::vector<HostFunction>& functions) {
+            const std::vector<HostFunction>& functions, const DomainIndex* index) {
     try {
-        Search search(domain, problem, options, functions);
+        Search search(domain, problem, options, functions, index);
         return search.run();
     } catch (const std::bad_alloc&) {
         // The search is gone with its memory, so there is room to say what happened.

@@ -25,6 +25,7 @@
 #include <hatp/hatp.hpp>
 
 #include <chrono>
+#include <memory>
 #include <cstdint>
 #include <string>
 #include <unordered_set>
@@ -34,8 +35,10 @@ namespace hatp::planner {
 
 class Search {
 public:
+    // `index`: the domain's DomainIndex when the caller keeps one for many problems (a sweep),
+    // else null (the search makes its own).
     Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-           const std::vector<HostFunction>& functions);
+           const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr);
     Policy run();
 
     // ==== exploration interface, used by the stepper (src/api/stepper.cpp) ====================
@@ -338,7 +341,8 @@ private:
     const ir::Problem& problem_;
     PlanOptions options_;
     Evaluator eval_;
-    DomainIndex index_;
+    std::unique_ptr<DomainIndex> own_index_;  // when no index was given
+    const DomainIndex& index_;
     GuardCache guards_;
     bool observed_;
     std::chrono::steady_clock::time_point started_;
