@@ -98,3 +98,111 @@ TEST_CASE("a parenthesised `and` inside an `and` chain means the same as the fla
     CHECK(joined(domain->plan("p")) == "R:flat()");
     CHECK(joined(domain->plan("q")) == "R:grouped()");
 }
+
+namespace {
+
+// Preparing Box with `n` boxes (bench/scale.cpp's `boxes-chain`): `work` has a method per box,
+// the robot's `prepare` a grounded method per box.
+std::string chain_boxes(int n) {
+    std::string t = domain_with("type box;\n" + objects("b", n, "box") + R"(
+        attribute bucket : int observable at here;
+        attribute balls(b: box) : int inferable at here = 0;
+        attribute sticker(b: box) : bool observable at here = false;
+        attribute sent(b: box) : bool observable at here = false;
+        attribute capacity : int observable at here = 2;
+        action add_ball(b: box) by robot, human { pre bucket > 0 and balls(b) < capacity; effect { bucket -= 1; balls(b) = balls(b) + 1; } }
+        action add_sticker(b: box) by robot { pre not sticker(b); effect sticker(b) = true; }
+        action send(b: box) by human { pre balls(b) >= capacity and sticker(b); effect sent(b) = true; }
+        task prepare(b: box) by human {
+          method fill when balls(b) < capacity and bucket > 0 { add_ball(b); work(); }
+          method ship when balls(b) >= capacity and sticker(b) { send(b); work(); }
+        }
+        task work() by robot, human {
+    )");
+    for (int i = 1; i <= n; ++i)
+        t += "  method w" + std::to_string(i) + " when " + (i > 1 ? "sent(b" + std::to_string(i - 1) + ") and " : "") +
+             "not sent(b" + std::to_string(i) + ") { prepare(b" + std::to_string(i) + "); }\n";
+    t += "  method all_sent when sent(b" + std::to_string(n) + ") { }\n}\n";
+    t += "task prepare(b: box) by robot {\n"
+         "  method fill when balls(b) < capacity and bucket > 0 { add_ball(b); work(); }\n"
+         "  method stick when not sticker(b) and balls(b) >= capacity { add_sticker(b); work(); }\n";
+    for (int i = 1; i <= n; ++i)
+        t += "  method next" + std::to_string(i) + " when b == b" + std::to_string(i) + " and sticker(b) and balls(b) >= capacity { " +
+             (i < n ? "prepare(b" + std::to_string(i + 1) + "); " : "") + "}\n";
+    t += "}\ncommunicate robot -> human;\n";
+    t += "problem base { init { at(robot) = here; at(human) = here; bucket = " + std::to_string(2 * n + 1) +
+         "; } agenda robot { work(); } agenda human { work(); } first robot; }\n";
+    return t;
+}
+
+} // namespace
+
+TEST_CASE("many boxes: the plan of a task with a method per box is the plan of a few", "[planner][scale]") {
+    // 40 boxes: `work` (41 methods) goes through the guard cache, the robot's `prepare` (42
+    // methods, 40 of them `b == bI`) through the method index; the plan must be box after box.
+    const int n = 40;
+    std::string expected;
+    for (int i = 1; i <= n; ++i) {
+        const std::string b = "(b" + std::to_string(i) + ")";
+        expected += "R:add_ball" + b + " H:add_ball" + b + " R:add_sticker" + b + " H:send" + b + " ";
+    }
+    expected += "R:IDLE";
+    for (auto beliefs : {hatp::BeliefModel::observed, hatp::BeliefModel::omniscient}) {
+        const hatp::Policy policy = plan(chain_boxes(n), "base", beliefs);
+        CHECK(policy.status == PlanStatus::solved);
+        CHECK(joined(policy) == expected);
+    }
+}
+
+TEST_CASE("many methods: guards the cache cannot follow are evaluated every time", "[planner][scale]") {
+    // `work` has 20 methods: most read fixed instances (cached), one calls an extern function
+    // (never cached: the host's answer may change).
+    std::string body = R"(
+        extern function open_now() : bool;
+        attribute step : int observable at here = 0;
+        attribute finished : bool observable at here = false;
+        action tick() by robot { pre step < 5; effect step += 1; }
+        action finish() by robot { pre not finished; effect finished = true; }
+        task work() by robot {
+    )";
+    for (int i = 0; i < 18; ++i) body += "  method never" + std::to_string(i) + " when step == " + std::to_string(100 + i) + " { }\n";
+    body += "  method gate when open_now() and step == 2 { finish(); }\n";
+    body += "  method count when step < 3 { tick(); work(); }\n";
+    body += R"(}
+        problem p { init { at(robot) = here; at(human) = here; } agenda robot { work(); } }
+    )";
+    const auto domain = load(domain_with(body));
+    int calls = 0;
+    REQUIRE(domain->register_function("open_now", [&](const std::vector<std::int64_t>&) -> std::int64_t {
+                ++calls;
+                return 1;
+            }).empty());
+    const hatp::Policy policy = domain->plan("p");
+    // At step 2 both `gate` and `count` hold: a robot choice; `gate` is cheaper.
+    CHECK(policy.status == PlanStatus::solved);
+    CHECK(joined(policy) == "R:tick() H:IDLE R:tick() H:IDLE R:finish()");
+    CHECK(calls >= 3);  // evaluated in every state the task was refined in, not cached
+}
+
+TEST_CASE("divergences nobody reads are never part of a communication", "[planner][scale]") {
+    // The human believes wrong values of 300 instances its task never reads, and of two it does:
+    // the communication names exactly the two, in instance order.
+    std::string body = "type note;\n" + objects("n", 300, "note") + "type key;\n" + objects("k", 2, "key") + R"(
+        attribute noise(x: note) : int inferable at here = 0;
+        attribute ok(x: key) : bool inferable at here = true;
+        attribute finished : bool observable at here = false;
+        action finish() by human { pre not finished; effect finished = true; }
+        task go() by human { method now when ok(k1) and ok(k2) { finish(); } }
+        communicate robot -> human;
+        problem p {
+          init { at(robot) = here; at(human) = here; }
+          belief human {)";
+    for (int i = 1; i <= 300; ++i) body += " noise(n" + std::to_string(i) + ") = 1;";
+    body += R"( ok(k2) = false; ok(k1) = false; }
+          agenda human { go(); }
+          first human;
+        }
+    )";
+    const hatp::Policy policy = plan(domain_with(body), "p");
+    CHECK(joined(policy) == "R:COM(ok(k1)=true,ok(k2)=true) H:finish()");
+}
