@@ -314,6 +314,7 @@ bool Search::effects_differ(std::uint32_t call, const std::vector<Value>& truth,
 
 bool Search::effects_differ_unchecked(std::uint32_t call, const std::vector<Value>& truth,
                                       const std::vector<Value>& belief) {
+    writes_ready_ = false;
     const auto [is_action, target] = load_call(call);
     const auto& action = domain_.actions[static_cast<std::size_t>(target)];
     const ir::ConstId self = domain_.agent_constant[action.agent];
@@ -326,6 +327,7 @@ bool Search::effects_differ_unchecked(std::uint32_t call, const std::vector<Valu
     eval_.collect_writes(action, belief.data(), slots_.data(), self, writes_b_);
     load_call(call);
     eval_.collect_writes(action, truth.data(), slots_.data(), self, writes_a_);
+    writes_ready_ = true;
     // Δ(T, X) = Δ(T, Y) exactly when X = Y, so compare the two results directly: they can only
     // differ where one of the write lists writes (each writes an instance at most once), so only
     // those instances are computed, in the order performing the lists would compute them (the
@@ -708,7 +710,14 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
     const std::uint32_t call = head(alt.list);
     try {
         bool communicated = false;
-        if (observed_ && options_.communicate && effects_differ(call, next_truth_, next_belief_)) {
+        // Effects compared and found equal with the action applicable in both states: writes_a_ and
+        // writes_b_ already hold its writes in the truth and in the belief.
+        bool differs = false, compared_equal = false;
+        if (observed_ && options_.communicate) {
+            differs = effects_differ(call, next_truth_, next_belief_);
+            compared_equal = !differs && writes_ready_;
+        }
+        if (differs) {
             const std::vector<Value> truth = next_truth_;
             const bool found = minimal_alignment(
                 truth, next_belief_,
@@ -726,23 +735,25 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
         const auto [is_action, target] = load_call(call);
         const auto& action = domain_.actions[static_cast<std::size_t>(target)];
         const ir::ConstId self = domain_.agent_constant[ir::robot];
-        if (!eval_.holds(action.pre, next_truth_.data(), slots_.data(), self)) {
-            step.kind = StepKind::wait;
-            step.cost = domain_.wait_cost[ir::robot];
-            finish_step(key, ir::robot, step, true, next_truth_, next_belief_, alt.list, communicated, edge);
-            return;
+        if (!compared_equal) {
+            if (!eval_.holds(action.pre, next_truth_.data(), slots_.data(), self)) {
+                step.kind = StepKind::wait;
+                step.cost = domain_.wait_cost[ir::robot];
+                finish_step(key, ir::robot, step, true, next_truth_, next_belief_, alt.list, communicated, edge);
+                return;
+            }
+            load_call(call);
+            if (!eval_.holds(action.pre, next_belief_.data(), slots_.data(), self)) {
+                fail_edge(edge, FailureKind::na, step_text(ir::robot, call),
+                          "`" + call_text(call) + "` is not applicable in the human's belief");
+                return;
+            }
+            load_call(call);
+            eval_.collect_writes(action, next_truth_.data(), slots_.data(), self, writes_a_);
+            // The human's update is computed from its belief before the action.
+            load_call(call);
+            eval_.collect_writes(action, next_belief_.data(), slots_.data(), self, writes_b_);
         }
-        load_call(call);
-        if (!eval_.holds(action.pre, next_belief_.data(), slots_.data(), self)) {
-            fail_edge(edge, FailureKind::na, step_text(ir::robot, call),
-                      "`" + call_text(call) + "` is not applicable in the human's belief");
-            return;
-        }
-        load_call(call);
-        eval_.collect_writes(action, next_truth_.data(), slots_.data(), self, writes_a_);
-        // The human's update is computed from its belief before the action.
-        load_call(call);
-        eval_.collect_writes(action, next_belief_.data(), slots_.data(), self, writes_b_);
         eval_.perform(writes_a_, next_truth_);
         // Co-presence is judged after the action: the human never sees the robot leave.
         if (!observed_ || copresent(next_truth_)) eval_.perform(writes_b_, next_belief_);

@@ -390,6 +390,7 @@ private:
     std::vector<ir::Value> slots_;
     std::vector<ir::Value> truth_, belief_, next_truth_, next_belief_, aligned_;
     std::vector<Write> writes_a_, writes_b_;
+    bool writes_ready_ = false;  // the last effects_differ left the action's writes in writes_a_/writes_b_
     std::vector<ir::Value> results_a_, results_b_;     // effects_differ: the written values
     std::vector<std::int32_t> written_a_, written_b_;  // ... per instance, its write's index or -1
     std::vector<Alt> alts_believed_, alts_truthful_, alts_trial_;
