@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string_view>
 
 extern char** environ;
 
@@ -135,11 +136,13 @@ int run_plan(const PlanCommandOptions& options) {
 
     if (options.format == "svg") {
         if (!write_svg(render_policy(policy, PolicyFormat::dot))) return exit_usage;
+    } else if (options.format == "plans") {
+        // Branch by branch: a policy with very many branches is never held as one text.
+        render_policy_plans(policy, [](std::string_view line) { std::fwrite(line.data(), 1, line.size(), stdout); });
     } else {
-        const PolicyFormat format = options.format == "plans"  ? PolicyFormat::plans
-                                    : options.format == "json" ? PolicyFormat::json
-                                    : options.format == "dot"  ? PolicyFormat::dot
-                                                               : PolicyFormat::tree;
+        const PolicyFormat format = options.format == "json"  ? PolicyFormat::json
+                                    : options.format == "dot" ? PolicyFormat::dot
+                                                              : PolicyFormat::tree;
         std::string text = render_policy(policy, format);
         if (!text.empty() && text.back() != '\n') text += '\n';
         std::fputs(text.c_str(), stdout);

@@ -24,16 +24,19 @@ public:
         const std::uint64_t h = hash(data, size);
         std::size_t mask = table_.size() - 1;
         std::size_t at = static_cast<std::size_t>(h) & mask;
-        while (const std::uint32_t entry = table_[at]) {
-            const std::uint32_t id = entry - 1;
-            if (hashes_[id] == h && equal(id, data, size)) return id;
+        // An entry keeps the hash's high half beside the id, so that a probe past another
+        // sequence costs no look-up of that sequence (the table is the only memory touched).
+        const std::uint64_t tag = h & 0xffffffff00000000ull;
+        while (const std::uint64_t entry = table_[at]) {
+            const auto id = static_cast<std::uint32_t>(entry) - 1;
+            if ((entry & 0xffffffff00000000ull) == tag && equal(id, data, size)) return id;
             at = (at + 1) & mask;
         }
         const auto id = static_cast<std::uint32_t>(hashes_.size());
         pool_.insert(pool_.end(), data, data + size);
         offsets_.push_back(pool_.size());
         hashes_.push_back(h);
-        table_[at] = id + 1;
+        table_[at] = tag | (id + 1);
         if (hashes_.size() * 2 > table_.size()) grow();
         return id;
     }
@@ -47,7 +50,7 @@ public:
     std::size_t size() const { return hashes_.size(); }
     std::size_t bytes() const {
         return pool_.capacity() * sizeof(std::int64_t) + offsets_.capacity() * sizeof(std::size_t) +
-               hashes_.capacity() * sizeof(std::uint64_t) + table_.capacity() * sizeof(std::uint32_t);
+               hashes_.capacity() * sizeof(std::uint64_t) + table_.capacity() * sizeof(std::uint64_t);
     }
 
 private:
@@ -67,12 +70,12 @@ private:
         return true;
     }
     void grow() {
-        std::vector<std::uint32_t> bigger(table_.size() * 2, 0);
+        std::vector<std::uint64_t> bigger(table_.size() * 2, 0);
         const std::size_t mask = bigger.size() - 1;
         for (std::uint32_t id = 0; id < hashes_.size(); ++id) {
             std::size_t at = static_cast<std::size_t>(hashes_[id]) & mask;
             while (bigger[at]) at = (at + 1) & mask;
-            bigger[at] = id + 1;
+            bigger[at] = (hashes_[id] & 0xffffffff00000000ull) | (id + 1);
         }
         table_.swap(bigger);
     }
@@ -80,7 +83,7 @@ private:
     std::vector<std::int64_t> pool_;
     std::vector<std::size_t> offsets_;
     std::vector<std::uint64_t> hashes_;
-    std::vector<std::uint32_t> table_;  // id + 1; 0 is empty
+    std::vector<std::uint64_t> table_;  // high half of the hash | (id + 1); 0 is empty
 };
 
 } // namespace hatp::planner

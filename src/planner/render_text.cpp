@@ -62,24 +62,30 @@ std::string Step::text() const {
     return out + ")";
 }
 
-std::vector<std::string> Policy::plans() const {
-    std::vector<std::string> out;
-    if (nodes.empty()) return out;
+namespace {
+
+// Calls `emit(line)` for each branch of the `plans` rendering, in order (at most
+// render::max_branches, then one line saying more were omitted); only the current branch's
+// text is held.
+template <class Emit>
+void each_plan(const Policy& policy, Emit&& emit) {
+    if (policy.nodes.empty()) return;
     struct Item {
         std::uint32_t node;
         std::size_t prefix;
     };
-    std::vector<Item> stack{{root, 0}};
+    std::vector<Item> stack{{policy.root, 0}};
     std::string current;
+    std::size_t emitted = 0;
     while (!stack.empty()) {
         const Item item = stack.back();
         stack.pop_back();
-        if (out.size() >= render::max_branches) {
-            out.push_back("... (more branches omitted)");
+        if (emitted >= render::max_branches) {
+            emit(std::string("... (more branches omitted)"));
             break;
         }
         current.resize(item.prefix);
-        const PolicyNode& node = nodes[item.node];
+        const PolicyNode& node = policy.nodes[item.node];
         for (const auto& step : node.steps) {
             if (!current.empty()) current += ' ';
             current += step.text();
@@ -90,7 +96,8 @@ std::vector<std::string> Policy::plans() const {
                 current += "FAIL:";
                 current += to_string(node.failure->kind);
             }
-            out.push_back(current);
+            emit(current);
+            ++emitted;
             continue;
         }
         // At a solved robot choice only the selected child's branches; every child elsewhere.
@@ -100,7 +107,23 @@ std::vector<std::string> Policy::plans() const {
         }
         for (std::size_t k = node.children.size(); k-- > 0;) stack.push_back(Item{node.children[k], current.size()});
     }
+}
+
+} // namespace
+
+std::vector<std::string> Policy::plans() const {
+    std::vector<std::string> out;
+    each_plan(*this, [&](const std::string& line) { out.push_back(line); });
     return out;
+}
+
+void render_policy_plans(const Policy& policy, const std::function<void(std::string_view)>& write) {
+    std::string line;
+    each_plan(policy, [&](const std::string& branch) {
+        line.assign(branch);
+        line += '\n';
+        write(line);
+    });
 }
 
 namespace render {
@@ -222,10 +245,10 @@ std::string tree(const Policy& policy) {
 
 std::string plans(const Policy& policy) {
     std::string out;
-    for (const auto& line : policy.plans()) {
+    each_plan(policy, [&](const std::string& line) {
         out += line;
         out += '\n';
-    }
+    });
     return out;
 }
 

@@ -206,3 +206,26 @@ TEST_CASE("divergences nobody reads are never part of a communication", "[planne
     const hatp::Policy policy = plan(domain_with(body), "p");
     CHECK(joined(policy) == "R:COM(ok(k1)=true,ok(k2)=true) H:finish()");
 }
+
+TEST_CASE("the plans rendering streamed branch by branch is the plans text", "[planner][scale][render]") {
+    // Four binary human choices whose branches meet again: a policy of a few shared nodes and
+    // 16 branches.
+    std::string body = "action left() by human { }\naction right() by human { }\n";
+    for (int i = 1; i <= 4; ++i)
+        body += "task c" + std::to_string(i) + "() by human { method l { left(); } method r { right(); } }\n";
+    body += "problem p { init { at(robot) = here; at(human) = here; } agenda human { c1(); c2(); c3(); c4(); } first human; }\n";
+    const hatp::Policy policy = plan(domain_with(body), "p");
+    REQUIRE(policy.status == PlanStatus::solved);
+    std::string streamed;
+    std::size_t calls = 0;
+    hatp::render_policy_plans(policy, [&](std::string_view line) {
+        ++calls;
+        CHECK(line.back() == '\n');
+        CHECK(line.find('\n') == line.size() - 1);
+        streamed += line;
+    });
+    CHECK(calls == 16);
+    CHECK(streamed == hatp::render_policy(policy, hatp::PolicyFormat::plans));
+    CHECK(policy.plans().size() == 16);
+    CHECK(policy.plans().front() == "H:left() R:IDLE H:left() R:IDLE H:left() R:IDLE H:left()");
+}

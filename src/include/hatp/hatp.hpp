@@ -167,6 +167,10 @@ struct Policy {
 
 enum class PolicyFormat : std::uint8_t { tree, plans, json, dot };
 std::string render_policy(const Policy& policy, PolicyFormat format);
+// The `plans` rendering written piece by piece, one call of `write` per branch (its line with the
+// newline), so that a policy with very many branches is never held as one text: the calls
+// together are `render_policy(policy, PolicyFormat::plans)`.
+void render_policy_plans(const Policy& policy, const std::function<void(std::string_view)>& write);
 
 // Which planner rules apply: the 2022 model (planning.md §1–§8, the AAAI23 reference) or the
 // 2023 rules of the follow-up papers (planning.md §9: communication before the robot's
