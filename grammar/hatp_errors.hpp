@@ -79,6 +79,7 @@ template<> inline constexpr error_entry error_info< about_end > = { "E0102", "ex
 template<> inline constexpr error_entry error_info< cost_decl_end > = { "E0102", "expected `;` after the cost" };
 template<> inline constexpr error_entry error_info< extern_end > = { "E0102", "expected `;` after the result type" };
 template<> inline constexpr error_entry error_info< first_end > = { "E0102", "expected `;` after the agent's name" };
+template<> inline constexpr error_entry error_info< goal_end > = { "E0102", "expected `;` after the goal" };
 template<> inline constexpr error_entry error_info< vary_end > = { "E0102", "expected `,` or `;` after the value" };
 
 // E0103: braces
@@ -129,6 +130,7 @@ template<> inline constexpr error_entry error_info< assignment_value > = { "E010
 template<> inline constexpr error_entry error_info< default_value > = { "E0105", "expected the default value after `=`" };
 template<> inline constexpr error_entry error_info< location > = { "E0105", "expected the attribute's location after `at`" };
 template<> inline constexpr error_entry error_info< vary_value > = { "E0105", "expected a value" };
+template<> inline constexpr error_entry error_info< goal_condition > = { "E0105", "expected a condition after `goal`" };
 
 // E0106: a type is missing
 template<> inline constexpr error_entry error_info< type_name > = { "E0106", "expected a type (`bool`, `int`, `place`, `agent`, a user type or an enumeration)" };
@@ -151,7 +153,7 @@ template<> inline constexpr error_entry error_info< effect_body > = { "E0115", "
 template<> inline constexpr error_entry error_info< assignment > = { "E0115", "expected an assignment `NAME = EXPR;` or `}`" };
 template<> inline constexpr error_entry error_info< subtask_call > = { "E0115", "expected a subtask `NAME(ARGS);` or `}`" };
 template<> inline constexpr error_entry error_info< communicate_clause > = { "E0115", "expected `cost INT;`, `about ATTRIBUTES;` or `}`" };
-template<> inline constexpr error_entry error_info< problem_clause > = { "E0115", "expected `init`, `belief`, `agenda`, `first` or `}` in the problem" };
+template<> inline constexpr error_entry error_info< problem_clause > = { "E0115", "expected `init`, `belief`, `agenda`, `first`, `goal` or `}` in the problem" };
 template<> inline constexpr error_entry error_info< vary > = { "E0115", "expected `vary` or `}` in the sweep" };
 template<> inline constexpr error_entry error_info< vary_dimension > = { "E0115", "expected what to vary after `vary`: an attribute instance, `belief AGENT ...` or `first : ...`" };
 
@@ -175,7 +177,8 @@ template<> inline constexpr error_entry error_info< init_operator > = { "E0117",
 template<> inline constexpr error_entry error_info< sweep_of > = { "E0117", "expected `of` and the base problem" };
 
 // E0118: an integer is missing
-template<> inline constexpr error_entry error_info< cost_value > = { "E0118", "expected an integer cost after `cost`" };
+template<> inline constexpr error_entry error_info< cost_value > = { "E0118", "expected the cost after `cost`: an integer or an `int` expression" };
+template<> inline constexpr error_entry error_info< method_weight_value > = { "E0118", "expected a positive integer weight after `weight`" };
 template<> inline constexpr error_entry error_info< communicate_cost_value > = { "E0118", "expected an integer cost after `cost`" };
 template<> inline constexpr error_entry error_info< cost_decl_value > = { "E0118", "expected an integer cost after `)`" };
 

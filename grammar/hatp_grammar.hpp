@@ -47,9 +47,9 @@ inline constexpr std::array<std::string_view, 15> declaration_words = {
     "trigger", "communicate", "cost", "extern", "problem", "sweep"};
 
 // Keywords that open a statement inside a block.
-inline constexpr std::array<std::string_view, 12> statement_words = {
+inline constexpr std::array<std::string_view, 13> statement_words = {
     "pre", "done", "effect", "cost", "method", "init", "belief", "agenda", "first", "vary",
-    "about", "if"};
+    "about", "if", "goal"};
 
 // ---------------------------------------------------------------------------------------------
 // A tiny scanner over raw text, used only by the sync rules (which must skip whole tokens,
@@ -295,6 +295,12 @@ struct kw_position : TAO_PEGTL_KEYWORD( "position" ) {};
 struct kw_wait : TAO_PEGTL_KEYWORD( "wait" ) {};
 struct kw_idle : TAO_PEGTL_KEYWORD( "idle" ) {};
 struct kw_delay : TAO_PEGTL_KEYWORD( "delay" ) {};
+// The modelling clauses (extensions X3–X5) are contextual too, so older domains that use these
+// words as names keep working: `goal` opens a problem clause, `refutable` follows an observable
+// attribute's location, `weight` follows a method's name.
+struct kw_goal : TAO_PEGTL_KEYWORD( "goal" ) {};
+struct kw_refutable : TAO_PEGTL_KEYWORD( "refutable" ) {};
+struct kw_weight : TAO_PEGTL_KEYWORD( "weight" ) {};
 
 // A reserved word as a whole word (the keyword rules above spell each of `reserved_words`; a
 // parser test checks that the two agree). One table lookup instead of trying 46 keyword rules
@@ -484,7 +490,8 @@ struct location : unary {};
 struct location_clause : pegtl::if_must< kw_at, p< location > > {};
 struct position_word : kw_position {};
 struct observable_target : pegtl::sor< position_word, location_clause > {};
-struct observable_clause : pegtl::if_must< kw_observable, p< observable_target > > {};
+struct refutable_word : kw_refutable {};
+struct observable_clause : pegtl::if_must< kw_observable, p< observable_target >, pegtl::opt< p< refutable_word > > > {};
 struct inferable_clause : pegtl::seq< kw_inferable, pegtl::opt< p< location_clause > > > {};
 struct hidden_clause : kw_hidden {};
 struct observability : pegtl::sor< observable_clause, inferable_clause, hidden_clause > {};
@@ -502,7 +509,8 @@ struct done_end : semicolon {};
 struct done_clause : pegtl::if_must< kw_done, p< done_condition >, p< done_end > > {};
 struct effect_body : pegtl::sor< effect_block, effect > {};
 struct effect_clause : pegtl::if_must< kw_effect, p< effect_body > > {};
-struct cost_value : integer_literal {};
+// X6: an action's cost is any int expression (an integer literal is the constant case).
+struct cost_value : expr {};
 struct cost_end : semicolon {};
 struct cost_clause : pegtl::if_must< kw_cost, p< cost_value >, p< cost_end > > {};
 struct action_clause : pegtl::sor< pre_clause, done_clause, effect_clause, cost_clause > {};
@@ -514,7 +522,9 @@ struct action_decl : pegtl::if_must< kw_action, p< action_name >, p< param_list 
 
 struct method_guard_condition : expr {};
 struct method_guard : pegtl::if_must< kw_when, p< method_guard_condition > > {};
-struct method_decl : pegtl::if_must< kw_method, p< method_name >, pegtl::opt< p< method_guard > >, p< subtask_block > > {};
+struct method_weight_value : integer_literal {};
+struct method_weight : pegtl::if_must< kw_weight, p< method_weight_value > > {};
+struct method_decl : pegtl::if_must< kw_method, p< method_name >, pegtl::opt< p< method_weight > >, pegtl::opt< p< method_guard > >, p< subtask_block > > {};
 struct task_item : pegtl::sor< done_clause, method_decl > {};
 struct task_open : open_brace {};
 struct task_close : close_brace {};
@@ -555,7 +565,10 @@ struct belief_block : pegtl::if_must< kw_belief, p< agent_ref >, p< assignment_b
 struct agenda_block : pegtl::if_must< kw_agenda, p< agent_ref >, p< subtask_block > > {};
 struct first_end : semicolon {};
 struct first_clause : pegtl::if_must< kw_first, p< agent_ref >, p< first_end > > {};
-struct problem_clause : pegtl::sor< init_block, belief_block, agenda_block, first_clause > {};
+struct goal_condition : expr {};
+struct goal_end : semicolon {};
+struct goal_clause : pegtl::if_must< kw_goal, p< goal_condition >, p< goal_end > > {};
+struct problem_clause : pegtl::sor< init_block, belief_block, agenda_block, first_clause, goal_clause > {};
 struct problem_open : open_brace {};
 struct problem_close : close_brace {};
 struct problem_body : pegtl::if_must< problem_open, sep, block_items< problem_clause >, p< problem_close > > {};

@@ -142,6 +142,7 @@ void bind_policy(py::module_& m) {
         .def_readonly("solved", &PolicyNode::solved, "Whether the policy from this node on is solved.")
         .def_readonly("value", &PolicyNode::value, "The cost of this node's steps plus the value of what follows.")
         .def_readonly("metrics", &PolicyNode::metrics, "2023 rules only: the Metrics through this node.")
+        .def_readonly("weight", &PolicyNode::weight, "As an alternative of a human choice: the product of the weights of the methods that produced it (the choice is worth the weighted mean); 1 elsewhere.")
         .def("__repr__", [](const PolicyNode& n) {
             return py::str("<PolicyNode {} steps, choice {}, {} children>").format(n.steps.size(), choice_word(n.choice), n.children.size());
         });

@@ -142,6 +142,9 @@ class PolicyNode:
     def value(self) -> float: ...
     @property
     def metrics(self) -> Optional[Metrics]: ...
+    @property
+    def weight(self) -> int:
+        """As an alternative of a human choice: the product of the weights of the methods that produced it (the choice is worth the weighted mean); 1 elsewhere."""
 
 
 class PlanStats:

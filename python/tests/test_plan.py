@@ -168,3 +168,22 @@ def test_2023_plans_equal_the_cli_json(example, problem, delay):
     # `delayed`: a branch of the policy (the robot's selected alternatives) delays; the tree in
     # `nodes` also holds the alternatives the robot did not take.
     assert any("R:DELAY" in plan for plan in policy.plans()) == policy.delayed
+
+
+def test_weights_of_a_human_choice():
+    """X5: each alternative of a human choice carries its weight, in the node and in to_dict()."""
+    domain = hatp.load(EXAMPLES.parent / "tests" / "planner" / "modelling" / "weights.hatp")
+    policy = domain.plan("weighted")
+    assert policy.cost == pytest.approx(8 / 3)
+    human = [n for n in policy.nodes if n.choice == "human"]
+    assert len(human) == 1
+    assert [policy.nodes[c].weight for c in human[0].children] == [5, 1]
+    assert all(n.weight == 1 for n in policy.nodes if n.choice == "robot")
+    weights = []
+    stack = [policy.to_dict()["root"]]
+    while stack:
+        node = stack.pop()
+        if node.get("choice") == "human":
+            weights = [child.get("weight", 1) for child in node["children"]]
+        stack.extend(node.get("children", []))
+    assert weights == [5, 1]

@@ -140,6 +140,8 @@ struct AttributeDecl {
     Observability observability = Observability::hidden;
     Span observability_span;
     std::optional<Expr> location;  // `observable at EXPR` / `inferable at EXPR`
+    bool refutable = false;        // X4: `observable … refutable`
+    Span refutable_span;
     std::optional<Expr> default_value;
 };
 
@@ -153,11 +155,15 @@ struct ActionDecl {
     std::vector<Expr> done;
     std::vector<std::vector<Effect>> effects;  // one entry per `effect` clause
     std::vector<Span> effect_spans;
+    // One entry per `cost` clause: an integer literal's value, or 0 with the expression's span
+    // when the clause is an expression (X6), which is then in `cost_expression` (first clause only).
     std::vector<IntLiteral> cost;
+    std::optional<Expr> cost_expression;
 };
 
 struct MethodDecl {
     Name name;
+    std::optional<IntLiteral> weight;  // X5: `weight N`
     std::optional<Expr> guard;
     std::vector<SubtaskCall> body;
     Span span;
@@ -227,6 +233,7 @@ struct ProblemDecl {
     std::vector<BeliefBlock> beliefs;
     std::vector<AgendaBlock> agendas;
     std::vector<FirstClause> firsts;
+    std::vector<Expr> goals;  // X3: `goal EXPR;` (at most one is legal)
 };
 
 struct Vary {

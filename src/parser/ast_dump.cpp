@@ -232,6 +232,7 @@ private:
                         break;
                     case Observability::hidden: s += " hidden"; break;
                     }
+                    if (body.refutable) s += " refutable";
                     if (body.default_value) s += " = " + expr_text(*body.default_value);
                     line(s + at);
                 } else if constexpr (std::is_same_v<T, ActionDecl>) {
@@ -243,7 +244,9 @@ private:
                             line("effect");
                             nested([&] { effects(es); });
                         }
-                        for (const auto& c : body.cost) line("cost " + std::to_string(c.value));
+                        for (std::size_t k = 0; k < body.cost.size(); ++k)
+                            line("cost " + (k == 0 && body.cost_expression ? expr_text(*body.cost_expression)
+                                                                           : std::to_string(body.cost[k].value)));
                     });
                 } else if constexpr (std::is_same_v<T, TaskDecl>) {
                     line("task " + body.name.text + params(body.params) + " by " + names(body.agents) + at);
@@ -252,6 +255,7 @@ private:
                         for (const auto& m : body.methods) {
                             doc(m.doc);
                             std::string s = "method " + m.name.text;
+                            if (m.weight) s += " weight " + std::to_string(m.weight->value);
                             if (m.guard) s += " when " + expr_text(*m.guard);
                             subtasks(s.c_str(), m.body);
                         }
@@ -284,6 +288,7 @@ private:
                         }
                         for (const auto& a : body.agendas) subtasks(("agenda " + a.agent.text).c_str(), a.subtasks);
                         for (const auto& f : body.firsts) line("first " + f.agent.text);
+                        for (const auto& g : body.goals) line("goal " + expr_text(g));
                     });
                 } else if constexpr (std::is_same_v<T, SweepDecl>) {
                     line("sweep " + body.name.text + " of " + body.base.text + at);

@@ -64,6 +64,8 @@ enum class NodeKind : std::uint8_t {
     belief_block,
     agenda_block,
     first_clause,
+    goal_clause,       // expr
+    method_weight,     // integer
     vary,              // vary_first | vary_belief | vary_truth
     vary_first,
     vary_belief,

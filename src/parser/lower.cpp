@@ -449,11 +449,15 @@ private:
         auto oc = children(obs);
         switch (kind(obs)) {
         case NodeKind::observable_clause:
-            if (kind(oc[0]) == NodeKind::word) {
+            if (kind(oc[0]) == NodeKind::word && text(oc[0]) == "position") {
                 d.observability = Observability::position;
             } else {
                 d.observability = Observability::observable;
                 d.location = expr(oc[0]);
+            }
+            if (oc.size() > 1) {  // `refutable`
+                d.refutable = true;
+                d.refutable_span = span(oc[1]);
             }
             break;
         case NodeKind::inferable_clause:
@@ -491,7 +495,12 @@ private:
                 d.effect_spans.push_back(span(clause));
                 break;
             case NodeKind::cost_clause:
-                d.cost.push_back(int_literal(cc[0]));
+                if (kind(cc[0]) == NodeKind::integer) {
+                    d.cost.push_back(int_literal(cc[0]));
+                } else {
+                    d.cost.push_back({0, span(cc[0])});
+                    if (d.cost.size() == 1) d.cost_expression = expr(cc[0]);
+                }
                 break;
             default:
                 break;
@@ -515,7 +524,9 @@ private:
             m.span = span(item);
             m.doc = doc_above(node(item).begin);
             m.name = name(ic[0]);
-            if (ic.size() > 2) m.guard = expr(ic[1]);
+            std::size_t next = 1;
+            if (kind(ic[next]) == NodeKind::method_weight) m.weight = int_literal(children(ic[next++])[0]);
+            if (next + 1 < ic.size()) m.guard = expr(ic[next]);
             m.body = subtasks(ic.back());
             d.methods.push_back(std::move(m));
         }
@@ -539,6 +550,9 @@ private:
                 break;
             case NodeKind::first_clause:
                 d.firsts.push_back({name(cc[0]), span(c[k])});
+                break;
+            case NodeKind::goal_clause:
+                d.goals.push_back(expr(cc[0]));
                 break;
             default:
                 break;

@@ -44,7 +44,7 @@ constexpr NodeKind node_kind() {
     // names: every role derives from `name` (types from `type_name`)
     if constexpr (std::is_base_of_v<g::name, Rule> || std::is_base_of_v<g::type_name, Rule>) return NodeKind::name;
     else if constexpr (std::is_base_of_v<g::integer_literal, Rule>) return NodeKind::integer;
-    else if constexpr (std::is_same_v<Rule, g::agent_kind> || std::is_same_v<Rule, g::cost_kind> || std::is_same_v<Rule, g::position_word>) return NodeKind::word;
+    else if constexpr (std::is_same_v<Rule, g::agent_kind> || std::is_same_v<Rule, g::cost_kind> || std::is_same_v<Rule, g::position_word> || std::is_same_v<Rule, g::refutable_word>) return NodeKind::word;
     else if constexpr (std::is_same_v<Rule, g::boolean_literal>) return NodeKind::boolean;
     else if constexpr (std::is_same_v<Rule, g::self_ref>) return NodeKind::self;
     else if constexpr (std::is_same_v<Rule, g::unary_operator> || std::is_same_v<Rule, g::multiplicative_operator> ||
@@ -90,6 +90,8 @@ constexpr NodeKind node_kind() {
     else if constexpr (std::is_same_v<Rule, g::belief_block>) return NodeKind::belief_block;
     else if constexpr (std::is_same_v<Rule, g::agenda_block>) return NodeKind::agenda_block;
     else if constexpr (std::is_same_v<Rule, g::first_clause>) return NodeKind::first_clause;
+    else if constexpr (std::is_same_v<Rule, g::goal_clause>) return NodeKind::goal_clause;
+    else if constexpr (std::is_same_v<Rule, g::method_weight>) return NodeKind::method_weight;
     else if constexpr (std::is_same_v<Rule, g::vary>) return NodeKind::vary;
     else if constexpr (std::is_same_v<Rule, g::vary_first>) return NodeKind::vary_first;
     else if constexpr (std::is_same_v<Rule, g::vary_belief>) return NodeKind::vary_belief;

@@ -34,8 +34,6 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
         }
     }
     Key key{};
-    key.truth = intern_vector(truth);
-    key.belief = intern_vector(belief);
     for (int agent : {ir::robot, ir::human}) {
         std::uint32_t list = empty_list_;
         const auto& agenda = problem_.agenda[agent];
@@ -44,6 +42,21 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
                         list);
         key.agenda[agent] = list;
     }
+    // X2: every trigger starts armed and is checked once before the first step (after the
+    // initial situation assessment).
+    std::vector<Value> armed(domain_.triggers.size(), 1);
+    if (!error && !domain_.triggers.empty()) {
+        try {
+            check_triggers(truth, belief, armed, key.agenda);
+        } catch (const RuntimeError& e) {
+            error = Failure{FailureKind::error, "", "checking the triggers before the first step: " + e.message};
+        } catch (const LimitReached& e) {
+            error = Failure{FailureKind::limit, "", e.message};
+        }
+    }
+    key.armed = intern_vector(armed);
+    key.truth = intern_vector(truth);
+    key.belief = intern_vector(belief);
     key.turn = problem_.first;
     root_key_2023_ = key;
     return intern_state(key);
@@ -77,6 +90,8 @@ std::uint32_t Search::explore_import(const Search& other, std::uint32_t state) {
     key.truth = intern_vector(values);
     other.load_vector(theirs.belief, values);
     key.belief = intern_vector(values);
+    other.load_vector(theirs.armed, values);
+    key.armed = intern_vector(values);
     for (int agent : {ir::robot, ir::human}) {
         std::vector<std::uint32_t> calls;
         for (std::uint32_t list = theirs.agenda[agent]; list != other.empty_list_; list = other.tail(list)) {

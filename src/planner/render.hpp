@@ -21,6 +21,9 @@ std::string number(double value);
 // delay)`, e.g. `(1, 0, 7, 1)` or `(0.5, 0, 6.5, 0)`.
 std::string metrics_tuple(const Metrics& metrics);
 const char* status_name(PlanStatus status);
+// X5: a human choice some of whose alternatives weigh more than 1; its alternatives' weights
+// are then shown (every output leaves them out when they are all 1, as without weights).
+bool shows_weights(const Policy& policy, const PolicyNode& node);
 
 std::string tree(const Policy& policy);
 std::string plans(const Policy& policy);

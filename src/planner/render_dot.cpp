@@ -73,6 +73,7 @@ std::string dot(const Policy& policy) {
                 // Under 2023 each alternative's metrics label its edge: they decide a robot choice.
                 const auto& metrics = policy.nodes[child].metrics;
                 out += "  " + prefix + "end -> " + first_vertex(child) + " [label=\"" + std::to_string(k + 1) +
+                       (shows_weights(policy, node) ? " weight " + std::to_string(policy.nodes[child].weight) : std::string()) +
                        (metrics ? " " + metrics_tuple(*metrics) : std::string()) + "\"" +
                        (selected ? ", penwidth=2.5" : "") + "];\n";
                 stack.push_back(child);

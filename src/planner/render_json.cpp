@@ -120,6 +120,7 @@ std::string json(const Policy& policy) {
             out += "],\"solved\":";
             out += node.solved ? "true" : "false";
             out += ",\"value\":" + number(node.value);
+            if (node.weight != 1) out += ",\"weight\":" + std::to_string(node.weight);  // X5: omitted when 1
             if (node.metrics) out += ",\"metrics\":" + metrics_object(*node.metrics);
             if (node.failure) out += ",\"failure\":" + failure_object(*node.failure);
             if (node.choice == ChoiceKind::none) {

@@ -105,6 +105,13 @@ std::vector<std::string> Policy::plans() const {
 
 namespace render {
 
+bool shows_weights(const Policy& policy, const PolicyNode& node) {
+    if (node.choice != ChoiceKind::human) return false;
+    for (const auto child : node.children)
+        if (policy.nodes[child].weight != 1) return true;
+    return false;
+}
+
 // X7: the shortest text that reads back as the same double, with no exponent below 10^15
 // (fmt's shortest round-trip form; whole numbers print without a fraction).
 std::string number(double value) {
@@ -211,6 +218,7 @@ std::string tree(const Policy& policy) {
             std::string heading = "alternative " + std::to_string(k + 1);
             if (node.selected_child == k) heading += " (selected)";
             heading += ", value " + number(child.value);
+            if (shows_weights(policy, node)) heading += ", weight " + std::to_string(child.weight);
             // Under 2023 the metrics decide a robot choice (planning.md §9.3): show what each alternative had.
             if (child.metrics) heading += ", metrics " + metrics_tuple(*child.metrics);
             heading += std::string(child.solved ? "" : ", unsolved") + ":";

@@ -56,7 +56,12 @@ Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanO
         const auto& attribute = domain.attributes[static_cast<std::size_t>(domain.instances[i].attribute)];
         if (attribute.observability == ir::Observability::position ||
             (attribute.observability == ir::Observability::observable && domain.instances[i].location != ir::no_expr))
+        {
             observable_.push_back(static_cast<ir::InstanceId>(i));
+            refutable_.push_back(attribute.refutable ? 1 : 0);
+            any_refutable_ = any_refutable_ || attribute.refutable;
+        }
+        hidden_instance_.push_back(attribute.observability == ir::Observability::hidden ? 1 : 0);
     }
     triggers_of_.resize(2);
     for (std::size_t t = 0; t < domain.triggers.size(); ++t)
@@ -200,19 +205,19 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
     out.clear();
     ancestors_.clear();
     refine_stack_.clear();
-    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1, agenda});
+    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1, agenda, 1});
     const ir::ConstId self = domain_.agent_constant[agent];
     while (!refine_stack_.empty()) {
         RefineFrame frame = refine_stack_.back();
         refine_stack_.pop_back();
         if (frame.error >= 0) {
-            out.push_back(Alt{AltKind::error, frame.list, frame.error, frame.base});
+            out.push_back(Alt{AltKind::error, frame.list, frame.error, frame.base, frame.weight});
             continue;
         }
         for (;;) {
             tick();
             if (frame.list == empty_list_) {
-                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1, frame.base});
+                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1, frame.base, frame.weight});
                 break;
             }
             // Leave the expansions the list has used up.
@@ -229,7 +234,7 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                         frame.list = tail(frame.list);
                         continue;
                     }
-                    out.push_back(Alt{AltKind::action, frame.list, -1, frame.base});
+                    out.push_back(Alt{AltKind::action, frame.list, -1, frame.base, frame.weight});
                     break;
                 }
                 const auto& task = domain_.tasks[static_cast<std::size_t>(target)];
@@ -251,7 +256,9 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                     load_call(call);
                     // A task taken from the agenda itself: its expansion ends where the agenda goes on.
                     RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
-                                     frame.base == frame.list ? rest : frame.base};
+                                     frame.base == frame.list ? rest : frame.base, frame.weight};
+                    if (method.weight != 1 && __builtin_mul_overflow(frame.weight, method.weight, &next.weight))
+                        throw LimitReached{"the product of the method weights along a refinement exceeds 64 bits"};
                     try {
                         if (!eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
                         if (!method.body.empty()) {
@@ -261,12 +268,12 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                         }
                     } catch (const RuntimeError& e) {
                         messages_.push_back(e.message);
-                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base};
+                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base, frame.weight};
                     }
                     method_frames_.push_back(next);
                 }
                 if (method_frames_.empty()) {
-                    out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base});
+                    out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base, frame.weight});
                     break;
                 }
                 // Depth first, first method first: push in reverse.
@@ -274,7 +281,7 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                 break;
             } catch (const RuntimeError& e) {
                 messages_.push_back(e.message);
-                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1), frame.base});
+                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1), frame.base, frame.weight});
                 break;
             }
         }
@@ -307,6 +314,7 @@ bool Search::effects_differ_unchecked(std::uint32_t call, const std::vector<Valu
     const bool pre_truth = eval_.holds(action.pre, truth.data(), slots_.data(), self);
     if (pre_belief != pre_truth) return true;
     if (!pre_belief) return false;
+    if (action.cost_expr != ir::no_expr && action_cost(call, belief) != action_cost(call, truth)) return true;
     load_call(call);
     eval_.collect_writes(action, belief.data(), slots_.data(), self, writes_b_);
     load_call(call);
@@ -413,19 +421,27 @@ Search::StepRec Search::communication(const std::vector<ir::InstanceId>& chosen,
 
 void Search::situation_assessment(const std::vector<Value>& truth, std::vector<Value>& belief) {
     const Value here = truth[static_cast<std::size_t>(domain_.position_instance[ir::human])];
-    for (const auto i : observable_) {
+    // Where instance `i` is according to `state`: its location expression (or, for the position
+    // attribute, its value), an agent meaning that agent's position in the same state.
+    const auto location_in = [&](const std::vector<Value>& state, ir::InstanceId i) {
         const auto& instance = domain_.instances[static_cast<std::size_t>(i)];
-        Value location = truth[static_cast<std::size_t>(i)];
+        Value location = state[static_cast<std::size_t>(i)];
         if (instance.location != ir::no_expr) {
             for (std::size_t k = 0; k < instance.args.size(); ++k) slots_[k] = instance.args[k];
-            location = eval_.eval(instance.location, truth.data(), slots_.data(), domain_.agent_constant[ir::robot]);
+            location = eval_.eval(instance.location, state.data(), slots_.data(), domain_.agent_constant[ir::robot]);
         }
-        // An agent as a location means where that agent is.
         if (location >= 0 && location < static_cast<Value>(role_of_constant_.size()) &&
             role_of_constant_[static_cast<std::size_t>(location)] >= 0)
-            location = truth[static_cast<std::size_t>(
+            location = state[static_cast<std::size_t>(
                 domain_.position_instance[role_of_constant_[static_cast<std::size_t>(location)]])];
-        if (location == here) belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
+        return location;
+    };
+    // X4: both rules read the same belief, the one before this assessment.
+    if (any_refutable_) belief_before_ = belief;
+    for (std::size_t k = 0; k < observable_.size(); ++k) {
+        const auto i = observable_[k];
+        if (location_in(truth, i) == here || (refutable_[k] && location_in(belief_before_, i) == here))
+            belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
     }
 }
 
@@ -447,13 +463,14 @@ Search::Key Search::decode(std::uint32_t state) const {
     key.turn = static_cast<int>(seq[4]);
     key.inactive[0] = static_cast<int>(seq[5]);
     key.inactive[1] = static_cast<int>(seq[6]);
+    key.armed = static_cast<std::uint32_t>(seq[7]);
     return key;
 }
 
 std::uint32_t Search::intern_state(const Key& key) {
-    const std::int64_t seq[7] = {key.truth,    key.belief,      key.agenda[0],  key.agenda[1],
-                                 key.turn,     key.inactive[0], key.inactive[1]};
-    const std::uint32_t id = states_.intern(seq, 7);
+    const std::int64_t seq[8] = {key.truth, key.belief,      key.agenda[0],   key.agenda[1],
+                                 key.turn,  key.inactive[0], key.inactive[1], key.armed};
+    const std::uint32_t id = states_.intern(seq, 8);
     if (id >= status_.size()) {
         status_.push_back(Status::fresh);
         depth_.push_back(0);
@@ -468,6 +485,61 @@ void Search::fail_edge(Edge& edge, FailureKind kind, std::string step, std::stri
     failures_.push_back(FailureRec{kind, std::move(step), std::move(message)});
     edge.outcome = Outcome::failure;
     edge.target = static_cast<std::uint32_t>(failures_.size() - 1);
+}
+
+void Search::finish_both_empty(const Key& key, int actor, Edge& edge) {
+    edge.outcome = Outcome::success;
+    if (problem_.goal == ir::no_expr) return;
+    const char* agent = actor == ir::robot ? "R" : "H";
+    try {
+        load_vector(key.truth, scratch_a_);
+        if (eval_.holds(problem_.goal, scratch_a_.data(), slots_.data(), domain_.agent_constant[ir::robot])) return;
+        fail_edge(edge, FailureKind::goal, "",
+                  "the agendas are done but the goal `" + problem_.goal_text + "` does not hold");
+    } catch (const RuntimeError& e) {
+        fail_edge(edge, FailureKind::error, agent, "evaluating the goal: " + e.message);
+    }
+}
+
+std::int64_t Search::action_cost(std::uint32_t call, const std::vector<Value>& state) {
+    const auto [is_action, target] = load_call(call);
+    const auto& action = domain_.actions[static_cast<std::size_t>(target)];
+    if (action.cost_expr == ir::no_expr) return action.cost;
+    const Value cost = eval_.eval(action.cost_expr, state.data(), slots_.data(), domain_.agent_constant[action.agent]);
+    if (cost < 0)
+        throw RuntimeError{"the cost of `" + call_text(call) + "` is " + std::to_string(cost) + ", below 0"};
+    return cost;
+}
+
+void Search::check_triggers(const std::vector<Value>& truth, const std::vector<Value>& belief,
+                            std::vector<Value>& armed, std::uint32_t agenda[2]) {
+    for (int agent : {ir::robot, ir::human}) {
+        const auto& triggers = triggers_of_[static_cast<std::size_t>(agent)];
+        if (triggers.empty()) continue;
+        const std::vector<Value>& view = agent == ir::robot ? truth : belief;
+        const ir::ConstId self = domain_.agent_constant[agent];
+        std::int32_t fired[64];
+        std::vector<std::int32_t> many;
+        std::size_t count = 0;
+        for (const auto t : triggers) {
+            const auto& trigger = domain_.triggers[static_cast<std::size_t>(t)];
+            const bool holds = eval_.holds(trigger.condition, view.data(), slots_.data(), self);
+            Value& bit = armed[static_cast<std::size_t>(t)];
+            if (bit != 0 && holds) {
+                bit = 0;
+                if (count < 64) fired[count] = t;
+                else many.push_back(t);
+                ++count;
+            } else if (bit == 0 && !holds) {
+                bit = 1;
+            }
+        }
+        // The first firing trigger's subtasks end up first: push from the last.
+        for (std::size_t k = count; k-- > 0;) {
+            const auto t = k < 64 ? fired[k] : many[k - 64];
+            agenda[agent] = push_subtasks(domain_.triggers[static_cast<std::size_t>(t)].body, view, self, agenda[agent]);
+        }
+    }
 }
 
 void Search::expand(std::uint32_t state, Expansion& out) {
@@ -532,11 +604,12 @@ void Search::human_turn(const Key& key, Expansion& out) {
 void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) {
     load_vector(key.truth, next_truth_);
     load_vector(key.belief, next_belief_);
+    edge.weight = alt.weight;
     StepRec step;
     step.agent = ir::human;
     switch (alt.kind) {
     case AltKind::both_empty:
-        edge.outcome = Outcome::success;
+        finish_both_empty(key, ir::human, edge);
         return;
     case AltKind::error:
         fail_edge(edge, FailureKind::error, "H:" + call_text(head(alt.list)), messages_[static_cast<std::size_t>(alt.error)]);
@@ -570,6 +643,7 @@ void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) 
                       "`" + call_text(call) + "` is not applicable in the true state");
             return;
         }
+        const std::int64_t cost = action_cost(call, next_belief_);  // X6: in the actor's own state
         load_call(call);
         eval_.collect_writes(action, next_belief_.data(), slots_.data(), self, writes_b_);
         load_call(call);
@@ -579,7 +653,7 @@ void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) 
         if (observed_) situation_assessment(next_truth_, next_belief_);
         step.kind = StepKind::action;
         step.call = call;
-        step.cost = action.cost;
+        step.cost = cost;
         finish_step(key, ir::human, step, false, next_truth_, next_belief_, tail(alt.list), false, edge);
     } catch (const RuntimeError& e) {
         fail_edge(edge, FailureKind::error, step_text(ir::human, call), e.message);
@@ -604,11 +678,12 @@ void Search::robot_turn(const Key& key, Expansion& out) {
 void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) {
     load_vector(key.truth, next_truth_);
     load_vector(key.belief, next_belief_);
+    edge.weight = alt.weight;
     StepRec step;
     step.agent = ir::robot;
     switch (alt.kind) {
     case AltKind::both_empty:
-        edge.outcome = Outcome::success;
+        finish_both_empty(key, ir::robot, edge);
         return;
     case AltKind::error:
         fail_edge(edge, FailureKind::error, "R:" + call_text(head(alt.list)), messages_[static_cast<std::size_t>(alt.error)]);
@@ -658,6 +733,7 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
                       "`" + call_text(call) + "` is not applicable in the human's belief");
             return;
         }
+        const std::int64_t cost = action_cost(call, next_truth_);  // X6: in the robot's state, the truth
         load_call(call);
         eval_.collect_writes(action, next_truth_.data(), slots_.data(), self, writes_a_);
         // The human's update is computed from its belief before the action.
@@ -665,11 +741,20 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
         eval_.collect_writes(action, next_belief_.data(), slots_.data(), self, writes_b_);
         eval_.perform(writes_a_, next_truth_);
         // Co-presence is judged after the action: the human never sees the robot leave.
-        if (!observed_ || copresent(next_truth_)) eval_.perform(writes_b_, next_belief_);
+        if (!observed_ || copresent(next_truth_)) {
+            // X1: watching never reveals a hidden instance.
+            if (observed_)
+                writes_b_.erase(std::remove_if(writes_b_.begin(), writes_b_.end(),
+                                               [&](const Write& w) {
+                                                   return hidden_instance_[static_cast<std::size_t>(w.instance)] != 0;
+                                               }),
+                                writes_b_.end());
+            eval_.perform(writes_b_, next_belief_);
+        }
         if (observed_) situation_assessment(next_truth_, next_belief_);
         step.kind = StepKind::action;
         step.call = call;
-        step.cost = action.cost;
+        step.cost = cost;
         finish_step(key, ir::robot, step, false, next_truth_, next_belief_, tail(alt.list), communicated, edge);
     } catch (const RuntimeError& e) {
         edge.step_count = 0;
@@ -690,17 +775,12 @@ void Search::finish_step(const Key& key, int actor, StepRec step, bool inactive,
     edge.steps[edge.step_count++] = step;
     if (robot_communicated) next.inactive[ir::robot] = 0;
     next.inactive[actor] = inactive ? std::min(next.inactive[actor] + 1, 2) : 0;
-    // Triggers: for each agent, the first whose condition holds in its own belief.
+    // X2: triggers fire on the rising edge of their condition.
     try {
-        for (int agent : {ir::robot, ir::human}) {
-            const std::vector<Value>& view = agent == ir::robot ? truth : belief;
-            const ir::ConstId self = domain_.agent_constant[agent];
-            for (const auto t : triggers_of_[static_cast<std::size_t>(agent)]) {
-                const auto& trigger = domain_.triggers[static_cast<std::size_t>(t)];
-                if (!eval_.holds(trigger.condition, view.data(), slots_.data(), self)) continue;
-                next.agenda[agent] = push_subtasks(trigger.body, view, self, next.agenda[agent]);
-                break;
-            }
+        if (!domain_.triggers.empty()) {
+            load_vector(key.armed, armed_scratch_);
+            check_triggers(truth, belief, armed_scratch_, next.agenda);
+            next.armed = intern_vector(armed_scratch_);
         }
     } catch (const RuntimeError& e) {
         fail_edge(edge, FailureKind::error, make_step(step).text(), e.message);
@@ -781,13 +861,17 @@ std::uint32_t Search::finish_frame(Frame& frame) {
             link.solved = best >= 0;
             link.value = links_[heads[best >= 0 ? best : cheapest].link].value;
         } else {
+            // X5: the weighted mean (with every weight 1, the plain mean).
             Rational sum;
+            std::int64_t total = 0;
             link.solved = true;
             for (std::size_t k = 0; k < count; ++k) {
-                sum += links_[heads[k].link].value;
+                sum += links_[heads[k].link].value * heads[k].weight;
+                if (__builtin_add_overflow(total, heads[k].weight, &total)) throw RationalOverflow{};
                 link.solved = link.solved && links_[heads[k].link].solved;
+                choice.weights.push_back(heads[k].weight);
             }
-            link.value = sum.divided_by(static_cast<std::int64_t>(count));
+            link.value = sum.divided_by(total);
         }
         if (!link.solved) link.first_failure = choice_first_failure(heads, count);
         choices_.push_back(std::move(choice));
@@ -852,14 +936,14 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
                                                    "the branch comes back to a state already on its path"});
                     const std::uint32_t leaf =
                         terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
-                    head_stack_.push_back(Head{edge_chain(edge, leaf), true});
+                    head_stack_.push_back(Head{edge_chain(edge, leaf), true, edge.weight});
                     frame.min_loop = std::min(frame.min_loop, depth_[child]);
                     visited_stack_.push_back(child);
                     ++frame.next;
                 } else if ((status_[child] == Status::shared || status_[child] == Status::path_dependent) &&
                            reusable_here(child)) {
                     frame.min_loop = std::min(frame.min_loop, reuse_record(child));
-                    head_stack_.push_back(Head{edge_chain(edge, result_[child]), false});
+                    head_stack_.push_back(Head{edge_chain(edge, result_[child]), false, edge.weight});
                     ++frame.next;
                 } else {
                     push(child);  // invalidates `frame` and `edge`
@@ -869,7 +953,7 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
             const std::uint32_t leaf = edge.outcome == Outcome::success
                                            ? terminal_link(Link::Kind::success, 0, true)
                                            : terminal_link(Link::Kind::failure, edge.target, false);
-            head_stack_.push_back(Head{edge_chain(edge, leaf), edge.outcome == Outcome::failure});
+            head_stack_.push_back(Head{edge_chain(edge, leaf), edge.outcome == Outcome::failure, edge.weight});
             ++frame.next;
             continue;
         }
@@ -890,7 +974,7 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         if (!frames_.empty()) {
             Frame& parent = frames_.back();
             const Edge& edge = edge_stack_[parent.expansion.edges_begin + parent.next];
-            head_stack_.push_back(Head{edge_chain(edge, result), false});
+            head_stack_.push_back(Head{edge_chain(edge, result), false, edge.weight});
             parent.min_loop = std::min(parent.min_loop, min_loop);
             ++parent.next;
         }
@@ -970,7 +1054,11 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
         } else if (terminal.kind == Link::Kind::choice) {
             const ChoiceRec& choice = choices_[terminal.ref];
             kind = choice.kind;
-            for (const auto h : choice.heads) children.push_back(node_for(h));
+            for (std::size_t k = 0; k < choice.heads.size(); ++k) {
+                const std::uint32_t child = node_for(choice.heads[k]);
+                children.push_back(child);
+                if (k < choice.weights.size()) policy.nodes[child].weight = static_cast<std::uint64_t>(choice.weights[k]);
+            }
             if (choice.selected >= 0) selected = static_cast<std::uint32_t>(choice.selected);
         }
         PolicyNode& node = policy.nodes[index];

@@ -99,6 +99,7 @@ private:
         // The part of the agenda no expansion produced (a suffix of `list`): what follows the
         // expansion the first action came from (X8.3).
         std::uint32_t base = 0;
+        std::int64_t weight = 1;  // X5: the product of the weights of the methods applied
     };
     struct RefineFrame {
         std::uint32_t list = 0;
@@ -106,6 +107,7 @@ private:
         std::uint32_t expansions = 0;
         std::int32_t error = -1;     // a pending error alternative (a method whose guard failed to evaluate)
         std::uint32_t base = 0;      // see Alt::base
+        std::int64_t weight = 1;     // see Alt::weight
     };
     struct Ancestor {
         std::uint32_t call = 0;
@@ -147,6 +149,7 @@ private:
         std::uint8_t step_count = 0;
         Outcome outcome = Outcome::success;
         std::uint32_t target = 0;  // child: state id; failure: index into failures_
+        std::int64_t weight = 1;   // X5: the alternative's weight (Alt::weight)
     };
     // What a state's turn produced: an optional communication before every alternative (human
     // turn), or a failure before any; the alternatives' edges live in `edge_stack_`.
@@ -160,6 +163,7 @@ private:
         std::uint32_t truth, belief, agenda[2];
         int turn;
         int inactive[2];
+        std::uint32_t armed;  // X2: vector id of the triggers' armed bits (1 armed), in declaration order
     };
     Key decode(std::uint32_t state) const;
     std::uint32_t intern_state(const Key& key);
@@ -172,6 +176,16 @@ private:
     void finish_step(const Key& key, int actor, StepRec step, bool inactive, std::vector<ir::Value>& truth,
                      std::vector<ir::Value>& belief, std::uint32_t actor_agenda, bool robot_communicated, Edge& edge);
     void fail_edge(Edge& edge, FailureKind kind, std::string step, std::string message = {});
+    // X3: a BOTH_EMPTY alternative: success when the goal holds in the truth, GOAL otherwise.
+    void finish_both_empty(const Key& key, int actor, Edge& edge);
+    // X2: checks every trigger against its agent's view (robot: truth, human: belief): an armed
+    // one that holds fires (its subtasks, with those of the other triggers firing at this check,
+    // go in front of the agent's agenda, in declaration order) and is disarmed; a disarmed one
+    // that does not hold is armed again. `armed` is updated in place.
+    void check_triggers(const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief,
+                        std::vector<ir::Value>& armed, std::uint32_t agenda[2]);
+    // X6: an action's cost in the actor's state `state` (the call's arguments loaded).
+    std::int64_t action_cost(std::uint32_t call, const std::vector<ir::Value>& state);
     void situation_assessment(const std::vector<ir::Value>& truth, std::vector<ir::Value>& belief);
     bool copresent(const std::vector<ir::Value>& truth) const;
     StepRec communication(const std::vector<ir::InstanceId>& chosen, const std::vector<ir::Value>& truth,
@@ -203,6 +217,7 @@ private:
     struct ChoiceRec {
         ChoiceKind kind = ChoiceKind::none;
         std::vector<std::uint32_t> heads;
+        std::vector<std::int64_t> weights;  // X5: a human choice's alternatives' weights (else empty)
         std::int32_t selected = -1;
     };
     struct FailureRec {
@@ -224,6 +239,7 @@ private:
     struct Head {
         std::uint32_t link = 0;
         bool direct_failure = false;  // the alternative failed on its own first step
+        std::int64_t weight = 1;      // X5: the alternative's weight
     };
     std::uint32_t step_link(const StepRec& step, std::uint32_t next);
     std::uint32_t terminal_link(Link::Kind kind, std::uint32_t ref, bool solved);
@@ -270,6 +286,7 @@ private:
         std::uint32_t link = 0;
         bool direct_failure = false;
         Metrics metrics;
+        std::int64_t weight = 1;  // X5: the alternative's weight
     };
     // One turn on the depth-first path of the 2023 search (a tree: see search_2023.cpp).
     struct Frame2023 {
@@ -327,6 +344,10 @@ private:
     std::vector<std::uint32_t> list_length_;
     std::uint32_t empty_list_ = 0;
     std::vector<ir::InstanceId> observable_;        // instances situation assessment may update
+    std::vector<std::uint8_t> refutable_;           // per instance of observable_: X4 refutable
+    bool any_refutable_ = false;
+    std::vector<std::uint8_t> hidden_instance_;     // per instance: X1, not learned by watching
+    std::vector<ir::Value> armed_scratch_, belief_before_;
     std::vector<int> role_of_constant_;             // ConstId -> 0/1/-1
     std::vector<std::vector<std::int32_t>> triggers_of_;  // per agent, trigger indices in order
 

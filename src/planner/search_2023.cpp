@@ -293,7 +293,7 @@ void Search::abandon_delay_2023() {
                                                  false, top.after_pre.metrics(), false);
         const std::size_t own = top.edges_end - top.edges_begin;
         const Edge& edge = top.next < own ? edge_stack_[top.edges_begin + top.next] : top.delay_edges[top.next - own];
-        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, top.after_pre.metrics()});
+        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, top.after_pre.metrics(), edge.weight});
         ++top.next;
         return;
     }
@@ -360,20 +360,28 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
             link.value = links_[heads[pick].link].value;
             metrics = heads[pick].metrics;
         } else {
-            // §9.3.2: means in child order, in binary64.
+            // §9.3.2: means in child order, in binary64. X5: at the human's turn, weighted by the
+            // alternatives' weights (every weight 1 gives the plain means, bit for bit); the
+            // robot's alternatives of a turn valued as a human choice count alike.
             Rational value;  // costs stay exact (X8.2); the metrics are binary64 means (§9.3.2)
             Metrics sum;
+            std::int64_t total = 0;
+            const bool weighted = frame.key.turn == ir::human;
             link.solved = true;
             for (std::size_t k = 0; k < count; ++k) {
-                value += links_[heads[k].link].value;
-                sum.com += heads[k].metrics.com;
-                sum.human_wait += heads[k].metrics.human_wait;
-                sum.length += heads[k].metrics.length;
-                sum.delay += heads[k].metrics.delay;
+                const std::int64_t w = weighted ? heads[k].weight : 1;
+                const auto wd = static_cast<double>(w);
+                value += links_[heads[k].link].value * w;
+                if (__builtin_add_overflow(total, w, &total)) throw RationalOverflow{};
+                if (weighted) choice.weights.push_back(w);
+                sum.com += wd * heads[k].metrics.com;
+                sum.human_wait += wd * heads[k].metrics.human_wait;
+                sum.length += wd * heads[k].metrics.length;
+                sum.delay += wd * heads[k].metrics.delay;
                 link.solved = link.solved && links_[heads[k].link].solved;
             }
-            const auto n = static_cast<double>(count);
-            link.value = value.divided_by(static_cast<std::int64_t>(count));
+            const auto n = static_cast<double>(total);
+            link.value = value.divided_by(total);
             metrics = Metrics{sum.com / n, sum.human_wait / n, sum.length / n, sum.delay / n};
         }
         if (!link.solved) link.first_failure = choice_first_failure(heads, count);  // as in 2022
@@ -421,7 +429,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                                        "the branch comes back to a state already on its path"});
                         const std::uint32_t leaf = terminal_2023(
                             Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false, counts.metrics(), false);
-                        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, counts.metrics()});
+                        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, counts.metrics(), edge.weight});
                         ++frame.next;
                     } else if (!push_2023(edge.target, child_delaying, counts)) {
                         abandon_delay_2023();
@@ -432,7 +440,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                 const bool diverges = success && frame.turn_key.truth != frame.turn_key.belief;
                 const std::uint32_t leaf = success ? terminal_2023(Link::Kind::success, 0, true, counts.metrics(), diverges)
                                                    : terminal_2023(Link::Kind::failure, edge.target, false, counts.metrics(), false);
-                heads_2023_.push_back(Head2023{edge_chain(edge, leaf), !success, counts.metrics()});
+                heads_2023_.push_back(Head2023{edge_chain(edge, leaf), !success, counts.metrics(), edge.weight});
                 ++frame.next;
                 continue;
             }
@@ -461,7 +469,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                 const std::size_t parent_own = parent.edges_end - parent.edges_begin;
                 const Edge& edge = parent.next < parent_own ? edge_stack_[parent.edges_begin + parent.next]
                                                             : parent.delay_edges[parent.next - parent_own];
-                heads_2023_.push_back(Head2023{edge_chain(edge, result), false, metrics});
+                heads_2023_.push_back(Head2023{edge_chain(edge, result), false, metrics, edge.weight});
                 ++parent.next;
             }
         }

@@ -7,6 +7,8 @@
 // is compatible with everything, so one mistake yields one diagnostic.
 #include "semantics/check.hpp"
 
+#include "parser/expr_text.hpp"
+
 #include "semantics/components.hpp"
 #include "semantics/limits.hpp"
 #include "semantics/suggest.hpp"
@@ -289,6 +291,11 @@ private:
     void warn_recursion();
     std::optional<ir::Value> partial_eval(ir::ExprId id, const std::vector<ir::Value>& slots, ir::ConstId self) const;
     void warn_triggers();
+    // The modelling extensions (X3, X5, X6): small and self-contained.
+    ir::ExprId lower_cost_expression(const syntax::Expr& cost, Scope& scope);
+    std::int64_t method_weight(const syntax::MethodDecl& method, bool report_errors);
+    void lower_goal(const syntax::ProblemDecl& decl, ir::Problem& problem);
+    void warn_narration();
 
     std::vector<std::string> names_of_constants() const {
         std::vector<std::string> v;
@@ -1198,6 +1205,7 @@ void Checker::lower_attributes() {
         attr.params = resolve_params(decl.params, "attribute", scope, false);
         attr.type = resolve_type(decl.type, true);
         attr.observability = static_cast<ir::Observability>(decl.observability);
+        attr.refutable = decl.refutable;  // X4 (the grammar allows it after `observable` only)
         std::uint64_t product = 1;
         for (auto& p : attr.params) product = limits::saturating_product(product, p.domain.size());  // 0 when a type failed
         if (product > limits::max_instances) {
@@ -1271,6 +1279,7 @@ void Checker::lower_attributes() {
         }
         static const char* obs[] = {"observable", "observable position", "inferable", "hidden"};
         detail += " : " + type_text(attr.type) + " " + obs[static_cast<int>(decl.observability)];
+        if (decl.refutable) detail += " refutable";
         index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
         if (decl.location) index_.symbols[static_cast<std::size_t>(info->symbol)].location_span = decl.location->span;
         if (decl.observability == syntax::Observability::position) {
@@ -1366,6 +1375,7 @@ void Checker::lower_actions() {
                 auto ids = compile_effects(block, scope);
                 action.effects.insert(action.effects.end(), ids.begin(), ids.end());
             }
+            if (decl.cost_expression) action.cost_expr = lower_cost_expression(*decl.cost_expression, scope);
             action.slot_count = scope.max_slot;
             info->index[role] = static_cast<std::int32_t>(ir_->actions.size());
             ir_->actions.push_back(std::move(action));
@@ -1458,6 +1468,7 @@ void Checker::lower_tasks() {
             for (const auto& m : task->methods) {
                 ir::Method method;
                 method.name = m.name.text;
+                method.weight = method_weight(m, first_role);
                 if (m.guard) method.guard = expect_bool(*m.guard, scope, "a method guard").id;
                 for (const auto& call : m.body)
                     if (auto st = compile_subtask(call, role, scope, "this method")) method.body.push_back(std::move(*st));
@@ -1748,6 +1759,7 @@ void Checker::lower_problems() {
             int role = resolve_agent(p->firsts[k].agent);
             if (role >= 0) problem.first = role;
         }
+        lower_goal(*p, problem);
         ir_->problems.push_back(std::move(problem));
     }
 }
@@ -1829,6 +1841,7 @@ void Checker::lower_sweeps() {
 void Checker::warnings() {
     warn_recursion();
     warn_triggers();
+    warn_narration();
 
     // Unused declarations: attributes, actions, tasks, types, enums and extern functions that
     // nothing refers to.
@@ -2031,59 +2044,143 @@ void Checker::warn_recursion() {
     }
 }
 
-// A trigger fires after every step while its condition holds; warn when nothing it can lead
-// to writes anything its condition reads.
+// W0008: the trap of a robot that has to narrate its own moves. A robot action's precondition
+// is checked in the human's belief too (planning.md §4, §5): when it reads something the human
+// cannot see by situation assessment (`inferable` or `hidden`), that a robot action changes,
+// the human's belief of it goes stale whenever the robot changes it unseen — `hidden` always
+// (X1), `inferable` when the robot does it away from the human or just before leaving it
+// (co-presence is judged after each action) — and the robot must then tell the human before it
+// acts. Only a change made by *another* robot action counts (an action that reads what it
+// writes itself is usually done once). Reported once per robot action, at the first such read.
+void Checker::warn_narration() {
+    const std::size_t count = ir_->attributes.size();
+    // Per attribute: the robot actions that write it (up to two are enough to know).
+    std::vector<std::vector<std::size_t>> robot_writers(count);
+    for (std::size_t index = 0; index < ir_->actions.size(); ++index) {
+        const auto& action = ir_->actions[index];
+        if (action.agent != ir::robot) continue;
+        std::vector<std::int32_t> effects(action.effects.begin(), action.effects.end());
+        while (!effects.empty()) {
+            const ir::Effect& e = ir_->effects[static_cast<std::size_t>(effects.back())];
+            effects.pop_back();
+            effects.insert(effects.end(), e.then_effects.begin(), e.then_effects.end());
+            effects.insert(effects.end(), e.else_effects.begin(), e.else_effects.end());
+            if (e.kind == ir::Effect::Kind::if_else || e.kind == ir::Effect::Kind::forall) continue;
+            auto& writers = robot_writers[static_cast<std::size_t>(e.attribute)];
+            if (writers.size() < 2 && std::find(writers.begin(), writers.end(), index) == writers.end())
+                writers.push_back(index);
+        }
+    }
+    const bool robot_moves = !robot_writers[static_cast<std::size_t>(ir_->position_attribute)].empty();
+    for (std::size_t index = 0; index < ir_->actions.size(); ++index) {
+        const auto& action = ir_->actions[index];
+        if (action.agent != ir::robot || action.pre == ir::no_expr) continue;
+        std::vector<ir::ExprId> work{action.pre};
+        while (!work.empty()) {
+            const ir::Expr& e = ir_->exprs[static_cast<std::size_t>(work.back())];
+            work.pop_back();
+            ir::AttrId read = -1;
+            if (e.op == ir::Expr::Op::read) read = ir_->instances[static_cast<std::size_t>(e.value)].attribute;
+            if (e.op == ir::Expr::Op::read_indexed) read = static_cast<ir::AttrId>(e.value);
+            const auto changed_elsewhere = [&](ir::AttrId a) {
+                const auto& writers = robot_writers[static_cast<std::size_t>(a)];
+                return std::any_of(writers.begin(), writers.end(), [&](std::size_t w) { return w != index; });
+            };
+            if (read >= 0 && changed_elsewhere(read)) {
+                const ir::Attribute& attribute = ir_->attributes[static_cast<std::size_t>(read)];
+                const bool hidden = attribute.observability == ir::Observability::hidden;
+                const bool inferable = attribute.observability == ir::Observability::inferable;
+                if (hidden || (inferable && robot_moves)) {
+                    const std::string& name = attribute.name;
+                    std::string message =
+                        "robot action `" + action.name + "` needs `" + name + "` in its precondition, which the human " +
+                        (hidden ? "never learns by watching (it is `hidden`)"
+                                : "cannot see (it is `inferable`): it learns it only by watching the robot change it, "
+                                  "and it does not see what the robot does away from it or just before leaving "
+                                  "(co-presence is judged after each action)") +
+                        "; after the robot changes `" + name + "` unseen, it will have to tell the human (a " +
+                        "communication, or UNRESOLVED without a channel) before each `" + action.name + "`";
+                    auto& d = report(Severity::warning, "W0008", std::move(message), Span{e.source_begin, e.source_end});
+                    d.notes.push_back({hidden ? "to avoid it: if the human can see `" + name +
+                                                    "`, make it `observable at …`; otherwise keep it out of the robot's preconditions"
+                                              : "to avoid it: make `" + name +
+                                                    "` `observable at …` where it can be seen, or keep it out of the robot's preconditions",
+                                       std::nullopt});
+                    break;
+                }
+            }
+            for (std::int32_t c = 0; c < e.child_count; ++c)
+                work.push_back(ir_->expr_children[static_cast<std::size_t>(e.first_child + c)]);
+        }
+    }
+}
+
+// X6: `cost EXPR;` that is not an integer literal, an `int` in the action's scope.
+ir::ExprId Checker::lower_cost_expression(const syntax::Expr& cost, Scope& scope) {
+    Typed t = compile_expr(cost, scope);
+    if (!t.type.bases.empty() && !t.type.is_int())
+        error("E0301", "a cost must be an `int`, found `" + type_text(t.type) + "`", cost.span);
+    return t.id;
+}
+
+// X5: `weight N`, at least 1 (default 1).
+std::int64_t Checker::method_weight(const syntax::MethodDecl& method, bool report_errors) {
+    if (!method.weight) return 1;
+    if (method.weight->value < 1) {
+        if (report_errors)
+            error("E0313", "a method's weight must be 1 or more, found " + std::to_string(method.weight->value),
+                  method.weight->span);
+        return 1;
+    }
+    return method.weight->value;
+}
+
+// X3: `goal EXPR;`, a `bool` read in the ground truth (no `self`), at most once.
+void Checker::lower_goal(const syntax::ProblemDecl& decl, ir::Problem& problem) {
+    if (decl.goals.empty()) return;
+    for (std::size_t k = 1; k < decl.goals.size(); ++k) {
+        auto& d = error("E0504", "`goal` is given twice in problem `" + decl.name.text + "`", decl.goals[k].span);
+        d.notes.push_back({"first given here", decl.goals[0].span});
+    }
+    Scope scope;
+    scope.self_context = "a goal";
+    problem.goal = expect_bool(decl.goals[0], scope, "a goal").id;
+    problem.goal_text = syntax::expr_text(decl.goals[0]);
+}
+
+// X2: a trigger fires once each time its condition becomes true, so the trap is a condition
+// that, once true, can never become false again: it then fires at most once, however often the
+// situation would seem to call for it again. Seen statically when no action of either agent
+// writes an attribute the condition reads, or when the condition is a bare `bool` attribute
+// (or its negation) that every action only ever sets to the value making the condition true.
 void Checker::warn_triggers() {
-    // What each action writes, and what each task can lead to writing through any method at
-    // any depth, computed once for all triggers: per component of the task-call graph, in an
-    // order where every component comes after those it calls. Attribute sets are bit sets.
-    const auto& tasks = ir_->tasks;
-    const std::size_t words = (ir_->attributes.size() + 63) / 64;
-    using Bits = std::vector<std::uint64_t>;
-    auto set_bit = [](Bits& bits, ir::AttrId a) { bits[static_cast<std::size_t>(a) / 64] |= std::uint64_t{1} << (a % 64); };
-    auto has_bit = [](const Bits& bits, ir::AttrId a) { return (bits[static_cast<std::size_t>(a) / 64] >> (a % 64)) & 1; };
-    auto merge = [](Bits& into, const Bits& from) {
-        for (std::size_t w = 0; w < into.size(); ++w) into[w] |= from[w];
-    };
-    std::vector<Bits> action_writes(ir_->actions.size(), Bits(words, 0));
-    for (std::size_t a = 0; a < ir_->actions.size(); ++a) {
-        std::vector<std::int32_t> effects(ir_->actions[a].effects.begin(), ir_->actions[a].effects.end());
+    // Per attribute: written at all, and the constant values written (-1: a non-constant value,
+    // a `+=`/`-=`, or several different values).
+    std::vector<bool> written(ir_->attributes.size(), false);
+    std::vector<ir::Value> only_value(ir_->attributes.size(), -2);  // -2: none yet
+    for (const auto& action : ir_->actions) {
+        std::vector<std::int32_t> effects(action.effects.begin(), action.effects.end());
         while (!effects.empty()) {
             const ir::Effect& e = ir_->effects[static_cast<std::size_t>(effects.back())];
             effects.pop_back();
             if (e.kind == ir::Effect::Kind::if_else || e.kind == ir::Effect::Kind::forall) {
                 effects.insert(effects.end(), e.then_effects.begin(), e.then_effects.end());
                 effects.insert(effects.end(), e.else_effects.begin(), e.else_effects.end());
-            } else {
-                set_bit(action_writes[a], e.attribute);
+                continue;
             }
+            const auto a = static_cast<std::size_t>(e.attribute);
+            written[a] = true;
+            const ir::Expr* value = e.value == ir::no_expr ? nullptr : &ir_->exprs[static_cast<std::size_t>(e.value)];
+            const ir::Value v = e.kind == ir::Effect::Kind::assign && value && value->op == ir::Expr::Op::constant ? value->value : -1;
+            only_value[a] = only_value[a] == -2 || only_value[a] == v ? v : -1;
         }
     }
-    std::vector<std::vector<std::int32_t>> calls(tasks.size());
-    for (std::size_t t = 0; t < tasks.size(); ++t)
-        for (const auto& m : tasks[t].methods)
-            for (const auto& st : m.body)
-                if (!st.is_action) calls[t].push_back(st.target);
-    const Components components = strongly_connected_components(calls);
-    std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(components.count));
-    for (std::size_t t = 0; t < tasks.size(); ++t) members[static_cast<std::size_t>(components.of[t])].push_back(static_cast<std::int32_t>(t));
-    std::vector<Bits> component_writes(static_cast<std::size_t>(components.count), Bits(words, 0));
-    for (std::size_t c = 0; c < members.size(); ++c) {
-        Bits& writes = component_writes[c];
-        for (const std::int32_t t : members[c])
-            for (const auto& m : tasks[static_cast<std::size_t>(t)].methods)
-                for (const auto& st : m.body) {
-                    if (st.is_action) merge(writes, action_writes[static_cast<std::size_t>(st.target)]);
-                    else if (static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)]) != c)
-                        merge(writes, component_writes[static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)])]);
-                }
-    }
-
     std::size_t k = 0;
     for (const auto& decl : module_.decls) {
         const auto* trig = std::get_if<syntax::TriggerDecl>(&decl.body);
         if (!trig) continue;
         const ir::Trigger& t = ir_->triggers[k++];
+        if (t.condition == ir::no_expr) continue;
         std::set<ir::AttrId> read;
         std::vector<ir::ExprId> work{t.condition};
         while (!work.empty()) {
@@ -2095,13 +2192,28 @@ void Checker::warn_triggers() {
             if (e.op == ir::Expr::Op::read_indexed) read.insert(static_cast<ir::AttrId>(e.value));
             for (std::int32_t c = 0; c < e.child_count; ++c) work.push_back(ir_->expr_children[static_cast<std::size_t>(e.first_child + c)]);
         }
-        Bits written(words, 0);
-        for (const auto& st : t.body)
-            merge(written, st.is_action ? action_writes[static_cast<std::size_t>(st.target)]
-                                        : component_writes[static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)])]);
-        bool can_stop = std::any_of(read.begin(), read.end(), [&](ir::AttrId a) { return has_bit(written, a) != 0; });
-        if (!can_stop)
-            report(Severity::warning, "W0004", "trigger `" + trig->name.text + "` can fire forever: nothing it does changes what its condition reads",
+        if (read.empty()) continue;  // a constant condition: nothing to say beyond the obvious
+        std::string why;
+        const bool none_written = std::none_of(read.begin(), read.end(), [&](ir::AttrId a) { return written[static_cast<std::size_t>(a)]; });
+        if (none_written) {
+            why = "no action changes what it reads";
+        } else {
+            // `a` or `not a` for a bool attribute only ever set to the value that makes it true.
+            const ir::Expr* cond = &ir_->exprs[static_cast<std::size_t>(t.condition)];
+            bool wanted = true;
+            if (cond->op == ir::Expr::Op::logical_not) {
+                wanted = false;
+                cond = &ir_->exprs[static_cast<std::size_t>(ir_->expr_children[static_cast<std::size_t>(cond->first_child)])];
+            }
+            if (cond->op == ir::Expr::Op::read) {
+                const auto a = static_cast<std::size_t>(ir_->instances[static_cast<std::size_t>(cond->value)].attribute);
+                if (ir_->attributes[a].type.is_bool() && only_value[a] == (wanted ? 1 : 0))
+                    why = std::string("every action sets `") + ir_->attributes[a].name + "` to " + (wanted ? "true" : "false") + " only";
+            }
+        }
+        if (!why.empty())
+            report(Severity::warning, "W0004", "the condition of trigger `" + trig->name.text +
+                       "` can never become false again once true (" + why + "): it fires at most once",
                    trig->name.span);
     }
 }

@@ -168,6 +168,7 @@ std::string dump(const Domain& d) {
         const Attribute& a = d.attributes[static_cast<std::size_t>(inst.attribute)];
         out << "  [" << i << "] " << inst.text << " : " << type_text(a.type) << " " << observability_text(a.observability);
         if (inst.location != no_expr) out << " at " << ep.print(inst.location);
+        if (a.refutable) out << " refutable";
         out << (d.channel.exists && d.channel.about_instance[i] ? "" : " (not communicable)") << "\n";
     }
     out << "position attribute: " << d.attributes[static_cast<std::size_t>(d.position_attribute)].name << "\n";
@@ -228,7 +229,8 @@ std::string dump(const Domain& d) {
     out << "actions:\n";
     for (std::size_t i = 0; i < d.actions.size(); ++i) {
         const Action& a = d.actions[i];
-        out << "  [" << i << "] " << role_name[a.agent] << " " << a.name << print_params(a.params) << " cost " << a.cost << "\n";
+        out << "  [" << i << "] " << role_name[a.agent] << " " << a.name << print_params(a.params) << " cost "
+            << (a.cost_expr != no_expr ? ep.print(a.cost_expr) : std::to_string(a.cost)) << "\n";
         out << "      pre " << ep.print(a.pre) << "\n";
         if (a.done != no_expr) out << "      done " << ep.print(a.done) << "\n";
         effect_lines.clear();
@@ -241,7 +243,7 @@ std::string dump(const Domain& d) {
         out << "  [" << i << "] " << role_name[t.agent] << " " << t.name << print_params(t.params) << "\n";
         if (t.done != no_expr) out << "      done " << ep.print(t.done) << "\n";
         for (const Method& m : t.methods)
-            out << "      method " << m.name << " when " << ep.print(m.guard) << " " << print_body(m.body) << "\n";
+            out << "      method " << m.name << (m.weight != 1 ? " weight " + std::to_string(m.weight) : std::string()) << " when " << ep.print(m.guard) << " " << print_body(m.body) << "\n";
     }
     if (!d.triggers.empty()) out << "triggers:\n";
     for (const Trigger& t : d.triggers)
@@ -271,6 +273,7 @@ std::string dump(const Domain& d) {
                 out << ")";
             }
         }
+        if (p.goal != no_expr) out << "\n    goal " << ep.print(p.goal);
         out << "\n";
     }
     for (const Sweep& s : d.sweeps) {

@@ -71,6 +71,9 @@ struct Attribute {
     std::vector<Param> params;
     Type type;
     Observability observability = Observability::hidden;
+    // X4: `refutable` (observable or position attributes only): situation assessment also
+    // corrects a belief that places the instance where the human stands while it is not there.
+    bool refutable = false;
     InstanceId first_instance = 0;  // instances are first_instance + mixed-radix index of args
     std::int32_t instance_count = 1;
     // For each parameter: ConstId -> position in that parameter's domain, or -1 (size = #consts).
@@ -145,11 +148,15 @@ struct Action {
     ExprId pre = no_expr;         // no_expr: true
     ExprId done = no_expr;        // no_expr: never done
     std::vector<std::int32_t> effects;  // top-level effects, indices into Domain::effects
-    std::int64_t cost = 1;
+    std::int64_t cost = 1;        // a constant cost (when cost_expr is no_expr)
+    // X6: `cost EXPR;` that is not a constant: evaluated in the actor's state before the action,
+    // parameters bound; a negative value at run time is an ERROR.
+    ExprId cost_expr = no_expr;
 };
 
 struct Method {
     std::string name;
+    std::int64_t weight = 1;  // X5: `weight N` (>= 1), the human's relative preference
     ExprId guard = no_expr;  // no_expr: always applicable
     std::vector<Subtask> body;
 };
@@ -198,6 +205,9 @@ struct Problem {
     std::vector<std::pair<InstanceId, Value>> human_belief;
     std::vector<GroundCall> agenda[2];
     int first = robot;
+    // X3: `goal EXPR;`, evaluated in the truth when both agendas are empty (no_expr: true).
+    ExprId goal = no_expr;
+    std::string goal_text;  // as written, for messages
 };
 
 struct Dimension {
@@ -233,7 +243,7 @@ struct Domain {
 
     std::vector<Action> actions;
     std::vector<Task> tasks;
-    std::vector<Trigger> triggers;  // in declaration order; per agent, the first that holds fires
+    std::vector<Trigger> triggers;  // in declaration order (X2: each fires on its condition's rising edge)
     std::vector<ExternFunction> functions;
     Channel channel;  // robot -> human
     std::int64_t wait_cost[2] = {0, 2};

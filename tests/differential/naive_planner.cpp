@@ -4,6 +4,7 @@
 #include "planner/evaluator.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 namespace differential {
@@ -51,9 +52,10 @@ struct State {
     std::vector<Call> agenda[2];
     int turn = 0;
     int inactive[2] = {0, 0};  // trailing WAIT/IDLE steps, at most 2 counted
+    std::vector<bool> armed;   // X2: per trigger
     bool operator==(const State& o) const {
         return truth == o.truth && belief == o.belief && agenda[0] == o.agenda[0] && agenda[1] == o.agenda[1] &&
-               turn == o.turn && inactive[0] == o.inactive[0] && inactive[1] == o.inactive[1];
+               turn == o.turn && inactive[0] == o.inactive[0] && inactive[1] == o.inactive[1] && armed == o.armed;
     }
 };
 
@@ -63,6 +65,7 @@ struct Alternative {
     Kind kind = Kind::empty;
     std::vector<Call> list;      // the agenda as refined
     std::vector<Call> expansion;  // the first call and the rest of the expansion it came from
+    std::int64_t weight = 1;      // X5: the product of the applied methods' weights
 };
 
 struct OutOfBudget {};
@@ -90,15 +93,15 @@ public:
         for (int agent : {0, 1})
             for (const auto& call : p_.agenda[agent]) start.agenda[agent].push_back(Call{call.is_action, call.target, call.args});
         start.turn = p_.first;
+        start.armed.assign(d_.triggers.size(), true);
         Node root;
         try {
             bool error = false;
-            if (observed_) {
-                try {
-                    assess(start.truth, start.belief);
-                } catch (const hatp::RuntimeError&) {
-                    error = true;
-                }
+            try {
+                if (observed_) assess(start.truth, start.belief);
+                check_triggers(start);  // X2: once before the first step
+            } catch (const hatp::RuntimeError&) {
+                error = true;
             }
             root = error ? leaf_failure(FailureKind::error) : search(start);
         } catch (const OutOfBudget&) {
@@ -155,13 +158,25 @@ private:
     };
 
     void refine_from(int agent, const std::vector<Value>& s, std::vector<Call> list, std::size_t produced,
-                     std::vector<InProgress> ancestors, int expansions, bool other_empty, std::vector<Alternative>& out) {
+                     std::vector<InProgress> ancestors, int expansions, bool other_empty, std::vector<Alternative>& out,
+                     std::int64_t weight = 1) {
+        const std::size_t first_out = out.size();
+        refine_unweighted(agent, s, std::move(list), produced, std::move(ancestors), expansions, other_empty, out, weight);
+        for (std::size_t k = first_out; k < out.size(); ++k)
+            if (out[k].weight == 0) out[k].weight = weight;
+    }
+
+    // Alternatives are pushed with weight 0 meaning "this call's weight"; a method's recursion
+    // passes its own product down.
+    void refine_unweighted(int agent, const std::vector<Value>& s, std::vector<Call> list, std::size_t produced,
+                           std::vector<InProgress> ancestors, int expansions, bool other_empty,
+                           std::vector<Alternative>& out, std::int64_t weight) {
         const auto part = [&](const std::vector<Call>& l, std::size_t n) {
             return std::vector<Call>(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(std::max<std::size_t>(n, 1)));
         };
         for (;;) {
             if (list.empty()) {
-                out.push_back(Alternative{other_empty ? Kind::both_empty : Kind::empty, {}, {}});
+                out.push_back(Alternative{other_empty ? Kind::both_empty : Kind::empty, {}, {}, 0});
                 return;
             }
             while (!ancestors.empty() && list.size() <= ancestors.back().rest_length) ancestors.pop_back();
@@ -175,7 +190,7 @@ private:
                         if (produced > 0) --produced;
                         continue;
                     }
-                    out.push_back(Alternative{Kind::action, list, part(list, produced)});
+                    out.push_back(Alternative{Kind::action, list, part(list, produced), 0});
                     return;
                 }
                 const auto& task = d_.tasks[static_cast<std::size_t>(front.target)];
@@ -186,11 +201,11 @@ private:
                 }
                 for (const auto& a : ancestors)
                     if (a.task == front) {
-                        out.push_back(Alternative{Kind::error, list, part(list, produced)});
+                        out.push_back(Alternative{Kind::error, list, part(list, produced), 0});
                         return;
                     }
                 if (expansions >= 10000) {
-                    out.push_back(Alternative{Kind::error, list, part(list, produced)});
+                    out.push_back(Alternative{Kind::error, list, part(list, produced), 0});
                     return;
                 }
                 const std::vector<Call> rest(list.begin() + 1, list.end());
@@ -203,7 +218,7 @@ private:
                         body = body_calls(method.body, s, agent);
                     } catch (const hatp::RuntimeError&) {
                         any = true;
-                        out.push_back(Alternative{Kind::error, list, part(list, produced)});
+                        out.push_back(Alternative{Kind::error, list, part(list, produced), 0});
                         continue;
                     }
                     any = true;
@@ -213,12 +228,12 @@ private:
                     if (!body.empty()) next_ancestors.push_back(InProgress{front, rest.size()});
                     const std::size_t next_produced = body.size() + (produced > 0 ? produced - 1 : 0);
                     refine_from(agent, s, std::move(next), next_produced, std::move(next_ancestors), expansions + 1,
-                                other_empty, out);
+                                other_empty, out, weight * method.weight);
                 }
-                if (!any) out.push_back(Alternative{Kind::no_method, list, part(list, produced)});
+                if (!any) out.push_back(Alternative{Kind::no_method, list, part(list, produced), 0});
                 return;
             } catch (const hatp::RuntimeError&) {
-                out.push_back(Alternative{Kind::error, list, part(list, produced)});
+                out.push_back(Alternative{Kind::error, list, part(list, produced), 0});
                 return;
             }
         }
@@ -250,6 +265,7 @@ private:
         const bool in_w = holds(action.pre, w, action.agent);
         if (in_b != in_w) return true;
         if (!in_b) return false;
+        if (action.cost_expr != ir::no_expr && cost_of(call, b) != cost_of(call, w)) return true;
         return apply(call, b, w) != apply(call, w, w) || apply(call, b, b) != apply(call, w, b);
     }
 
@@ -310,24 +326,64 @@ private:
         return text + ")";
     }
 
+    // X6: an action's cost in the actor's state.
+    std::int64_t cost_of(const Call& call, const std::vector<Value>& s) {
+        const auto& action = d_.actions[static_cast<std::size_t>(call.target)];
+        if (action.cost_expr == ir::no_expr) return action.cost;
+        bind(call);
+        const Value cost = eval_.eval(action.cost_expr, s.data(), slots_.data(), self_of(action.agent));
+        if (cost < 0) throw hatp::RuntimeError{"negative cost"};
+        return cost;
+    }
+
     // ---- §4
+    // Where instance i is according to state s (nullopt: not observable).
+    std::optional<Value> where_in(std::size_t i, const std::vector<Value>& s) {
+        const auto& instance = d_.instances[i];
+        const auto& attribute = d_.attributes[static_cast<std::size_t>(instance.attribute)];
+        Value where = 0;
+        if (attribute.observability == ir::Observability::position) {
+            where = s[i];
+        } else if (attribute.observability == ir::Observability::observable && instance.location != ir::no_expr) {
+            std::copy(instance.args.begin(), instance.args.end(), slots_.begin());
+            where = eval_.eval(instance.location, s.data(), slots_.data(), self_of(0));
+        } else {
+            return std::nullopt;
+        }
+        for (int agent : {0, 1})
+            if (where == d_.agent_constant[agent]) where = s[static_cast<std::size_t>(d_.position_instance[agent])];
+        return where;
+    }
+
     void assess(const std::vector<Value>& w, std::vector<Value>& b) {
         const Value here = w[static_cast<std::size_t>(d_.position_instance[1])];
+        const std::vector<Value> before = b;  // X4: both rules read the belief before the assessment
         for (std::size_t i = 0; i < d_.instances.size(); ++i) {
-            const auto& instance = d_.instances[i];
-            const auto& attribute = d_.attributes[static_cast<std::size_t>(instance.attribute)];
-            Value where = 0;
-            if (attribute.observability == ir::Observability::position) {
-                where = w[i];
-            } else if (attribute.observability == ir::Observability::observable && instance.location != ir::no_expr) {
-                std::copy(instance.args.begin(), instance.args.end(), slots_.begin());
-                where = eval_.eval(instance.location, w.data(), slots_.data(), self_of(0));
-                for (int agent : {0, 1})
-                    if (where == d_.agent_constant[agent]) where = w[static_cast<std::size_t>(d_.position_instance[agent])];
-            } else {
-                continue;
+            const auto where = where_in(i, w);
+            if (!where) continue;
+            const bool refutable = d_.attributes[static_cast<std::size_t>(d_.instances[i].attribute)].refutable;
+            if (*where == here || (refutable && *where_in(i, before) == here)) b[i] = w[i];
+        }
+    }
+
+    // X2: rising edges; all firing triggers' subtasks, in declaration order, in front.
+    void check_triggers(State& next) {
+        for (int agent : {0, 1}) {
+            const auto& view = agent == 0 ? next.truth : next.belief;
+            std::vector<Call> queued;
+            for (std::size_t t = 0; t < d_.triggers.size(); ++t) {
+                const auto& trigger = d_.triggers[t];
+                if (trigger.agent != agent) continue;
+                const bool now = holds(trigger.condition, view, agent);
+                if (next.armed[t] && now) {
+                    next.armed[t] = false;
+                    auto calls = body_calls(trigger.body, view, agent);
+                    queued.insert(queued.end(), calls.begin(), calls.end());
+                } else if (!next.armed[t] && !now) {
+                    next.armed[t] = true;
+                }
             }
-            if (where == here) b[i] = w[i];
+            next.agenda[agent].insert(next.agenda[agent].begin(), queued.begin(), queued.end());
         }
     }
 
@@ -342,6 +398,7 @@ private:
         enum class End { state, success, failure } end = End::state;
         FailureKind failure = FailureKind::error;
         State next;
+        std::int64_t weight = 1;
     };
 
     Node leaf_failure(FailureKind kind) {
@@ -355,15 +412,7 @@ private:
     void after_step(Branch& branch, State next, int actor, bool inactive) {
         next.inactive[actor] = inactive ? std::min(next.inactive[actor] + 1, 2) : 0;
         try {
-            for (int agent : {0, 1}) {
-                const auto& view = agent == 0 ? next.truth : next.belief;
-                for (const auto& trigger : d_.triggers) {
-                    if (trigger.agent != agent || !holds(trigger.condition, view, agent)) continue;
-                    auto calls = body_calls(trigger.body, view, agent);
-                    next.agenda[agent].insert(next.agenda[agent].begin(), calls.begin(), calls.end());
-                    break;
-                }
-            }
+            check_triggers(next);
         } catch (const hatp::RuntimeError&) {
             branch.end = Branch::End::failure;
             branch.failure = FailureKind::error;
@@ -388,11 +437,22 @@ private:
         branch.cost = branch.cost.plus(Fraction{cost, 1});
     }
 
+    // X3: success only when the goal holds in the truth.
+    void both_empty(Branch& branch, const State& s) {
+        branch.end = Branch::End::success;
+        if (p_.goal == ir::no_expr) return;
+        try {
+            if (!holds(p_.goal, s.truth, 0)) fail(branch, FailureKind::goal);
+        } catch (const hatp::RuntimeError&) {
+            fail(branch, FailureKind::error);
+        }
+    }
+
     Branch human_branch(const State& s, const Alternative& alt) {
         Branch branch;
         State next = s;
         switch (alt.kind) {
-        case Kind::both_empty: branch.end = Branch::End::success; return branch;
+        case Kind::both_empty: both_empty(branch, s); return branch;
         case Kind::error: fail(branch, FailureKind::error); return branch;
         case Kind::empty:  // the agenda is what the refinement left: nothing
             add_step(branch, "H:IDLE", d_.idle_cost[1]);
@@ -408,6 +468,7 @@ private:
         }
         const Call& a = alt.list.front();
         const auto& action = d_.actions[static_cast<std::size_t>(a.target)];
+        std::int64_t cost = 0;
         try {
             bind(a);
             if (!holds(action.pre, s.belief, 1)) {
@@ -421,6 +482,7 @@ private:
                 fail(branch, FailureKind::na);
                 return branch;
             }
+            cost = cost_of(a, s.belief);
             next.belief = apply(a, s.belief, s.belief);
             next.truth = apply(a, s.truth, s.truth);
             if (observed_) assess(next.truth, next.belief);
@@ -428,7 +490,7 @@ private:
             fail(branch, FailureKind::error);
             return branch;
         }
-        add_step(branch, "H:" + name_of(a), action.cost);
+        add_step(branch, "H:" + name_of(a), cost);
         next.agenda[1].assign(alt.list.begin() + 1, alt.list.end());
         after_step(branch, next, 1, false);
         return branch;
@@ -438,7 +500,7 @@ private:
         Branch branch;
         State next = s;
         switch (alt.kind) {
-        case Kind::both_empty: branch.end = Branch::End::success; return branch;
+        case Kind::both_empty: both_empty(branch, s); return branch;
         case Kind::error: fail(branch, FailureKind::error); return branch;
         case Kind::empty:  // the agenda is what the refinement left: nothing
             add_step(branch, "R:IDLE", d_.idle_cost[0]);
@@ -454,6 +516,7 @@ private:
         }
         const Call& a = alt.list.front();
         const auto& action = d_.actions[static_cast<std::size_t>(a.target)];
+        std::int64_t cost = 0;
         try {
             if (observed_ && effects_differ(a, next.truth, next.belief)) {
                 const auto set = smallest_alignment(next.truth, next.belief, [&](const std::vector<Value>& aligned) {
@@ -479,9 +542,15 @@ private:
                 fail(branch, FailureKind::na);
                 return branch;
             }
+            cost = cost_of(a, next.truth);
             const auto truth = apply(a, next.truth, next.truth);
-            const auto belief = apply(a, next.belief, next.belief);
+            auto belief = apply(a, next.belief, next.belief);
             next.truth = truth;
+            if (observed_)  // X1: watching never reveals a hidden instance
+                for (std::size_t i = 0; i < belief.size(); ++i)
+                    if (d_.attributes[static_cast<std::size_t>(d_.instances[i].attribute)].observability ==
+                        ir::Observability::hidden)
+                        belief[i] = next.belief[i];
             if (!observed_ || copresent(next.truth)) next.belief = belief;
             if (observed_) assess(next.truth, next.belief);
         } catch (const hatp::RuntimeError&) {
@@ -490,7 +559,7 @@ private:
             fail(branch, FailureKind::error);
             return branch;
         }
-        add_step(branch, "R:" + name_of(a), action.cost);
+        add_step(branch, "R:" + name_of(a), cost);
         next.agenda[0].assign(alt.list.begin() + 1, alt.list.end());
         after_step(branch, next, 0, false);
         return branch;
@@ -537,7 +606,10 @@ private:
                         rb = refine(1, here.belief, here.agenda[1], here.agenda[0].empty());
                     }
                 }
-                for (const auto& alt : rb) branches.push_back(human_branch(here, alt));
+                for (const auto& alt : rb) {
+                    branches.push_back(human_branch(here, alt));
+                    branches.back().weight = alt.weight;
+                }
             } else {
                 for (const auto& alt : refine(0, here.truth, here.agenda[0], here.agenda[1].empty()))
                     branches.push_back(robot_branch(here, alt));
@@ -547,6 +619,7 @@ private:
         }
 
         std::vector<Node> children;
+        std::vector<std::int64_t> weights;
         std::vector<bool> failed_at_once;
         for (auto& branch : branches) {
             Node child;
@@ -565,6 +638,7 @@ private:
             }
             children.push_back(prefixed(branch.steps, branch.cost, std::move(child)));
             failed_at_once.push_back(at_once);
+            weights.push_back(branch.weight);
         }
 
         Node node;
@@ -582,11 +656,13 @@ private:
         } else {
             node.solved = true;
             Fraction sum;
-            for (const auto& child : children) {
-                sum = sum.plus(child.value);
-                node.solved = node.solved && child.solved;
+            Fraction::Int total = 0;
+            for (std::size_t k = 0; k < children.size(); ++k) {
+                sum = sum.plus(Fraction::make(children[k].value.num * weights[k], children[k].value.den));
+                total += weights[k];
+                node.solved = node.solved && children[k].solved;
             }
-            node.value = Fraction::make(sum.num, sum.den * static_cast<Fraction::Int>(children.size()));
+            node.value = Fraction::make(sum.num, sum.den * total);
         }
         if (children.size() > 1) {
             // Every child's branches, except at a solved robot choice (the selected child's).

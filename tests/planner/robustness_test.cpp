@@ -16,12 +16,14 @@ hatp::Policy plan_with(const std::string& text, const std::string& problem, std:
     return load(text)->plan(problem, options);
 }
 
-// A trigger that always fires and adds two calls for each one the robot performs: the agenda
-// grows for ever and no state repeats.
+// A trigger that rises every other step and adds three calls each time (X2: it fires once per
+// rise of its condition, and each `ping()` flips the condition): the agenda grows for ever and
+// no state repeats.
 const std::string ever_growing = R"(
-    action ping() by robot { }
+    attribute flag : bool inferable = true;
+    action ping() by robot { effect flag = not flag; }
     action read() by human { }
-    trigger again by robot when true { ping(); ping(); }
+    trigger again by robot when flag { ping(); ping(); ping(); }
     problem p {
       init { at(robot) = here; at(human) = here; }
       agenda human { read(); }

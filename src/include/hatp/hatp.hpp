@@ -134,6 +134,9 @@ struct PolicyNode {
     double value = 0;  // cost of the steps of this node plus the value of what follows
     double choice_value = 0;  // a choice: its own value, what follows the steps (each converted from the exact value)
     std::optional<Metrics> metrics;  // 2023 rules only: the metrics of the branch(es) through this node
+    // X5: as a child of a human choice, the product of the weights of the methods that produced
+    // this alternative (the choice's value is the weighted mean of its children's); 1 elsewhere.
+    std::uint64_t weight = 1;
 };
 
 struct PlanStats {
