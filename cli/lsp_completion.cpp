@@ -194,7 +194,7 @@ private:
         } else if (block == "method" || block == "trigger" || block == "agenda") {
             subtasks();
         } else if (block == "problem") {
-            items_.keywords({"init", "belief", "agenda", "first"});
+            items_.keywords({"init", "belief", "agenda", "first", "goal"});
         } else if (block == "init" || block == "belief") {
             items_.symbols({"attribute"});
         } else if (block == "effect" || block == "if" || block == "else" || block == "forall") {
@@ -218,6 +218,11 @@ private:
             return;  // a new name is being written
         }
         if (last == "observable" || last == "inferable") return items_.keywords({"at", "position"});
+        // X4: `refutable` after `observable position` or `observable at LOCATION`.
+        if (first == "attribute" && context_.statement_has("observable") && !context_.statement_has("refutable")) {
+            if (last == "position") return items_.keyword("refutable");
+            if (context_.statement_has("at") && last != "at") items_.keyword("refutable");
+        }
         if (last == "by" || (declares && context_.paren_depth == 0 && context_.statement_has("by") &&
                              !context_.statement_has("when") && last == ","))
             return agents();
@@ -240,7 +245,11 @@ private:
             if (first == "object") return items_.symbols({"type"});
             return types();
         }
-        if (first == "method" && last != "when" && !context_.statement_has("when")) return items_.keyword("when");
+        if (first == "method" && last != "when" && last != "weight" && !context_.statement_has("when")) {
+            // X5: `method NAME [weight N] [when EXPR]`.
+            if (size == 2) return items_.keywords({"weight", "when"});
+            return items_.keyword("when");
+        }
         if ((context_.innermost() == "method" || context_.innermost() == "trigger" ||
              context_.innermost() == "agenda") && context_.paren_depth == 0)
             return;  // after a subtask's name: only `(` fits

@@ -4,6 +4,8 @@
 #include "lsp_completion.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <string_view>
 #include <utility>
 
 namespace hatp::lsp {
@@ -251,9 +253,41 @@ std::optional<Span> Document::name_span_at(std::uint32_t offset) const {
     return std::nullopt;
 }
 
+namespace {
+
+// What the modelling clauses mean, for a hover over their word (extensions X3–X6).
+const char* clause_markdown(std::string_view word) {
+    if (word == "goal")
+        return "```hatp\ngoal EXPR;\n```\n\nIn a problem: a `bool` over the ground truth. A branch succeeds when "
+               "both agendas are done *and* the goal holds; otherwise it fails with `GOAL`.";
+    if (word == "refutable")
+        return "```hatp\nobservable at EXPR refutable\n```\n\nA human who stands where its belief puts this "
+               "instance, and does not find it there, learns its true value.";
+    if (word == "weight")
+        return "```hatp\nmethod NAME weight N\n```\n\nHow much likelier the human is to choose this method than one "
+               "of weight 1 (the default): a human choice is worth the weighted mean of its alternatives.";
+    if (word == "cost")
+        return "```hatp\ncost EXPR;\n```\n\nIn an action: an `int` expression evaluated in the actor's own state "
+               "before the action (default 1); a negative value ends the branch with `ERROR`.";
+    return nullptr;
+}
+
+bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
+
+} // namespace
+
 Json Document::hover(std::uint32_t offset) const {
     const auto symbol = symbol_at(offset);
-    if (!symbol) return nullptr;
+    if (!symbol) {
+        // A modelling clause's word (not a declared name: it can be one elsewhere).
+        std::uint32_t begin = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
+        std::uint32_t end = begin;
+        while (begin > 0 && word_char(text_[begin - 1])) --begin;
+        while (end < text_.size() && word_char(text_[end])) ++end;
+        const char* markdown = clause_markdown(std::string_view(text_).substr(begin, end - begin));
+        if (!markdown) return nullptr;
+        return Json{{"contents", {{"kind", "markdown"}, {"value", markdown}}}, {"range", range_of(Span{begin, end})}};
+    }
     return Json{{"contents", {{"kind", "markdown"}, {"value", symbol_markdown(analysis_.symbols[*symbol])}}},
                 {"range", range_of(*name_span_at(offset))}};
 }

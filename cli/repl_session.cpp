@@ -274,6 +274,9 @@ std::string Session::cmd_options() {
         text += fmt::format("  the robot first communicates: {}  [cost {}]\n", options.communication->text(),
                             options.communication->cost);
     if (options.failure) return text + fmt::format("  no alternative: {}\n", failure_text(*options.failure));
+    // X5: the human's alternatives' weights, when some weighs more than 1.
+    const bool weighted = std::any_of(options.alternatives.begin(), options.alternatives.end(),
+                                      [](const StepperAlternative& a) { return a.weight != 1; });
     for (std::size_t k = 0; k < options.alternatives.size(); ++k) {
         const StepperAlternative& a = options.alternatives[k];
         std::string end = a.ends_in_success ? ", then success"
@@ -281,8 +284,9 @@ std::string Session::cmd_options() {
                                             : std::string();
         // Under the 2023 rules the metrics are what the robot compares (planning.md §11).
         const std::string metrics = a.metrics ? ", metrics " + metrics_text(*a.metrics) : std::string();
-        text += fmt::format("{} {}  {}  (value {}{}, {}{})\n", options.chosen == k ? '*' : ' ', k + 1,
-                            steps_text(a.steps), a.value, metrics, a.solved ? "solved" : "not solved", end);
+        const std::string weight = weighted ? fmt::format(", weight {}", a.weight) : std::string();
+        text += fmt::format("{} {}  {}  (value {}{}{}, {}{})\n", options.chosen == k ? '*' : ' ', k + 1,
+                            steps_text(a.steps), a.value, weight, metrics, a.solved ? "solved" : "not solved", end);
     }
     return text;
 }

@@ -62,6 +62,7 @@ void bind_stepper(py::module_& m) {
         .def_readonly("failure", &StepperAlternative::failure, "The branch ends right after it in this Failure, else None.")
         .def_readonly("solved", &StepperAlternative::solved, "The policy through this alternative is solved.")
         .def_readonly("value", &StepperAlternative::value, "Its cost (expected over later human choices).")
+        .def_readonly("weight", &StepperAlternative::weight, "At a human turn: its weight (the product of its methods' weights); 1 at a robot turn.")
         .def_property_readonly("text", [](const StepperAlternative& a) {
             std::string text;
             for (const Step& s : a.steps) text += (text.empty() ? "" : " ") + s.text();

@@ -281,6 +281,9 @@ class StepperAlternative:
     @property
     def value(self) -> float: ...
     @property
+    def weight(self) -> int:
+        """At a human turn: its weight (the product of its methods' weights); 1 at a robot turn."""
+    @property
     def text(self) -> str: ...
 
 

@@ -29,7 +29,7 @@ const std::vector<std::string>& keywords() {
         "observable", "inferable", "hidden", "action", "task", "method", "trigger", "by", "when", "pre", "done",
         "effect", "cost", "if", "else", "and", "or", "not", "true", "false", "bool", "int", "self", "problem",
         "init", "belief", "agenda", "first", "sweep", "of", "vary", "communicate", "about", "extern", "function",
-        "exists", "forall", "at", "position", "wait", "idle", "delay"};
+        "exists", "forall", "at", "position", "wait", "idle", "delay", "goal", "refutable", "weight"};
     return words;
 }
 

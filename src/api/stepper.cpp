@@ -291,6 +291,7 @@ StepperOptions Stepper::options() {
         a.solved = alternative.solved;
         a.value = alternative.value;
         a.metrics = alternative.metrics;
+        if (turn->actor == ir::human) a.weight = static_cast<std::uint64_t>(alternative.weight);  // robots ignore weights
         out.alternatives.push_back(std::move(a));
     }
     if (turn->actor == ir::robot && turn->choice != ChoiceKind::human) out.chosen = impl_->default_alternative();

@@ -388,8 +388,9 @@ bool has_2023_results(const SweepResult& result, std::size_t model_index) {
 const std::vector<std::string>& failure_kinds() {
     static const std::vector<std::string> kinds = [] {
         std::vector<std::string> names;
-        for (FailureKind kind : {FailureKind::na, FailureKind::idl, FailureKind::unresolved, FailureKind::loop,
-                                 FailureKind::error, FailureKind::limit})
+        // X3: GOAL beside NA and IDL (the agendas are done, but the goal does not hold).
+        for (FailureKind kind : {FailureKind::na, FailureKind::idl, FailureKind::goal, FailureKind::unresolved,
+                                 FailureKind::loop, FailureKind::error, FailureKind::limit})
             names.emplace_back(to_string(kind));
         return names;
     }();

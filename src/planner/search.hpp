@@ -50,6 +50,7 @@ public:
         double value = 0;
         std::optional<Metrics> metrics;  // 2023 rules: from the explored state
         bool delaying = false;           // 2023 rules with delay: the state it leads to is delaying (§9.4 D4)
+        std::int64_t weight = 1;         // X5: the edge's weight (meaningful at a human turn)
     };
     struct ExploreTurn {
         int actor = 0;

@@ -2,6 +2,8 @@
 // lowered to IR.
 #include "semantics/checker.hpp"
 
+#include "parser/expr_text.hpp"
+
 #include "semantics/limits.hpp"
 
 #include <algorithm>
@@ -181,6 +183,7 @@ void Checker::lower_actions() {
                                                                      (decl.params[k].type.alternatives.empty() ? "?" : decl.params[k].type.alternatives[0].text);
         detail += ") by";
         for (std::size_t k = 0; k < decl.agents.size(); ++k) detail += (k ? ", " : " ") + decl.agents[k].text;
+        if (decl.cost_expression) detail += ", cost " + syntax::expr_text(*decl.cost_expression);  // X6
         index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
         bool first_role = true;
         for (int role : roles) {
@@ -262,7 +265,10 @@ void Checker::lower_tasks() {
         for (auto& m : task->methods) {
             if (!method_names.insert(m.name.text).second)
                 error("E0205", "duplicate method `" + m.name.text + "` in task `" + task->name.text + "`", m.name.span);
-            add_symbol(SymbolKind::method, m.name, m.span, "method " + m.name.text + " of task " + task->name.text, m.doc);
+            add_symbol(SymbolKind::method, m.name, m.span,
+                       "method " + m.name.text + (m.weight ? " weight " + std::to_string(m.weight->value) : std::string()) +
+                           " of task " + task->name.text,
+                       m.doc);
             symbol_used_.back() = true;
         }
         bool first_role = true;

@@ -3,6 +3,8 @@
 // names.
 #include "semantics/checker.hpp"
 
+#include "parser/expr_text.hpp"
+
 #include "semantics/limits.hpp"
 
 #include <algorithm>
@@ -280,7 +282,10 @@ void Checker::collect() {
                         duplicate(body.name, "problem", it->second);
                         return;
                     }
-                    std::int32_t sym = add_symbol(SymbolKind::problem, body.name, decl.span, "problem " + body.name.text, decl.doc);
+                    std::int32_t sym = add_symbol(SymbolKind::problem, body.name, decl.span,
+                                                  "problem " + body.name.text +
+                                                      (body.goals.empty() ? std::string() : ", goal " + syntax::expr_text(body.goals[0])),
+                                                  decl.doc);
                     symbol_used_[static_cast<std::size_t>(sym)] = true;
                     problems_[body.name.text] = sym;
                     problem_decls_.push_back(&body);

@@ -410,6 +410,22 @@ TEST_CASE("plan: an unsolved problem exits 3 and names the failure") {
     CHECK(policy["failure"].contains("kind"));
 }
 
+TEST_CASE("plan: a problem whose goal does not hold at the end exits 3 with GOAL") {
+    const std::string file = std::string(HATP_SOURCE_DIR) + "/tests/planner/modelling/goal_unreachable.hatp";
+    const auto r = run_hatp({"plan", file, "--format", "plans"});
+    CHECK(r.exit_code == 3);
+    CHECK(r.out == "R:chat() FAIL:GOAL\n");
+    CHECK(contains(r.err, "problem `dry` is not solved: GOAL: the agendas are done but the goal `watered` does not hold"));
+    const auto json = run_hatp({"plan", file, "--format", "json"});
+    CHECK(json.exit_code == 3);
+    const auto policy = nlohmann::json::parse(json.out);
+    CHECK(policy["status"] == "unsolved");
+    CHECK(policy["failure"]["kind"] == "GOAL");
+    const auto tree = run_hatp({"plan", file});
+    CHECK(tree.exit_code == 3);
+    CHECK(contains(tree.out, "FAIL:GOAL — the agendas are done but the goal `watered` does not hold"));
+}
+
 TEST_CASE("plan: reaching --max-nodes exits 4") {
     TempDir dir;
     const auto r = run_hatp({"plan", dir.write("tiny.hatp", tiny_domain), "--problem", "easy", "--max-nodes", "1",

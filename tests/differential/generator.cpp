@@ -43,7 +43,7 @@ public:
         for (int p = 0; p < place_count; ++p) places_.push_back("p" + std::to_string(p));
         t += "place " + join(places_) + ";\n";
         t += "agent robot controllable;\nagent human uncontrollable;\n";
-        t += "attribute at(a: agent) : place observable position;\n";
+        t += std::string("attribute at(a: agent) : place observable position") + (r_.chance(25) ? " refutable" : "") + ";\n";
 
         const int attribute_count = 2 + r_.below(3);
         for (int k = 0; k < attribute_count; ++k) {
@@ -98,6 +98,9 @@ public:
             const int agent = r_.below(2);
             t += std::string("trigger notice by ") + agent_name(agent) + " when " + condition(false, 1) + " { " +
                  r_.pick(actions_[agent]) + "(); }\n";
+            if (r_.chance(40))  // a second trigger of the same agent: both may rise at one check
+                t += std::string("trigger notice_too by ") + agent_name(agent) + " when " + condition(false, 1) + " { " +
+                     r_.pick(actions_[agent]) + "(); }\n";
         }
 
         const int problem_count = 2 + r_.below(2);
@@ -120,7 +123,7 @@ private:
     std::string observability() {
         switch (r_.below(5)) {
         case 0:
-        case 1: return "observable at " + r_.pick(places_);
+        case 1: return "observable at " + r_.pick(places_) + (r_.chance(30) ? " refutable" : "");
         case 2: return "inferable";
         case 3: return "hidden";
         default: return r_.chance(50) ? "observable at robot" : "inferable at " + r_.pick(places_);
@@ -232,7 +235,14 @@ private:
             for (const auto& e : effects) text += " " + e;
             text += " }";
         }
-        text += " cost " + std::to_string(r_.below(4)) + "; }\n";
+        // Now and then a cost that depends on the state (it may go below 0: ERROR).
+        std::vector<std::string> ints;
+        for (const auto& a : attributes_)
+            if (a.is_int) ints.push_back(a.name);
+        if (!ints.empty() && r_.chance(25))
+            text += " cost " + r_.pick(ints) + (r_.chance(70) ? " + " : " - ") + std::to_string(r_.below(3)) + "; }\n";
+        else
+            text += " cost " + std::to_string(r_.below(4)) + "; }\n";
         return text;
     }
 
@@ -249,6 +259,7 @@ private:
         const int methods = 1 + r_.below(3);
         for (int m = 0; m < methods; ++m) {
             text += " method m" + std::to_string(m);
+            if (r_.chance(25)) text += " weight " + std::to_string(1 + r_.below(3));
             if (r_.chance(60)) text += " when " + condition(true);
             text += " {";
             const int kind = r_.below(10);
@@ -285,6 +296,7 @@ private:
             text += " }\n";
         }
         if (r_.chance(50)) text += "  first human;\n";
+        if (r_.chance(25)) text += "  goal " + condition(false) + ";\n";
         return text + "}\n";
     }
 

@@ -5,8 +5,9 @@
 // inferable or hidden, one attribute with a place parameter, actions of both agents with
 // `=`/`+=`/`-=`/`if`/`forall` effects, preconditions and `done` clauses, tasks with guarded,
 // empty and recursive methods (so the human and the robot can cycle), a parameterised task,
-// triggers, communication with and without `about`, and problems whose human belief diverges
-// from the truth. The same seed always gives the same text (the generator has its own
+// triggers (sometimes two of one agent), refutable observable attributes, method weights,
+// state-dependent costs, problem goals, communication with and without `about`, and problems
+// whose human belief diverges from the truth. The same seed always gives the same text (the generator has its own
 // pseudo-random numbers, not the standard distributions, which differ between libraries).
 #pragma once
 

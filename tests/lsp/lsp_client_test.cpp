@@ -395,7 +395,7 @@ TEST_CASE("completion offers what fits the position") {
         CHECK(complete_after("cost delay(") == std::set<std::string>{"robot", "human"});
     }
     SECTION("problem clauses, and attributes in init") {
-        CHECK(complete_after("problem p2 {\n  ") == std::set<std::string>{"init", "belief", "agenda", "first"});
+        CHECK(complete_after("problem p2 {\n  ") == std::set<std::string>{"init", "belief", "agenda", "first", "goal"});
         CHECK(complete_after("problem p2 {\n  init { ") == std::set<std::string>{"at", "stove"});
     }
     SECTION("nothing inside a comment or where a new name is written") {
@@ -549,5 +549,58 @@ TEST_CASE("shutdown then exit gives status 0, exit alone 1, and the end of input
         client.send_raw("Content-Length: 100\r\n\r\n{\"jsonrpc\"");
         client.process().close_stdin();
         CHECK(client.process().wait(std::chrono::seconds(10)) == 1);
+    }
+}
+
+TEST_CASE("the modelling clauses: completion, hover and the outline know goal, refutable, weight and cost EXPR") {
+    SECTION("completion") {
+        CHECK(complete_after("problem q {\n  ").count("goal"));
+        CHECK(complete_after("attribute seen : bool observable position ").count("refutable"));
+        CHECK(complete_after("attribute spot : place observable at hall ").count("refutable"));
+        const auto after_method = complete_after("task pick() by human {\n  method m ");
+        CHECK(after_method.count("weight"));
+        CHECK(after_method.count("when"));
+        CHECK(complete_after("task pick() by human {\n  method m weight 2 ").count("when"));
+    }
+    SECTION("hover and outline") {
+        const std::string text = R"(domain d;
+place kitchen, room;
+agent robot controllable;
+agent human uncontrollable;
+attribute at(a: agent) : place observable position refutable;
+attribute n : int observable at kitchen = 0;
+action step() by human { cost 1 + n; }
+task t() by human {
+  method heavy weight 3 { step(); }
+  method light { step(); }
+}
+problem p {
+  init { at(robot) = kitchen; at(human) = kitchen; }
+  agenda human { t(); }
+  goal n == 0;
+}
+)";
+        LspClient client;
+        client.initialize();
+        CHECK(client.open(uri, text)["diagnostics"].empty());
+        const auto hover_value = [&](const std::string& needle, std::size_t shift) {
+            const Json hover = request_at(client, "textDocument/hover", text, needle, 0, shift);
+            return hover["result"].is_null() ? std::string() : hover["result"]["contents"]["value"].get<std::string>();
+        };
+        CHECK(hover_value("at(a: agent)", 0).find("observable position refutable") != std::string::npos);
+        CHECK(hover_value("step() by", 0).find("cost 1 + n") != std::string::npos);
+        CHECK(hover_value("heavy", 0).find("method heavy weight 3") != std::string::npos);
+        CHECK(hover_value("goal n", 1).find("GOAL") != std::string::npos);
+        CHECK(hover_value("weight 3", 1).find("weighted mean") != std::string::npos);
+        CHECK(hover_value("refutable;", 1).find("learns its true value") != std::string::npos);
+        CHECK(hover_value("cost 1", 1).find("evaluated in the actor's own state") != std::string::npos);
+        const Json symbols = client.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})["result"];
+        const Json* problem = find_symbol(symbols, "p");
+        REQUIRE(problem);
+        CHECK((*problem)["detail"] == "problem p, goal n == 0");
+        const Json* heavy = find_symbol(symbols, "heavy");
+        REQUIRE(heavy);
+        CHECK((*heavy)["detail"] == "method heavy weight 3 of task t");
+        shut_down(client);
     }
 }

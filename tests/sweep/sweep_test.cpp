@@ -392,3 +392,45 @@ TEST_CASE("golden: cooking paper sweep", "[sweep][golden]") {
 }
 TEST_CASE("golden: box paper sweep", "[sweep][golden]") { check_golden("box.hatp", "paper", "box_paper.tsv"); }
 TEST_CASE("golden: box full sweep", "[sweep][golden]") { check_golden("box.hatp", "full", "box_full.tsv"); }
+
+TEST_CASE("X3: GOAL is a failure kind of its own in every sweep format") {
+    // The robot can water only with a full can; the goal asks for the plant watered.
+    const char* const text = R"(
+domain garden;
+place hall, yard;
+agent robot controllable;
+agent human uncontrollable;
+attribute at(a: agent) : place observable position;
+attribute watered : bool observable at hall;
+attribute can_full : bool observable at hall;
+action water() by robot { pre can_full; effect watered = true; }
+task help() by robot {
+  method tend when can_full { water(); }
+  method idle when not can_full { }
+}
+problem base {
+  init { at(robot) = hall; at(human) = hall; watered = false; can_full = true; }
+  agenda robot { help(); }
+  goal watered;
+}
+sweep cans of base { vary can_full : true, false; vary watered : true, false; }
+)";
+    hatp::LoadResult loaded = hatp::load_string(text);
+    REQUIRE(loaded.domain);
+    const hatp::SweepResult result = loaded.domain->sweep("cans");
+    REQUIRE(result.rows.size() == 4);
+    for (const auto& outcome : result.rows[3].outcomes) CHECK(outcome.result == "GOAL");
+    for (std::size_t n = 0; n < 3; ++n)
+        for (const auto& outcome : result.rows[n].outcomes) CHECK(outcome.result == "S");
+    const std::string table = hatp::render_sweep(result, hatp::SweepFormat::table);
+    CHECK(table.find("  GOAL         1/1  100.00 %  (of the failures)\n") != std::string::npos);
+    // Beside NA and IDL in the omniscient column.
+    CHECK(table.find("IDL          0/1    0.00 %  (of the failures)\n  GOAL") != std::string::npos);
+    const std::string tsv = hatp::render_sweep(result, hatp::SweepFormat::tsv);
+    CHECK(tsv.find("3\tfalse\tfalse\tGOAL\t0\t0\tFAIL:GOAL\tGOAL\t0\t0\tFAIL:GOAL\n") != std::string::npos);
+    const auto json = nlohmann::json::parse(hatp::render_sweep(result, hatp::SweepFormat::json));
+    for (const char* model : {"omniscient", "observed"}) {
+        CHECK(json["summary"][model]["GOAL"]["count"] == 1);
+        CHECK(json["summary"][model]["GOAL"]["of"] == 1);
+    }
+}

@@ -390,6 +390,7 @@ struct StepperAlternative {
     bool solved = false;               // the policy from here through this alternative is solved
     double value = 0;                  // its cost (expected cost across later human choices)
     std::optional<Metrics> metrics;    // 2023 rules: its metrics (planning.md §9.3), counted from here
+    std::uint64_t weight = 1;          // X5: at a human turn, its weight (product of its methods' weights)
 };
 
 struct StepperOptions {
