@@ -55,8 +55,7 @@ Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanO
     for (std::size_t i = 0; i < domain.instances.size(); ++i) {
         const auto& attribute = domain.attributes[static_cast<std::size_t>(domain.instances[i].attribute)];
         if (attribute.observability == ir::Observability::position ||
-            (attribute.observability == ir::Observability::observable && domain.instances[i].location != ir::no_expr))
-        {
+            (attribute.observability == ir::Observability::observable && domain.instances[i].location != ir::no_expr)) {
             observable_.push_back(static_cast<ir::InstanceId>(i));
             refutable_.push_back(attribute.refutable ? 1 : 0);
             any_refutable_ = any_refutable_ || attribute.refutable;
