@@ -2,6 +2,8 @@
 // lowered to IR.
 #include "semantics/checker.hpp"
 
+#include "parser/expr_text.hpp"
+
 #include "semantics/limits.hpp"
 
 #include <algorithm>
@@ -30,6 +32,7 @@ void Checker::lower_attributes() {
         attr.params = resolve_params(decl.params, "attribute", scope, false);
         attr.type = resolve_type(decl.type, true);
         attr.observability = static_cast<ir::Observability>(decl.observability);
+        attr.refutable = decl.refutable;  // X4 (the grammar allows it after `observable` only)
         std::uint64_t product = 1;
         for (auto& p : attr.params) product = limits::saturating_product(product, p.domain.size());  // 0 when a type failed
         if (product > limits::max_instances) {
@@ -103,6 +106,7 @@ void Checker::lower_attributes() {
         }
         static const char* obs[] = {"observable", "observable position", "inferable", "hidden"};
         detail += " : " + type_text(attr.type) + " " + obs[static_cast<int>(decl.observability)];
+        if (decl.refutable) detail += " refutable";
         index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
         if (decl.location) index_.symbols[static_cast<std::size_t>(info->symbol)].location_span = decl.location->span;
         if (decl.observability == syntax::Observability::position) {
@@ -179,6 +183,7 @@ void Checker::lower_actions() {
                                                                      (decl.params[k].type.alternatives.empty() ? "?" : decl.params[k].type.alternatives[0].text);
         detail += ") by";
         for (std::size_t k = 0; k < decl.agents.size(); ++k) detail += (k ? ", " : " ") + decl.agents[k].text;
+        if (decl.cost_expression) detail += ", cost " + syntax::expr_text(*decl.cost_expression);  // X6
         index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
         bool first_role = true;
         for (int role : roles) {
@@ -198,6 +203,7 @@ void Checker::lower_actions() {
                 auto ids = compile_effects(block, scope);
                 action.effects.insert(action.effects.end(), ids.begin(), ids.end());
             }
+            if (decl.cost_expression) action.cost_expr = lower_cost_expression(*decl.cost_expression, scope);
             action.slot_count = scope.max_slot;
             info->index[role] = static_cast<std::int32_t>(ir_->actions.size());
             ir_->actions.push_back(std::move(action));
@@ -259,7 +265,10 @@ void Checker::lower_tasks() {
         for (auto& m : task->methods) {
             if (!method_names.insert(m.name.text).second)
                 error("E0205", "duplicate method `" + m.name.text + "` in task `" + task->name.text + "`", m.name.span);
-            add_symbol(SymbolKind::method, m.name, m.span, "method " + m.name.text + " of task " + task->name.text, m.doc);
+            add_symbol(SymbolKind::method, m.name, m.span,
+                       "method " + m.name.text + (m.weight ? " weight " + std::to_string(m.weight->value) : std::string()) +
+                           " of task " + task->name.text,
+                       m.doc);
             symbol_used_.back() = true;
         }
         bool first_role = true;
@@ -290,6 +299,7 @@ void Checker::lower_tasks() {
             for (const auto& m : task->methods) {
                 ir::Method method;
                 method.name = m.name.text;
+                method.weight = method_weight(m, first_role);
                 if (m.guard) method.guard = expect_bool(*m.guard, scope, "a method guard").id;
                 for (const auto& call : m.body)
                     if (auto st = compile_subtask(call, role, scope, "this method")) method.body.push_back(std::move(*st));

@@ -1,5 +1,6 @@
 // Stage 5 of the checker (see checker.hpp): the warnings (unused declarations, recursion without
-// an action, triggers that can fire forever), read from the IR and the symbol tables.
+// an action, triggers whose condition cannot become false again, robot actions that will need narrating),
+// read from the IR and the symbol tables.
 #include "semantics/checker.hpp"
 
 #include "semantics/components.hpp"
@@ -12,6 +13,7 @@ namespace hatp::sema::detail {
 void Checker::warnings() {
     warn_recursion();
     warn_triggers();
+    warn_narration();
 
     // Unused declarations: attributes, actions, tasks, types, enums and extern functions that
     // nothing refers to.
@@ -177,59 +179,39 @@ void Checker::warn_recursion() {
     }
 }
 
-// A trigger fires after every step while its condition holds; warn when nothing it can lead
-// to writes anything its condition reads.
+// X2: a trigger fires once each time its condition becomes true, so the trap is a condition
+// that, once true, can never become false again: it then fires at most once, however often the
+// situation would seem to call for it again. Seen statically when no action of either agent
+// writes an attribute the condition reads, or when the condition is a bare `bool` attribute
+// (or its negation) that every action only ever sets to the value making the condition true.
 void Checker::warn_triggers() {
-    // What each action writes, and what each task can lead to writing through any method at
-    // any depth, computed once for all triggers: per component of the task-call graph, in an
-    // order where every component comes after those it calls. Attribute sets are bit sets.
-    const auto& tasks = ir_->tasks;
-    const std::size_t words = (ir_->attributes.size() + 63) / 64;
-    using Bits = std::vector<std::uint64_t>;
-    auto set_bit = [](Bits& bits, ir::AttrId a) { bits[static_cast<std::size_t>(a) / 64] |= std::uint64_t{1} << (a % 64); };
-    auto has_bit = [](const Bits& bits, ir::AttrId a) { return (bits[static_cast<std::size_t>(a) / 64] >> (a % 64)) & 1; };
-    auto merge = [](Bits& into, const Bits& from) {
-        for (std::size_t w = 0; w < into.size(); ++w) into[w] |= from[w];
-    };
-    std::vector<Bits> action_writes(ir_->actions.size(), Bits(words, 0));
-    for (std::size_t a = 0; a < ir_->actions.size(); ++a) {
-        std::vector<std::int32_t> effects(ir_->actions[a].effects.begin(), ir_->actions[a].effects.end());
+    // Per attribute: written at all, and the constant values written (-1: a non-constant value,
+    // a `+=`/`-=`, or several different values).
+    std::vector<bool> written(ir_->attributes.size(), false);
+    std::vector<ir::Value> only_value(ir_->attributes.size(), -2);  // -2: none yet
+    for (const auto& action : ir_->actions) {
+        std::vector<std::int32_t> effects(action.effects.begin(), action.effects.end());
         while (!effects.empty()) {
             const ir::Effect& e = ir_->effects[static_cast<std::size_t>(effects.back())];
             effects.pop_back();
             if (e.kind == ir::Effect::Kind::if_else || e.kind == ir::Effect::Kind::forall) {
                 effects.insert(effects.end(), e.then_effects.begin(), e.then_effects.end());
                 effects.insert(effects.end(), e.else_effects.begin(), e.else_effects.end());
-            } else {
-                set_bit(action_writes[a], e.attribute);
+                continue;
             }
+            const auto a = static_cast<std::size_t>(e.attribute);
+            written[a] = true;
+            const ir::Expr* value = e.value == ir::no_expr ? nullptr : &ir_->exprs[static_cast<std::size_t>(e.value)];
+            const ir::Value v = e.kind == ir::Effect::Kind::assign && value && value->op == ir::Expr::Op::constant ? value->value : -1;
+            only_value[a] = only_value[a] == -2 || only_value[a] == v ? v : -1;
         }
     }
-    std::vector<std::vector<std::int32_t>> calls(tasks.size());
-    for (std::size_t t = 0; t < tasks.size(); ++t)
-        for (const auto& m : tasks[t].methods)
-            for (const auto& st : m.body)
-                if (!st.is_action) calls[t].push_back(st.target);
-    const Components components = strongly_connected_components(calls);
-    std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(components.count));
-    for (std::size_t t = 0; t < tasks.size(); ++t) members[static_cast<std::size_t>(components.of[t])].push_back(static_cast<std::int32_t>(t));
-    std::vector<Bits> component_writes(static_cast<std::size_t>(components.count), Bits(words, 0));
-    for (std::size_t c = 0; c < members.size(); ++c) {
-        Bits& writes = component_writes[c];
-        for (const std::int32_t t : members[c])
-            for (const auto& m : tasks[static_cast<std::size_t>(t)].methods)
-                for (const auto& st : m.body) {
-                    if (st.is_action) merge(writes, action_writes[static_cast<std::size_t>(st.target)]);
-                    else if (static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)]) != c)
-                        merge(writes, component_writes[static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)])]);
-                }
-    }
-
     std::size_t k = 0;
     for (const auto& decl : module_.decls) {
         const auto* trig = std::get_if<syntax::TriggerDecl>(&decl.body);
         if (!trig) continue;
         const ir::Trigger& t = ir_->triggers[k++];
+        if (t.condition == ir::no_expr) continue;
         std::set<ir::AttrId> read;
         std::vector<ir::ExprId> work{t.condition};
         while (!work.empty()) {
@@ -241,14 +223,100 @@ void Checker::warn_triggers() {
             if (e.op == ir::Expr::Op::read_indexed) read.insert(static_cast<ir::AttrId>(e.value));
             for (std::int32_t c = 0; c < e.child_count; ++c) work.push_back(ir_->expr_children[static_cast<std::size_t>(e.first_child + c)]);
         }
-        Bits written(words, 0);
-        for (const auto& st : t.body)
-            merge(written, st.is_action ? action_writes[static_cast<std::size_t>(st.target)]
-                                        : component_writes[static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)])]);
-        bool can_stop = std::any_of(read.begin(), read.end(), [&](ir::AttrId a) { return has_bit(written, a) != 0; });
-        if (!can_stop)
-            report(Severity::warning, "W0004", "trigger `" + trig->name.text + "` can fire forever: nothing it does changes what its condition reads",
+        if (read.empty()) continue;  // a constant condition: nothing to say beyond the obvious
+        std::string why;
+        const bool none_written = std::none_of(read.begin(), read.end(), [&](ir::AttrId a) { return written[static_cast<std::size_t>(a)]; });
+        if (none_written) {
+            why = "no action changes what it reads";
+        } else {
+            // `a` or `not a` for a bool attribute only ever set to the value that makes it true.
+            const ir::Expr* cond = &ir_->exprs[static_cast<std::size_t>(t.condition)];
+            bool wanted = true;
+            if (cond->op == ir::Expr::Op::logical_not) {
+                wanted = false;
+                cond = &ir_->exprs[static_cast<std::size_t>(ir_->expr_children[static_cast<std::size_t>(cond->first_child)])];
+            }
+            if (cond->op == ir::Expr::Op::read) {
+                const auto a = static_cast<std::size_t>(ir_->instances[static_cast<std::size_t>(cond->value)].attribute);
+                if (ir_->attributes[a].type.is_bool() && only_value[a] == (wanted ? 1 : 0))
+                    why = std::string("every action sets `") + ir_->attributes[a].name + "` to " + (wanted ? "true" : "false") + " only";
+            }
+        }
+        if (!why.empty())
+            report(Severity::warning, "W0004", "the condition of trigger `" + trig->name.text +
+                       "` can never become false again once true (" + why + "): it fires at most once",
                    trig->name.span);
+    }
+}
+
+// W0008: the trap of a robot that has to narrate its own moves. A robot action's precondition
+// is checked in the human's belief too (planning.md §4, §5): when it reads something the human
+// cannot see by situation assessment (`inferable` or `hidden`), that a robot action changes,
+// the human's belief of it goes stale whenever the robot changes it unseen — `hidden` always
+// (X1), `inferable` when the robot does it away from the human or just before leaving it
+// (co-presence is judged after each action) — and the robot must then tell the human before it
+// acts. Only a change made by *another* robot action counts (an action that reads what it
+// writes itself is usually done once). Reported once per robot action, at the first such read.
+void Checker::warn_narration() {
+    const std::size_t count = ir_->attributes.size();
+    // Per attribute: the robot actions that write it (up to two are enough to know).
+    std::vector<std::vector<std::size_t>> robot_writers(count);
+    for (std::size_t index = 0; index < ir_->actions.size(); ++index) {
+        const auto& action = ir_->actions[index];
+        if (action.agent != ir::robot) continue;
+        std::vector<std::int32_t> effects(action.effects.begin(), action.effects.end());
+        while (!effects.empty()) {
+            const ir::Effect& e = ir_->effects[static_cast<std::size_t>(effects.back())];
+            effects.pop_back();
+            effects.insert(effects.end(), e.then_effects.begin(), e.then_effects.end());
+            effects.insert(effects.end(), e.else_effects.begin(), e.else_effects.end());
+            if (e.kind == ir::Effect::Kind::if_else || e.kind == ir::Effect::Kind::forall) continue;
+            auto& writers = robot_writers[static_cast<std::size_t>(e.attribute)];
+            if (writers.size() < 2 && std::find(writers.begin(), writers.end(), index) == writers.end())
+                writers.push_back(index);
+        }
+    }
+    const bool robot_moves = !robot_writers[static_cast<std::size_t>(ir_->position_attribute)].empty();
+    for (std::size_t index = 0; index < ir_->actions.size(); ++index) {
+        const auto& action = ir_->actions[index];
+        if (action.agent != ir::robot || action.pre == ir::no_expr) continue;
+        std::vector<ir::ExprId> work{action.pre};
+        while (!work.empty()) {
+            const ir::Expr& e = ir_->exprs[static_cast<std::size_t>(work.back())];
+            work.pop_back();
+            ir::AttrId read = -1;
+            if (e.op == ir::Expr::Op::read) read = ir_->instances[static_cast<std::size_t>(e.value)].attribute;
+            if (e.op == ir::Expr::Op::read_indexed) read = static_cast<ir::AttrId>(e.value);
+            const auto changed_elsewhere = [&](ir::AttrId a) {
+                const auto& writers = robot_writers[static_cast<std::size_t>(a)];
+                return std::any_of(writers.begin(), writers.end(), [&](std::size_t w) { return w != index; });
+            };
+            if (read >= 0 && changed_elsewhere(read)) {
+                const ir::Attribute& attribute = ir_->attributes[static_cast<std::size_t>(read)];
+                const bool hidden = attribute.observability == ir::Observability::hidden;
+                const bool inferable = attribute.observability == ir::Observability::inferable;
+                if (hidden || (inferable && robot_moves)) {
+                    const std::string& name = attribute.name;
+                    std::string message =
+                        "robot action `" + action.name + "` needs `" + name + "` in its precondition, which the human " +
+                        (hidden ? "never learns by watching (it is `hidden`)"
+                                : "cannot see (it is `inferable`): it learns it only by watching the robot change it, "
+                                  "and it does not see what the robot does away from it or just before leaving "
+                                  "(co-presence is judged after each action)") +
+                        "; after the robot changes `" + name + "` unseen, it will have to tell the human (a " +
+                        "communication, or UNRESOLVED without a channel) before each `" + action.name + "`";
+                    auto& d = report(Severity::warning, "W0008", std::move(message), Span{e.source_begin, e.source_end});
+                    d.notes.push_back({hidden ? "to avoid it: if the human can see `" + name +
+                                                    "`, make it `observable at …`; otherwise keep it out of the robot's preconditions"
+                                              : "to avoid it: make `" + name +
+                                                    "` `observable at …` where it can be seen, or keep it out of the robot's preconditions",
+                                       std::nullopt});
+                    break;
+                }
+            }
+            for (std::int32_t c = 0; c < e.child_count; ++c)
+                work.push_back(ir_->expr_children[static_cast<std::size_t>(e.first_child + c)]);
+        }
     }
 }
 

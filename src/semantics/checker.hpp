@@ -276,6 +276,11 @@ private:
     void warn_recursion();
     std::optional<ir::Value> partial_eval(ir::ExprId id, const std::vector<ir::Value>& slots, ir::ConstId self) const;
     void warn_triggers();
+    void warn_narration();
+    // The modelling extensions (X3, X5, X6), in check_modelling.cpp.
+    ir::ExprId lower_cost_expression(const syntax::Expr& cost, Scope& scope);
+    std::int64_t method_weight(const syntax::MethodDecl& method, bool report_errors);
+    void lower_goal(const syntax::ProblemDecl& decl, ir::Problem& problem);
 
     std::vector<std::string> names_of_constants() const {
         std::vector<std::string> v;
