@@ -37,6 +37,11 @@
     (,(regexp-opt hatp--modifier-keywords 'symbols) . font-lock-type-face)
     ;; `at' and `position' are keywords only right after an observability word.
     ("\\_<\\(?:observable\\|inferable\\)\\s-+\\(at\\|position\\)\\_>" 1 font-lock-type-face)
+    ;; `refutable', `weight' and `goal' are keywords only where the language reads them so:
+    ;; closing an observability clause, after a method's name, starting a problem's clause.
+    ("\\_<\\(refutable\\)\\s-*;" 1 font-lock-type-face)
+    ("\\_<method\\s-+[A-Za-z_][A-Za-z0-9_]*\\s-+\\(weight\\)\\_>" 1 font-lock-builtin-face)
+    ("^\\s-*\\(goal\\)\\s-+[^= \t]" 1 font-lock-builtin-face)
     (,(regexp-opt '("bool" "int") 'symbols) . font-lock-type-face)
     (,(regexp-opt '("true" "false" "self") 'symbols) . font-lock-constant-face)
     ("\\_<\\(?:action\\|task\\|trigger\\|method\\|function\\)\\s-+\\([A-Za-z_][A-Za-z0-9_]*\\)"

@@ -111,7 +111,10 @@ TEST_CASE("Vim: ftdetect, syntax groups, and :make with the gnu format fills the
     }
     ScratchDirectory scratch;
     const std::string text = "domain d;\nplace a, a;\n/// doc\nattribute at(x: agent) : place observable position;\n"
-                             "action go(p: place) by robot { effect at(self) = p; cost 2; }\n";
+                             "action go(p: place) by robot { effect at(self) = p; cost 2; }\n"
+                             "attribute door : place observable at door refutable;\n"
+                             "task t() by robot { method quick weight 2 { go(a); } }\n"
+                             "problem p { init { at(robot) = a; } agenda robot { t(); }\n  goal at(robot) == a; }\n";
     const std::string file = scratch.write("plain.hatp", text);
     const fs::path out = scratch.path / "vim.json";
     // Probes (1-based line:column) and the syntax group each must have.
@@ -127,6 +130,10 @@ TEST_CASE("Vim: ftdetect, syntax groups, and :make with the gnu format fills the
         {"5:" + std::to_string(line5.find("by") + 1), "hatpClause"},
         {"5:" + std::to_string(line5.find("self") + 1), "hatpSelf"},
         {"5:" + std::to_string(line5.find("2") + 1), "hatpNumber"},
+        // The contextual words, where the language reads them as keywords.
+        {"6:" + std::to_string(std::string("attribute door : place observable at door ").size() + 1), "hatpStorageClass"},
+        {"7:" + std::to_string(std::string("task t() by robot { method quick ").size() + 1), "hatpClause"},
+        {"9:3", "hatpClause"},
     };
     std::string probe_list;
     for (const auto& probe : probes) probe_list += probe.first + " ";

@@ -26,6 +26,11 @@ syntax keyword hatpSelf self
 " `at` and `position` are keywords only right after an observability word.
 " (A lookbehind: a match starting at the keyword itself would lose to the keyword.)
 syntax match hatpStorageClass "\%(\<\%(observable\|inferable\)\s\+\)\@<=\%(at\|position\)\>"
+" `refutable` closes an observability clause, `weight` follows a method's name, and `goal` starts
+" a problem's clause: all three stay ordinary names elsewhere (the language keeps them contextual).
+syntax match hatpStorageClass "\<refutable\ze\s*;"
+syntax match hatpClause "\%(\<method\s\+\h\w*\s\+\)\@<=weight\>"
+syntax match hatpClause "^\s*\zsgoal\ze\s\+[^= \t]"
 " After a top-level `cost`: `wait`, `idle` and `delay`.
 syntax match hatpClause "\%(\<cost\s\+\)\@<=\%(wait\|idle\|delay\)\>"
 
