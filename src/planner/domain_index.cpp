@@ -92,6 +92,7 @@ DomainIndex::DomainIndex(const ir::Domain& domain) {
     for (const auto& action : domain.actions) {
         expression(action.pre);
         expression(action.done);
+        expression(action.cost_expr);  // X6: the comparison of an action's effects compares its cost too
         effects.insert(effects.end(), action.effects.begin(), action.effects.end());
     }
     while (!effects.empty()) {

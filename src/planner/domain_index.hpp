@@ -8,7 +8,7 @@
 //   with a constant), indexed by c, so that refining `prepare(box7)` tries the methods for box7
 //   and those without such a test, in declaration order, and not the other N.
 // - Readable instances: the instances any task or action of the domain can read (guards, `done`,
-//   subtask arguments, preconditions, effects). A minimal communication never contains another
+//   subtask arguments, preconditions, effects, cost expressions). A minimal communication never contains another
 //   one (aligning it changes nothing the comparison reads, so a set without it is smaller), so the
 //   communication search leaves the others out and finds exactly the same set.
 #pragma once
