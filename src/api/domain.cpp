@@ -3,6 +3,7 @@
 #include "api/domain_impl.hpp"
 #include "api/overrides.hpp"
 #include "api/pipeline.hpp"
+#include "common/diagnostic_codes.hpp"
 #include "common/errors.hpp"
 #include "parser/ast.hpp"
 #include "planner/planner.hpp"
@@ -29,12 +30,9 @@ namespace {
 // diagnostics that only say something is missing or unknown would then be consequences of the
 // syntax error, not new mistakes, so they are left out (one mistake, one message).
 bool is_consequence_of_missing_declarations(const Diagnostic& d) {
-    static const char* const codes[] = {"E0201", "E0202", "E0203", "E0204", "E0206", "E0207", "E0401",
-                                        "E0402", "E0403", "E0405", "E0411", "E0501"};
     if (d.severity == Severity::warning) return true;
-    for (const char* c : codes)
-        if (d.code == c) return true;
-    return false;
+    const diag::CodeInfo* info = diag::find_code(d.code);
+    return info != nullptr && info->can_follow_missing_declaration;
 }
 
 sema::CompileResult parse_and_check_unguarded(std::string_view text, std::vector<Diagnostic>& diagnostics) {
@@ -63,7 +61,7 @@ sema::CompileResult parse_and_check(std::string_view text, std::vector<Diagnosti
         // what was built is gone by now, so there is room to say it.
         sema::CompileResult failed;
         Diagnostic d;
-        d.code = "E0604";
+        d.code = std::string(diag::code::out_of_memory.text());
         d.message = out_of_memory_message("checking the file");
         diagnostics.push_back(std::move(d));
         sort_diagnostics(diagnostics);

@@ -11,6 +11,8 @@
 
 #include <parser/ast.hpp>
 
+#include "common/diagnostic_codes.hpp"
+
 #include <cctype>
 #include <charconv>
 #include <limits>
@@ -54,9 +56,9 @@ private:
     }
     Name name(std::uint32_t i) const { return {std::string(text(i)), span(i)}; }
 
-    void error(const char* code, std::string message, Span at) {
+    void error(diag::Code code, std::string message, Span at) {
         Diagnostic d;
-        d.code = code;
+        d.code = std::string(code.text());
         d.message = std::move(message);
         d.span = at;
         diagnostics_.push_back(std::move(d));
@@ -69,7 +71,7 @@ private:
         std::int64_t value = 0;
         const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
         if (ec != std::errc() || ptr != t.data() + t.size()) {
-            error("E0109", "integer `" + std::string(t) + "` is outside the 64-bit range (-9223372036854775808 to 9223372036854775807)", span(i));
+            error(diag::code::integer_out_of_range, "integer `" + std::string(t) + "` is outside the 64-bit range (-9223372036854775808 to 9223372036854775807)", span(i));
             return 0;
         }
         return value;
@@ -193,7 +195,7 @@ private:
                 if (std::max(depth, rd) + 1 > max_expression_depth) {
                     if (chain_cut_) break;  // reported once per expression
                     chain_cut_ = true;
-                    error("E0110", "expression too long: its operator chain is deeper than " +
+                    error(diag::code::nesting_too_deep, "expression too long: its operator chain is deeper than " +
                                        std::to_string(max_expression_depth) + " levels; split it up",
                           span(c[k]));
                     break;

@@ -167,14 +167,14 @@ struct State {
 
     // Records a syntax error unless the same error at the same place is already known (the
     // parser may pass over the same text twice while backtracking).
-    void report(const char* code, std::string message, std::uint32_t begin, std::uint32_t end) {
+    void report(diag::Code code, std::string message, std::uint32_t begin, std::uint32_t end) {
         // After an unterminated comment ran to the end, whatever is missing there is implied.
         if (unterminated_comment && begin >= text.size()) return;
         if (!reported.insert(begin).second) return;
-        if (std::string_view(code) == g::code_unterminated_comment) unterminated_comment = true;
+        if (code == diag::code::unterminated_comment) unterminated_comment = true;
         if (errors == max_errors) {
             Diagnostic d;
-            d.code = g::code_too_many_errors;
+            d.code = std::string(diag::code::too_many_syntax_errors.text());
             d.message = "too many syntax errors, the rest of the file was not read";
             d.span = {begin, begin};
             d.at_end_of_input = false;
@@ -185,7 +185,7 @@ struct State {
         }
         Diagnostic d;
         d.severity = Severity::error;
-        d.code = code;
+        d.code = std::string(code.text());
         d.message = std::move(message);
         d.span = {begin, end};
         d.at_end_of_input = begin >= text.size();
@@ -225,15 +225,15 @@ struct record_node {
                 st.contexts.back().name = st.text.substr(begin, end - begin);
         }
         if constexpr (std::is_same_v<Rule, g::misused_assign_in_condition>) {
-            st.report(g::code_misused_assign_in_condition, "expected `==` to compare, found `=`" + st.context_suffix(), begin, end);
+            st.report(diag::code::assign_in_condition, "expected `==` to compare, found `=`" + st.context_suffix(), begin, end);
         }
         if constexpr (std::is_same_v<Rule, g::effect_operator> || std::is_same_v<Rule, g::init_operator>) {
             if (in.string_view() == "==")
-                st.report(g::code_misused_compare_in_assignment, "use `=` to assign, `==` compares" + st.context_suffix(), begin, end);
+                st.report(diag::code::compare_in_assignment, "use `=` to assign, `==` compares" + st.context_suffix(), begin, end);
         }
         if constexpr (std::is_same_v<Rule, g::unterminated_block_comment>) {
             // the comment's `/*` is just before the rest of the text that this rule swallowed
-            st.report(g::code_unterminated_comment, "unterminated block comment: `/*` without `*/`", begin - 2, begin);
+            st.report(diag::code::unterminated_comment, "unterminated block comment: `/*` without `*/`", begin - 2, begin);
         }
         if constexpr (kind != NodeKind::none) {
             const std::uint32_t first = st.marks.back();
@@ -262,7 +262,7 @@ struct control : pegtl::normal<Rule> {
         if constexpr (nesting_guarded<Rule>) {
             if (st.nesting >= max_nesting) {
                 const auto at = st.offset(in.current());
-                st.report(g::code_nesting_too_deep,
+                st.report(diag::code::nesting_too_deep,
                           "nesting too deep: more than " + std::to_string(max_nesting) +
                               " levels of parentheses, operators or effects",
                           at, at + 1);
@@ -348,7 +348,7 @@ void check_utf8(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     }
     if (bad == 0) return;
     Diagnostic d;
-    d.code = g::code_invalid_utf8;
+    d.code = std::string(diag::code::invalid_utf8.text());
     d.message = "the file is not valid UTF-8: " + std::to_string(bad) + (bad == 1 ? " byte" : " bytes") +
                 " cannot be decoded, the first one here";
     d.span = {first_bad, first_bad + 1};
@@ -361,7 +361,7 @@ Module parse(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     // Spans are 32-bit; a longer text is refused outright rather than mis-addressed.
     if (text.size() >= std::numeric_limits<std::uint32_t>::max()) {
         Diagnostic d;
-        d.code = "E0100";
+        d.code = std::string(diag::code::expected_declaration.text());
         d.message = "the file is too large (4 GiB or more)";
         diagnostics.push_back(std::move(d));
         return {};

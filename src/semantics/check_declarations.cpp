@@ -36,7 +36,7 @@ void Checker::lower_attributes() {
             // Say where the number comes from: one factor per parameter, its type's size.
             std::string factors;
             for (auto& p : attr.params) factors += (factors.empty() ? "" : " × ") + std::to_string(p.domain.size());
-            error("E0305", "attribute `" + attr.name + "` would have " + factors +
+            error(code::parameter_type_not_allowed, "attribute `" + attr.name + "` would have " + factors +
                                (product == std::numeric_limits<std::uint64_t>::max() ? " instances (more than 18446744073709551615)"
                                                                                     : " = " + std::to_string(product) + " instances") +
                                "; at most " + std::to_string(limits::max_instances) + " are supported",
@@ -44,7 +44,7 @@ void Checker::lower_attributes() {
             product = 0;
             info->refused = true;
         } else if (!too_many_in_all && total + product > limits::max_instances) {
-            error("E0601", "attribute `" + attr.name + "` brings the domain to " + std::to_string(total + product) +
+            error(code::too_many_instances, "attribute `" + attr.name + "` brings the domain to " + std::to_string(total + product) +
                                " attribute instances; at most " + std::to_string(limits::max_instances) +
                                " are supported in all",
                   decl.name.span);
@@ -107,19 +107,19 @@ void Checker::lower_attributes() {
         if (decl.location) index_.symbols[static_cast<std::size_t>(info->symbol)].location_span = decl.location->span;
         if (decl.observability == syntax::Observability::position) {
             if (position) {
-                auto& d = error("E0406", "a second position attribute `" + attr.name + "`: exactly one attribute is `observable position`", decl.observability_span);
+                auto& d = error(code::second_position_attribute, "a second position attribute `" + attr.name + "`: exactly one attribute is `observable position`", decl.observability_span);
                 d.notes.push_back({"the position attribute is declared here", position->name.span});
             } else {
                 position = &decl;
                 ir_->position_attribute = info->id;
                 bool right = attr.params.size() == 1 && attr.params[0].type.bases == std::vector<ir::BaseTypeId>{ir::type_agent} &&
                              attr.type.bases == std::vector<ir::BaseTypeId>{ir::type_place};
-                if (!right) error("E0407", "the position attribute must have the signature `(a: agent) : place`", decl.name.span);
+                if (!right) error(code::position_signature, "the position attribute must have the signature `(a: agent) : place`", decl.name.span);
             }
         }
         ir_->attributes.push_back(std::move(attr));
     }
-    if (!position) error("E0405", "no position attribute: declare one as `attribute at(a: agent) : place observable position;`", Span{});
+    if (!position) error(code::no_position_attribute, "no position attribute: declare one as `attribute at(a: agent) : place observable position;`", Span{});
     else if (have_agents_ && !errors_) {
         const ir::Attribute& pos = ir_->attributes[static_cast<std::size_t>(ir_->position_attribute)];
         for (int r = 0; r < 2; ++r)
@@ -140,13 +140,13 @@ void Checker::lower_attributes() {
                 // X8.7: an `inferable at` location is checked like an observable one.
                 const bool inferable = decl.observability == syntax::Observability::inferable;
                 if (decl.observability == syntax::Observability::observable || inferable)
-                    report(Severity::warning, "W0002", "the location of " + std::string(inferable ? "inferable" : "observable") +
+                    report(Severity::warning, code::unobservable_location, "the location of " + std::string(inferable ? "inferable" : "observable") +
                                " attribute `" + attr.name + "` is " + a_type(loc.type) +
                                ", which can never be an agent's position" +
                                (inferable ? "" : ": no one will ever see it"),
                            decl.location->span);
                 else
-                    error("E0301", "a location must be a `place` or an `agent`, found `" + type_text(loc.type) + "`", decl.location->span);
+                    error(code::type_mismatch, "a location must be a `place` or an `agent`, found `" + type_text(loc.type) + "`", decl.location->span);
             }
             if (decl.observability == syntax::Observability::observable)
                 for (std::int32_t n = 0; n < attr.instance_count; ++n)
@@ -163,7 +163,7 @@ void Checker::lower_actions() {
         const auto& decl = *info->decl;
         std::vector<int> roles = resolve_agents(decl.agents);
         auto twice = [&](std::size_t n, const char* clause, Span second) {
-            if (n > 1) error("E0408", std::string("`") + clause + "` is given twice in action `" + decl.name.text + "`", second);
+            if (n > 1) error(code::clause_twice, std::string("`") + clause + "` is given twice in action `" + decl.name.text + "`", second);
         };
         if (decl.pre.size() > 1) twice(decl.pre.size(), "pre", decl.pre[1].span);
         if (decl.done.size() > 1) twice(decl.done.size(), "done", decl.done[1].span);
@@ -171,7 +171,7 @@ void Checker::lower_actions() {
         if (decl.effects.size() > 1) twice(decl.effects.size(), "effect", decl.effect_spans[1]);
         std::int64_t cost = decl.cost.empty() ? 1 : decl.cost[0].value;
         if (cost < 0) {
-            error("E0307", "a cost must be 0 or more, found " + std::to_string(cost), decl.cost[0].span);
+            error(code::negative_cost, "a cost must be 0 or more, found " + std::to_string(cost), decl.cost[0].span);
             cost = 0;
         }
         std::string detail = "action " + decl.name.text + "(";
@@ -253,12 +253,12 @@ void Checker::lower_tasks() {
             if (s.kind == SymbolKind::task && s.name_span.begin == task->name.span.begin) s.detail = detail;
         (void)sym;
         if (task->methods.empty())
-            error("E0404", "task `" + task->name.text + "` has no method: give it at least one `method NAME { ... }` (an empty body `{ }` means nothing to do)", task->name.span);
-        if (task->done.size() > 1) error("E0408", "`done` is given twice in task `" + task->name.text + "`", task->done[1].span);
+            error(code::task_without_method, "task `" + task->name.text + "` has no method: give it at least one `method NAME { ... }` (an empty body `{ }` means nothing to do)", task->name.span);
+        if (task->done.size() > 1) error(code::clause_twice, "`done` is given twice in task `" + task->name.text + "`", task->done[1].span);
         std::set<std::string> method_names;
         for (auto& m : task->methods) {
             if (!method_names.insert(m.name.text).second)
-                error("E0205", "duplicate method `" + m.name.text + "` in task `" + task->name.text + "`", m.name.span);
+                error(code::duplicate_declaration, "duplicate method `" + m.name.text + "` in task `" + task->name.text + "`", m.name.span);
             add_symbol(SymbolKind::method, m.name, m.span, "method " + m.name.text + " of task " + task->name.text, m.doc);
             symbol_used_.back() = true;
         }

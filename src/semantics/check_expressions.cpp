@@ -40,14 +40,14 @@ std::int32_t Checker::push_quantifier_domain(const syntax::Name& type_name, std:
 void Checker::enter_quantifier(Scope& scope, std::int32_t domain, Span span) {
     ++scope.quantifier_depth;
     if (scope.quantifier_depth == limits::max_quantifier_nesting + 1)
-        error("E0602", "quantifiers nested " + std::to_string(scope.quantifier_depth) + " deep; at most " +
+        error(code::quantifiers_too_deep, "quantifiers nested " + std::to_string(scope.quantifier_depth) + " deep; at most " +
                            std::to_string(limits::max_quantifier_nesting) + " are supported",
               span);
     const std::uint64_t before = scope.quantifier_product;
     const std::uint64_t size = ir_->domains[static_cast<std::size_t>(domain)].size();
     scope.quantifier_product = limits::saturating_product(before, size);
     if (before <= limits::max_quantifier_product && scope.quantifier_product > limits::max_quantifier_product)
-        error("E0603", "nested quantifiers range over " + limits::count_text(scope.quantifier_product) +
+        error(code::quantifiers_too_large, "nested quantifiers range over " + limits::count_text(scope.quantifier_product) +
                            " combinations; at most " + std::to_string(limits::max_quantifier_product) +
                            " are supported in one expression or effect",
               span);
@@ -139,7 +139,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
     case K::integer: return constant(e.int_value, single(ir::type_int));
     case K::self: {
         if (scope.self_role < 0) {
-            error("E0208", std::string("`self` is only meaningful inside an action, a task or a trigger") +
+            error(code::self_outside, std::string("`self` is only meaningful inside an action, a task or a trigger") +
                                (scope.self_context ? std::string(", not in ") + scope.self_context : std::string()),
                   e.span);
             return error_result();
@@ -170,7 +170,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             reference(e.name.span, a->second.symbol);
             const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
             if (!attr.params.empty()) {
-                error("E0302", "attribute `" + e.name.text + "` takes " + std::to_string(attr.params.size()) +
+                error(code::wrong_argument_count, "attribute `" + e.name.text + "` takes " + std::to_string(attr.params.size()) +
                                    " argument" + (attr.params.size() == 1 ? "" : "s") + ", written here without any",
                       e.span);
                 return error_result();
@@ -183,7 +183,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             out.type = attr.type;
             return out;
         }
-        auto& d = error("E0201", "unknown name `" + e.name.text + "`", e.name.span);
+        auto& d = error(code::unknown_name, "unknown name `" + e.name.text + "`", e.name.span);
         std::vector<std::string> variables;
         for (auto& v : scope.variables) variables.push_back(v.name);
         auto best = names_index(NameSet::values).closest(e.name.text, suggestion_budget_);
@@ -198,7 +198,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             reference(e.name.span, a->second.symbol);
             const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
             if (attr.params.size() != kids.size()) {
-                error("E0302", "attribute `" + e.name.text + "` takes " + std::to_string(attr.params.size()) + " argument" +
+                error(code::wrong_argument_count, "attribute `" + e.name.text + "` takes " + std::to_string(attr.params.size()) + " argument" +
                                    (attr.params.size() == 1 ? "" : "s") + ", " + std::to_string(kids.size()) + " given",
                       e.span);
                 return error_result();
@@ -209,7 +209,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             std::int32_t stride = attr.instance_count;
             for (std::size_t k = 0; k < kids.size(); ++k) {
                 if (!overlaps(kids[k].type, attr.params[k].type)) {
-                    error("E0301", "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
+                    error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
                                        type_text(attr.params[k].type) + "`, found `" + type_text(kids[k].type) + "`",
                           e.args[k].span);
                     return error_result();
@@ -223,7 +223,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
                 std::int32_t pos = (v >= 0 && static_cast<std::size_t>(v) < attr.domain_position[k].size())
                                        ? attr.domain_position[k][static_cast<std::size_t>(v)] : -1;
                 if (pos < 0) {
-                    error("E0301", "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
+                    error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
                                        type_text(attr.params[k].type) + "`", e.args[k].span);
                     return error_result();
                 }
@@ -247,14 +247,14 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             f->second.used = true;
             const ir::ExternFunction& fn = ir_->functions[static_cast<std::size_t>(f->second.index)];
             if (fn.params.size() != kids.size()) {
-                error("E0302", "function `" + e.name.text + "` takes " + std::to_string(fn.params.size()) + " argument" +
+                error(code::wrong_argument_count, "function `" + e.name.text + "` takes " + std::to_string(fn.params.size()) + " argument" +
                                    (fn.params.size() == 1 ? "" : "s") + ", " + std::to_string(kids.size()) + " given",
                       e.span);
                 return error_result();
             }
             for (std::size_t k = 0; k < kids.size(); ++k) {
                 if (!overlaps(kids[k].type, fn.params[k].type)) {
-                    error("E0301", "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
+                    error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
                                        type_text(fn.params[k].type) + "`, found `" + type_text(kids[k].type) + "`",
                           e.args[k].span);
                     return error_result();
@@ -268,10 +268,10 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             return out;
         }
         if (constants_.count(e.name.text) || std::any_of(scope.variables.begin(), scope.variables.end(), [&](auto& v) { return v.name == e.name.text; })) {
-            error("E0308", "`" + e.name.text + "` is a value, not an attribute or a function: it takes no arguments", e.name.span);
+            error(code::value_as_function, "`" + e.name.text + "` is a value, not an attribute or a function: it takes no arguments", e.name.span);
             return error_result();
         }
-        auto& d = error("E0206", "unknown attribute or function `" + e.name.text + "`", e.name.span);
+        auto& d = error(code::unknown_attribute, "unknown attribute or function `" + e.name.text + "`", e.name.span);
         suggest_from(d, e.name.text, NameSet::attributes_and_functions);
         return error_result();
     }
@@ -280,19 +280,19 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         ir::Expr node;
         if (e.unary_op == UnaryOp::logical_not) {
             if (!a.type.bases.empty() && !a.type.is_bool())
-                error("E0301", "`not` needs a `bool`, found `" + type_text(a.type) + "`", e.args[0].span);
+                error(code::type_mismatch, "`not` needs a `bool`, found `" + type_text(a.type) + "`", e.args[0].span);
             node.op = Op::logical_not;
             out.type = single(ir::type_bool);
         } else {
             if (!a.type.bases.empty() && !a.type.is_int())
-                error("E0301", "`-` needs an `int`, found `" + type_text(a.type) + "`", e.args[0].span);
+                error(code::type_mismatch, "`-` needs an `int`, found `" + type_text(a.type) + "`", e.args[0].span);
             node.op = Op::negate;
             out.type = single(ir::type_int);
         }
         if (a.is_constant && (node.op == Op::logical_not || a.type.is_int())) {
             auto v = fold_unary(node.op, a.constant_value);
             if (!v) {
-                error("E0310", "integer overflow in a constant expression", e.span);
+                error(code::constant_overflow, "integer overflow in a constant expression", e.span);
                 return error_result();
             }
             return constant(*v, out.type);
@@ -307,7 +307,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         auto need = [&](const Typed& t, std::size_t k, bool want_int, const char* op) {
             bool ok = t.type.bases.empty() || (want_int ? t.type.is_int() : t.type.is_bool());
             if (!ok)
-                error("E0301", std::string("`") + op + "` needs " + (want_int ? "`int`" : "`bool`") + " operands, found `" +
+                error(code::type_mismatch, std::string("`") + op + "` needs " + (want_int ? "`int`" : "`bool`") + " operands, found `" +
                                    type_text(t.type) + "`", e.args[k].span);
             return ok;
         };
@@ -327,7 +327,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         case BinaryOp::ne: {
             foldable = comparable(a.type, b.type);
             if (!foldable) {
-                error("E0303", "cannot compare `" + type_text(a.type) + "` with `" + type_text(b.type) + "`", e.span);
+                error(code::not_comparable, "cannot compare `" + type_text(a.type) + "` with `" + type_text(b.type) + "`", e.span);
             }
             node.op = e.binary_op == BinaryOp::eq ? Op::eq : Op::ne;
             out.type = single(ir::type_bool);
@@ -356,7 +356,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         if (foldable && a.is_constant && b.is_constant) {
             auto v = fold_binary(node.op, a.constant_value, b.constant_value);
             if (!v) {
-                error("E0310", "integer overflow in a constant expression", e.span);
+                error(code::constant_overflow, "integer overflow in a constant expression", e.span);
                 return error_result();
             }
             return constant(*v, out.type);
@@ -369,7 +369,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         // kids[0] is the marker pushed by compile_expr: its id is the slot, its value the domain.
         const Typed& body = kids[1];
         if (!body.type.bases.empty() && !body.type.is_bool())
-            error("E0301", std::string("the body of `") + (e.kind == K::exists ? "exists" : "forall") +
+            error(code::type_mismatch, std::string("the body of `") + (e.kind == K::exists ? "exists" : "forall") +
                                "` must be a `bool`, found `" + type_text(body.type) + "`", e.args[0].span);
         ir::Expr node;
         node.op = e.kind == K::exists ? Op::exists : Op::forall;
@@ -386,7 +386,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
 Typed Checker::expect_bool(const syntax::Expr& e, Scope& scope, const char* where) {
     Typed t = compile_expr(e, scope);
     if (!t.type.bases.empty() && !t.type.is_bool())
-        error("E0301", std::string(where) + " must be a `bool`, found `" + type_text(t.type) + "`", e.span);
+        error(code::type_mismatch, std::string(where) + " must be a `bool`, found `" + type_text(t.type) + "`", e.span);
     return t;
 }
 
@@ -395,14 +395,14 @@ Typed Checker::expect_bool(const syntax::Expr& e, Scope& scope, const char* wher
 const AttributeInfo* Checker::target_attribute(const syntax::LValue& lv) {
     auto a = attributes_.find(lv.attribute.text);
     if (a == attributes_.end()) {
-        auto& d = error("E0206", "unknown attribute `" + lv.attribute.text + "`", lv.attribute.span);
+        auto& d = error(code::unknown_attribute, "unknown attribute `" + lv.attribute.text + "`", lv.attribute.span);
         suggest_from(d, lv.attribute.text, NameSet::attributes);
         return nullptr;
     }
     reference(lv.attribute.span, a->second.symbol);
     const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
     if (attr.params.size() != lv.args.size()) {
-        error("E0302", "attribute `" + lv.attribute.text + "` takes " + std::to_string(attr.params.size()) + " argument" +
+        error(code::wrong_argument_count, "attribute `" + lv.attribute.text + "` takes " + std::to_string(attr.params.size()) + " argument" +
                            (attr.params.size() == 1 ? "" : "s") + ", " + std::to_string(lv.args.size()) + " given",
               lv.span);
         return nullptr;
@@ -419,7 +419,7 @@ std::optional<std::pair<ir::AttrId, std::vector<Typed>>> Checker::compile_lvalue
     for (std::size_t k = 0; k < lv.args.size(); ++k) {
         Typed t = compile_expr(lv.args[k], scope);
         if (!overlaps(t.type, attr.params[k].type)) {
-            error("E0301", "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +
+            error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +
                                type_text(attr.params[k].type) + "`, found `" + type_text(t.type) + "`", lv.args[k].span);
             ok = false;
         }
@@ -451,16 +451,16 @@ std::int32_t Checker::compile_effect(const syntax::Effect& e, Scope& scope) {
         const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(target->first)];
         if (e.kind != K::assign) {
             if (!attr.type.is_int()) {
-                error("E0306", std::string("`") + (e.kind == K::add ? "+=" : "-=") + "` needs an `int` attribute; `" +
+                error(code::increment_on_non_int, std::string("`") + (e.kind == K::add ? "+=" : "-=") + "` needs an `int` attribute; `" +
                                    attr.name + "` is `" + type_text(attr.type) + "`", e.target.span);
                 return -1;
             }
             if (!value.type.bases.empty() && !value.type.is_int()) {
-                error("E0301", "the amount must be an `int`, found `" + type_text(value.type) + "`", e.value.span);
+                error(code::type_mismatch, "the amount must be an `int`, found `" + type_text(value.type) + "`", e.value.span);
                 return -1;
             }
         } else if (!overlaps(value.type, attr.type)) {
-            error("E0301", "cannot assign " + a_type(value.type) + " to `" + attr.name + "`, which is `" +
+            error(code::type_mismatch, "cannot assign " + a_type(value.type) + " to `" + attr.name + "`, which is `" +
                                type_text(attr.type) + "`", e.value.span);
             return -1;
         }
@@ -523,19 +523,19 @@ std::optional<ir::Subtask> Checker::compile_subtask(const syntax::SubtaskCall& c
         reference(call.name.span, a->second.symbol);
         a->second.used = true;
     } else if (a != actions_.end() || task_symbol_by_name_.count(call.name.text)) {
-        auto& d = error("E0403", "agent `" + agent_name + "` has no action or task `" + call.name.text + "`", call.name.span);
+        auto& d = error(code::subtask_of_other_agent, "agent `" + agent_name + "` has no action or task `" + call.name.text + "`", call.name.span);
         d.notes.push_back({std::string("`") + call.name.text + "` is declared for another agent; " + where +
                                " belongs to the " + role_word, std::nullopt});
         for (auto& arg : call.args) compile_expr(arg, scope);
         return std::nullopt;
     } else {
-        auto& d = error("E0204", "unknown action or task `" + call.name.text + "`", call.name.span);
+        auto& d = error(code::unknown_action_or_task, "unknown action or task `" + call.name.text + "`", call.name.span);
         suggest_from(d, call.name.text, NameSet::actions_and_tasks);
         for (auto& arg : call.args) compile_expr(arg, scope);
         return std::nullopt;
     }
     if (params->size() != call.args.size()) {
-        error("E0302", "`" + call.name.text + "` takes " + std::to_string(params->size()) + " argument" +
+        error(code::wrong_argument_count, "`" + call.name.text + "` takes " + std::to_string(params->size()) + " argument" +
                            (params->size() == 1 ? "" : "s") + ", " + std::to_string(call.args.size()) + " given",
               call.span);
         return std::nullopt;
@@ -544,7 +544,7 @@ std::optional<ir::Subtask> Checker::compile_subtask(const syntax::SubtaskCall& c
     for (std::size_t k = 0; k < call.args.size(); ++k) {
         Typed t = compile_expr(call.args[k], scope);
         if (!overlaps(t.type, (*params)[k].type)) {
-            error("E0301", "argument " + std::to_string(k + 1) + " of `" + call.name.text + "` must be `" +
+            error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + call.name.text + "` must be `" +
                                type_text((*params)[k].type) + "`, found `" + type_text(t.type) + "`", call.args[k].span);
             ok = false;
         }

@@ -55,7 +55,7 @@ std::optional<std::pair<ir::Value, ir::Type>> Checker::constant_value(const synt
     ir_->expr_children.resize(child_marks);
     if (failed || t.type.bases.empty()) return std::nullopt;
     if (!t.is_constant) {
-        error("E0503", "a problem's values must be constants (no attribute reads or functions)", e.span);
+        error(code::not_constant, "a problem's values must be constants (no attribute reads or functions)", e.span);
         return std::nullopt;
     }
     return std::make_pair(t.constant_value, t.type);
@@ -75,7 +75,7 @@ std::optional<ir::InstanceId> Checker::constant_instance(const syntax::LValue& l
         std::int32_t pos = (v->first >= 0 && static_cast<std::size_t>(v->first) < attr.domain_position[k].size() && !v->second.is_bool() && !v->second.is_int())
                                ? attr.domain_position[k][static_cast<std::size_t>(v->first)] : -1;
         if (pos < 0) {
-            error("E0301", "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +
+            error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +
                                type_text(attr.params[k].type) + "`", lv.args[k].span);
             return std::nullopt;
         }

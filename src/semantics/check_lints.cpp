@@ -25,7 +25,7 @@ void Checker::warnings() {
         if (sym.kind == SymbolKind::attribute && attributes_.count(sym.name) &&
             attributes_[sym.name].decl->observability == syntax::Observability::position)
             continue;
-        report(Severity::warning, "W0001", std::string(to_string(sym.kind)) + " `" + sym.name + "` is never used", sym.name_span);
+        report(Severity::warning, code::unused_declaration, std::string(to_string(sym.kind)) + " `" + sym.name + "` is never used", sym.name_span);
     }
 }
 
@@ -164,7 +164,7 @@ void Checker::warn_recursion() {
                     const ir::Task& t = tasks[static_cast<std::size_t>(task)];
                     auto it = tasks_.find({t.name, t.agent});
                     if (it != tasks_.end())
-                        report(Severity::warning, "W0003", "task `" + t.name + "` can expand into itself before any action is reached: refinement may not terminate",
+                        report(Severity::warning, code::recursion_without_action, "task `" + t.name + "` can expand into itself before any action is reached: refinement may not terminate",
                                it->second.decl->name.span);
                 }
                 continue;
@@ -247,7 +247,7 @@ void Checker::warn_triggers() {
                                         : component_writes[static_cast<std::size_t>(components.of[static_cast<std::size_t>(st.target)])]);
         bool can_stop = std::any_of(read.begin(), read.end(), [&](ir::AttrId a) { return has_bit(written, a) != 0; });
         if (!can_stop)
-            report(Severity::warning, "W0004", "trigger `" + trig->name.text + "` can fire forever: nothing it does changes what its condition reads",
+            report(Severity::warning, code::trigger_forever, "trigger `" + trig->name.text + "` can fire forever: nothing it does changes what its condition reads",
                    trig->name.span);
     }
 }

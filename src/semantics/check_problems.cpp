@@ -22,21 +22,21 @@ void Checker::lower_problems() {
             unused_channel.about_instance.assign(ir_->instances.size(), false);
             ir::Channel& channel = to_robot ? unused_channel : ir_->channel;
             if (to_robot) {
-                report(Severity::warning, "W0005", "the planner only uses the robot-to-human channel: `communicate human -> robot` has no effect", decl.span);
+                report(Severity::warning, code::unused_channel, "the planner only uses the robot-to-human channel: `communicate human -> robot` has no effect", decl.span);
             } else {
                 if (channel_decl) {
-                    auto& d = error("E0410", "a second `communicate` declaration: one channel, from the robot to the human, is supported", decl.keyword_span);
+                    auto& d = error(code::second_communicate, "a second `communicate` declaration: one channel, from the robot to the human, is supported", decl.keyword_span);
                     d.notes.push_back({"the channel is declared here", channel_decl->span});
                     continue;
                 }
                 channel_decl = &decl;
                 if (from >= 0 && to >= 0 && !(from == ir::robot && to == ir::human))
-                    error("E0409", "communication goes from the controllable agent to the uncontrollable one (`communicate ROBOT -> HUMAN`)", decl.span);
+                    error(code::communicate_with_itself, "communication goes from the controllable agent to the uncontrollable one (`communicate ROBOT -> HUMAN`)", decl.span);
                 channel.exists = true;
             }
-            if (c->cost.size() > 1) error("E0408", "`cost` is given twice in `communicate`", c->cost[1].span);
+            if (c->cost.size() > 1) error(code::clause_twice, "`cost` is given twice in `communicate`", c->cost[1].span);
             if (!c->cost.empty()) {
-                if (c->cost[0].value < 0) error("E0307", "a cost must be 0 or more, found " + std::to_string(c->cost[0].value), c->cost[0].span);
+                if (c->cost[0].value < 0) error(code::negative_cost, "a cost must be 0 or more, found " + std::to_string(c->cost[0].value), c->cost[0].span);
                 else channel.cost = c->cost[0].value;
             }
             if (!c->has_about) {
@@ -45,7 +45,7 @@ void Checker::lower_problems() {
                 for (const auto& name : c->about) {
                     auto a = attributes_.find(name.text);
                     if (a == attributes_.end()) {
-                        auto& d = error("E0206", "`communicate … about` an unknown attribute `" + name.text + "`", name.span);
+                        auto& d = error(code::unknown_attribute, "`communicate … about` an unknown attribute `" + name.text + "`", name.span);
                         suggest_from(d, name.text, NameSet::attributes);
                         continue;
                     }
@@ -59,13 +59,13 @@ void Checker::lower_problems() {
             int role = resolve_agent(c->agent);
             if (role < 0) continue;
             if (c->value.value < 0) {
-                error("E0307", "a cost must be 0 or more, found " + std::to_string(c->value.value), c->value.span);
+                error(code::negative_cost, "a cost must be 0 or more, found " + std::to_string(c->value.value), c->value.span);
                 continue;
             }
             if (c->kind == syntax::CostDecl::Kind::delay) {
                 // Only the controllable agent delays (planning.md §9.4): a human DELAY cost would be dead text.
                 if (role != ir::robot) {
-                    error("E0412", "`cost delay` is for the controllable agent: `" + c->agent.text +
+                    error(code::delay_for_uncontrollable, "`cost delay` is for the controllable agent: `" + c->agent.text +
                                        "` is uncontrollable and never delays",
                           c->agent.span);
                     continue;
@@ -96,7 +96,7 @@ void Checker::lower_problems() {
             if (!v) continue;
             if (!value_in_type(attr.type, v->second, v->first)) {
                 if (p == problem_decls_.front())
-                    error("E0304", "the default of `" + attr.name + "` is not " + a_type(attr.type) + "", info.decl->default_value->span);
+                    error(code::value_outside_type, "the default of `" + attr.name + "` is not " + a_type(attr.type) + "", info.decl->default_value->span);
                 continue;
             }
             for (std::int32_t k = 0; k < attr.instance_count; ++k) {
@@ -112,14 +112,14 @@ void Checker::lower_problems() {
             if (!inst || !v) return std::nullopt;
             const ir::Type& type = ir_->instance_type(*inst);
             if (!value_in_type(type, v->second, v->first)) {
-                error("E0304", "`" + ir_->instances[static_cast<std::size_t>(*inst)].text + "` is " + a_type(type) +
+                error(code::value_outside_type, "`" + ir_->instances[static_cast<std::size_t>(*inst)].text + "` is " + a_type(type) +
                                    "; this value is " + a_type(v->second), as.value.span);
                 seen[static_cast<std::size_t>(*inst)] = true;
                 return std::nullopt;
             }
             auto i = static_cast<std::size_t>(*inst);
             if (seen[i]) {
-                auto& d = error("E0502", "`" + ir_->instances[i].text + "` is set twice in " + where, as.target.span);
+                auto& d = error(code::instance_set_twice, "`" + ir_->instances[i].text + "` is set twice in " + where, as.target.span);
                 d.notes.push_back({"first set here", seen_at[i]});
                 return std::nullopt;
             }
@@ -129,7 +129,7 @@ void Checker::lower_problems() {
             return inst;
         };
         auto clause_twice = [&](const char* what, Span second, Span first) {
-            auto& d = error("E0504", std::string("`") + what + "` is given twice in problem `" + p->name.text + "`", second);
+            auto& d = error(code::problem_clause_twice, std::string("`") + what + "` is given twice in problem `" + p->name.text + "`", second);
             d.notes.push_back({"first given here", first});
         };
         for (std::size_t k = 0; k < p->inits.size(); ++k) {
@@ -146,7 +146,7 @@ void Checker::lower_problems() {
             std::string list;
             for (std::size_t k = 0; k < missing.size() && k < 8; ++k) list += (k ? ", " : "") + missing[k];
             if (missing.size() > 8) list += " and " + std::to_string(missing.size() - 8) + " more";
-            auto& d = error("E0501", "problem `" + p->name.text + "` leaves " + list + " without a value", p->name.span);
+            auto& d = error(code::instances_without_value, "problem `" + p->name.text + "` leaves " + list + " without a value", p->name.span);
             d.notes.push_back({"set them in `init { … }` or give their attributes a default (`= VALUE`)", std::nullopt});
         }
         std::vector<bool> belief_seen[2];
@@ -155,7 +155,7 @@ void Checker::lower_problems() {
             int role = resolve_agent(b.agent);
             if (role < 0) continue;
             if (role == ir::robot) {
-                error("E0505", "the controllable agent's belief is the ground truth: `belief` is only for the uncontrollable agent", b.agent.span);
+                error(code::controllable_belief, "the controllable agent's belief is the ground truth: `belief` is only for the uncontrollable agent", b.agent.span);
                 continue;
             }
             bool again = false;
@@ -197,7 +197,7 @@ void Checker::lower_problems() {
                 for (std::size_t j = 0; j < st->args.size(); ++j) {
                     const ir::Expr& arg = ir_->exprs[static_cast<std::size_t>(st->args[j])];
                     if (arg.op != ir::Expr::Op::constant) {
-                        error("E0503", "an agenda's arguments must be constants (no attribute reads or functions)", call.args[j].span);
+                        error(code::not_constant, "an agenda's arguments must be constants (no attribute reads or functions)", call.args[j].span);
                         ok = false;
                         continue;
                     }
@@ -228,14 +228,14 @@ void Checker::lower_sweeps() {
         if (base == problems_.end()) {
             std::vector<std::string> candidates;
             for (auto& [n, _] : problems_) candidates.push_back(n);
-            auto& d = error("E0207", "unknown problem `" + s->base.text + "`", s->base.span);
+            auto& d = error(code::unknown_problem, "unknown problem `" + s->base.text + "`", s->base.span);
             suggest(d, s->base.text, candidates);
             continue;
         }
         reference(s->base.span, base->second);
         for (std::size_t k = 0; k < problem_decls_.size(); ++k)
             if (problem_decls_[k]->name.text == s->base.text) sweep.base_problem = static_cast<std::int32_t>(k);
-        if (s->dimensions.empty()) error("E0511", "sweep `" + s->name.text + "` has no `vary` dimension", s->name.span);
+        if (s->dimensions.empty()) error(code::sweep_size, "sweep `" + s->name.text + "` has no `vary` dimension", s->name.span);
         std::map<std::pair<int, ir::InstanceId>, Span> seen;
         double total = 1;
         for (const auto& v : s->dimensions) {
@@ -253,7 +253,7 @@ void Checker::lower_sweeps() {
                 if (v.kind == syntax::Vary::Kind::belief) {
                     int role = resolve_agent(v.agent);
                     if (role == ir::robot) {
-                        error("E0505", "the controllable agent's belief is the ground truth: vary the uncontrollable agent's belief", v.agent.span);
+                        error(code::controllable_belief, "the controllable agent's belief is the ground truth: vary the uncontrollable agent's belief", v.agent.span);
                         continue;
                     }
                 }
@@ -265,7 +265,7 @@ void Checker::lower_sweeps() {
                     auto val = constant_value(e);
                     if (!val) continue;
                     if (!value_in_type(type, val->second, val->first)) {
-                        error("E0506", "sweep value outside the type of `" + ir_->instances[static_cast<std::size_t>(*inst)].text +
+                        error(code::sweep_value_outside_type, "sweep value outside the type of `" + ir_->instances[static_cast<std::size_t>(*inst)].text +
                                            "`, which is `" + type_text(type) + "`", e.span);
                         continue;
                     }
@@ -275,7 +275,7 @@ void Checker::lower_sweeps() {
             }
             auto key = std::make_pair(static_cast<int>(dim.kind), dim.kind == ir::Dimension::Kind::first ? -1 : dim.instance);
             if (auto it = seen.find(key); it != seen.end()) {
-                auto& d = error("E0507", "sweep `" + s->name.text + "` varies `" + dim.header + "` twice", v.span);
+                auto& d = error(code::sweep_dimension_twice, "sweep `" + s->name.text + "` varies `" + dim.header + "` twice", v.span);
                 d.notes.push_back({"first varied here", it->second});
                 continue;
             }
@@ -284,7 +284,7 @@ void Checker::lower_sweeps() {
             total *= static_cast<double>(dim.values.size());
             sweep.dimensions.push_back(std::move(dim));
         }
-        if (total > 1e9) error("E0511", "sweep `" + s->name.text + "` has more than 10^9 problems", s->name.span);
+        if (total > 1e9) error(code::sweep_size, "sweep `" + s->name.text + "` has more than 10^9 problems", s->name.span);
         ir_->sweeps.push_back(std::move(sweep));
     }
 }

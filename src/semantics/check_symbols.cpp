@@ -25,7 +25,7 @@ void Checker::collect_constant(const syntax::Name& name, ir::BaseTypeId type, Sy
 std::optional<ir::BaseTypeId> Checker::resolve_base_type(const syntax::Name& name, bool allow_scalars) {
     if (name.text == "bool" || name.text == "int") {
         if (!allow_scalars) {
-            error("E0305", "a parameter cannot be of type `" + name.text + "`: parameters range over `place`, `agent`, user types and enums", name.span);
+            error(code::parameter_type_not_allowed, "a parameter cannot be of type `" + name.text + "`: parameters range over `place`, `agent`, user types and enums", name.span);
             return std::nullopt;
         }
         return name.text == "bool" ? ir::type_bool : ir::type_int;
@@ -38,7 +38,7 @@ std::optional<ir::BaseTypeId> Checker::resolve_base_type(const syntax::Name& nam
     }
     std::vector<std::string> candidates = {"bool", "int", "place", "agent"};
     for (auto& [n, _] : types_) candidates.push_back(n);
-    auto& d = error("E0202", "unknown type `" + name.text + "`", name.span);
+    auto& d = error(code::unknown_type, "unknown type `" + name.text + "`", name.span);
     suggest(d, name.text, candidates);
     return std::nullopt;
 }
@@ -57,7 +57,7 @@ ir::Type Checker::resolve_type(const syntax::TypeRef& ref, bool allow_scalars) {
     std::sort(t.bases.begin(), t.bases.end());
     t.bases.erase(std::unique(t.bases.begin(), t.bases.end()), t.bases.end());
     if (!failed && t.bases.size() > 1 && (t.contains(ir::type_bool) || t.contains(ir::type_int))) {
-        error("E0301", "`bool` and `int` cannot be part of a union type", ref.span);
+        error(code::type_mismatch, "`bool` and `int` cannot be part of a union type", ref.span);
         return {};
     }
     return failed ? ir::Type{} : t;
@@ -70,7 +70,7 @@ std::vector<ir::Param> Checker::resolve_params(const std::vector<syntax::Param>&
         ir::Param param;
         param.name = p.name.text;
         if (p.type.alternatives.size() != 1 && !allow_scalars) {
-            error("E0301", "a parameter has one type, not a union", p.type.span);
+            error(code::type_mismatch, "a parameter has one type, not a union", p.type.span);
         } else {
             param.type = resolve_type(p.type, allow_scalars);
         }
@@ -78,7 +78,7 @@ std::vector<ir::Param> Checker::resolve_params(const std::vector<syntax::Param>&
             param.domain = ir_->base_types[static_cast<std::size_t>(param.type.bases[0])].constants;
         for (const auto& v : scope.variables)
             if (v.name == p.name.text) {
-                auto& d = error("E0205", std::string("duplicate parameter `") + p.name.text + "` in " + owner, p.name.span);
+                auto& d = error(code::duplicate_declaration, std::string("duplicate parameter `") + p.name.text + "` in " + owner, p.name.span);
                 if (v.symbol >= 0) d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(v.symbol)].name_span});
             }
         std::int32_t sym = add_symbol(SymbolKind::parameter, p.name, p.span, p.name.text + " : " + type_text(param.type), {});
@@ -99,7 +99,7 @@ int Checker::resolve_agent(const syntax::Name& name) {
     }
     std::vector<std::string> candidates;
     for (auto& a : agents_) candidates.push_back(a.first);
-    auto& d = error("E0203", "unknown agent `" + name.text + "`", name.span);
+    auto& d = error(code::unknown_agent, "unknown agent `" + name.text + "`", name.span);
     suggest(d, name.text, candidates);
     return -1;
 }
@@ -110,7 +110,7 @@ std::vector<int> Checker::resolve_agents(const std::vector<syntax::Name>& names)
         int r = resolve_agent(n);
         if (r < 0) continue;
         if (std::find(roles.begin(), roles.end(), r) != roles.end()) {
-            error("E0205", "agent `" + n.text + "` is listed twice", n.span);
+            error(code::duplicate_declaration, "agent `" + n.text + "` is listed twice", n.span);
             continue;
         }
         roles.push_back(r);
@@ -156,12 +156,12 @@ void Checker::collect() {
         if (is_domain) {
             const auto& d = std::get<syntax::DomainDecl>(decl.body);
             if (seen_domain) {
-                error("E0411", "the domain is already named; `domain` appears once per file", decl.keyword_span);
+                error(code::domain_not_first, "the domain is already named; `domain` appears once per file", decl.keyword_span);
             } else {
                 seen_domain = true;
                 ir_->name = d.name.text;
                 add_symbol(SymbolKind::domain, d.name, decl.span, "domain " + d.name.text, decl.doc);
-                if (!first_decl) error("E0411", "`domain " + d.name.text + ";` must be the first declaration", decl.keyword_span);
+                if (!first_decl) error(code::domain_not_first, "`domain " + d.name.text + ";` must be the first declaration", decl.keyword_span);
             }
         }
         first_decl = false;
@@ -175,7 +175,7 @@ void Checker::collect() {
                     if (it == types_.end() || ir_->base_types[static_cast<std::size_t>(it->second)].name != body.type.text) {
                         std::vector<std::string> candidates;
                         for (auto& [n, _] : types_) candidates.push_back(n);
-                        auto& d = error("E0202", "unknown type `" + body.type.text + "`", body.type.span);
+                        auto& d = error(code::unknown_type, "unknown type `" + body.type.text + "`", body.type.span);
                         suggest(d, body.type.text, candidates);
                         return;
                     }
@@ -194,7 +194,7 @@ void Checker::collect() {
                     int role = -1;
                     if (body.controllable) {
                         if (controllable) {
-                            auto& d = error("E0401", "a second controllable agent `" + body.name.text + "`: this version plans for exactly one robot", body.name.span);
+                            auto& d = error(code::not_one_controllable_agent, "a second controllable agent `" + body.name.text + "`: this version plans for exactly one robot", body.name.span);
                             d.notes.push_back({"the controllable agent is declared here", controllable->span});
                         } else {
                             controllable = &decl;
@@ -202,7 +202,7 @@ void Checker::collect() {
                         }
                     } else {
                         if (uncontrollable) {
-                            auto& d = error("E0402", "a second uncontrollable agent `" + body.name.text + "`: this version models exactly one human", body.name.span);
+                            auto& d = error(code::not_one_uncontrollable_agent, "a second uncontrollable agent `" + body.name.text + "`: this version models exactly one human", body.name.span);
                             d.notes.push_back({"the uncontrollable agent is declared here", uncontrollable->span});
                         } else {
                             uncontrollable = &decl;
@@ -218,10 +218,10 @@ void Checker::collect() {
     }
     if (!seen_domain) {
         Span at{};
-        error("E0411", "missing `domain NAME;` declaration at the top of the file", at);
+        error(code::domain_not_first, "missing `domain NAME;` declaration at the top of the file", at);
     }
-    if (!controllable) error("E0401", "no controllable agent: declare the robot with `agent NAME controllable;`", Span{});
-    if (!uncontrollable) error("E0402", "no uncontrollable agent: declare the human with `agent NAME uncontrollable;`", Span{});
+    if (!controllable) error(code::not_one_controllable_agent, "no controllable agent: declare the robot with `agent NAME controllable;`", Span{});
+    if (!uncontrollable) error(code::not_one_uncontrollable_agent, "no uncontrollable agent: declare the human with `agent NAME uncontrollable;`", Span{});
     have_agents_ = controllable && uncontrollable;
 
     // Remaining named declarations.
@@ -259,7 +259,7 @@ void Checker::collect() {
                         if (role < 0) continue;  // diagnosed when the task is lowered
                         auto key = std::make_pair(body.name.text, role);
                         if (auto it = tasks_.find(key); it != tasks_.end()) {
-                            auto& d = error("E0205", "duplicate task `" + body.name.text + "` for agent `" + agent.text + "`", body.name.span);
+                            auto& d = error(code::duplicate_declaration, "duplicate task `" + body.name.text + "` for agent `" + agent.text + "`", body.name.span);
                             d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(it->second.symbol)].name_span});
                             continue;
                         }

@@ -17,6 +17,7 @@
 // is compatible with everything, so one mistake yields one diagnostic.
 #pragma once
 
+#include "common/diagnostic_codes.hpp"
 #include "semantics/check.hpp"
 #include "semantics/suggest.hpp"
 
@@ -32,6 +33,7 @@
 
 namespace hatp::sema::detail {
 
+namespace code = diag::code;
 using syntax::BinaryOp;
 using syntax::UnaryOp;
 
@@ -132,18 +134,18 @@ private:
     bool have_agents_ = false;
 
     // ---- diagnostics -------------------------------------------------------------------
-    Diagnostic& report(Severity severity, std::string code, std::string message, Span span) {
+    Diagnostic& report(Severity severity, diag::Code code, std::string message, Span span) {
         if (severity == Severity::error) errors_ = true;
         Diagnostic d;
         d.severity = severity;
-        d.code = std::move(code);
+        d.code = std::string(code.text());
         d.message = std::move(message);
         d.span = span;
         diagnostics_.push_back(std::move(d));
         return diagnostics_.back();
     }
-    Diagnostic& error(std::string code, std::string message, Span span) {
-        return report(Severity::error, std::move(code), std::move(message), span);
+    Diagnostic& error(diag::Code code, std::string message, Span span) {
+        return report(Severity::error, code, std::move(message), span);
     }
     void suggest(Diagnostic& d, std::string_view name, const std::vector<std::string>& candidates) {
         if (auto best = closest_of(name, candidates, suggestion_budget_)) add_suggestion(d, best->name);
@@ -198,7 +200,7 @@ private:
         symbol_used_[static_cast<std::size_t>(symbol)] = true;
     }
     void duplicate(const syntax::Name& name, const char* what, std::int32_t first_symbol) {
-        auto& d = error("E0205", std::string("duplicate ") + what + " `" + name.text + "`", name.span);
+        auto& d = error(code::duplicate_declaration, std::string("duplicate ") + what + " `" + name.text + "`", name.span);
         if (first_symbol >= 0)
             d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(first_symbol)].name_span});
     }

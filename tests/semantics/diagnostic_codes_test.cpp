@@ -1,12 +1,19 @@
-// Every diagnostic code the sources can emit is documented in docs/diagnostics.md, and every
-// documented code is emitted somewhere (codes are stable: none silently added or dropped).
+// The diagnostic-code registry (common/diagnostic_codes.hpp) and docs/diagnostics.md describe
+// the same codes: every registered code has a section whose heading carries the registry's title,
+// in the registry's order, and every section is a registered code (codes are stable: none
+// silently added or dropped). Codes the sources still spell as literals must be registered too.
 #include <catch2/catch.hpp>
 
+#include "common/diagnostic_codes.hpp"
+
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -17,41 +24,93 @@ std::string read(const std::filesystem::path& p) {
     return s.str();
 }
 
-// Codes written as `PREFIX` + `E0ddd`/`W0ddd` + `SUFFIX` (a string literal `"E0201"`, a heading
-// `### E0201 `). A hand-written scan: GCC 12 warns falsely inside std::regex under ASan.
-std::set<std::string> codes_in(const std::string& text, const std::string& prefix, char suffix) {
+bool is_code(std::string_view text) {
+    return text.size() == 5 && (text[0] == 'E' || text[0] == 'W') &&
+           std::all_of(text.begin() + 1, text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+struct Heading {
+    std::string code;
+    std::string title;
+};
+
+// The `### CODE — title` headings, in the order of the document.
+std::vector<Heading> documented() {
+    std::vector<Heading> out;
+    std::istringstream lines(read(HATP_SOURCE_DIR "/docs/diagnostics.md"));
+    std::string line;
+    const std::string dash = " \xE2\x80\x94 ";  // an em dash between spaces
+    while (std::getline(lines, line)) {
+        if (line.rfind("### ", 0) != 0) continue;
+        const std::string code = line.substr(4, 5);
+        if (!is_code(code)) continue;
+        std::string title;
+        if (line.compare(9, dash.size(), dash) == 0) title = line.substr(9 + dash.size());
+        out.push_back({code, title});
+    }
+    return out;
+}
+
+// Codes written as string literals ("E0201") in a text.
+std::set<std::string> literal_codes(const std::string& text) {
     std::set<std::string> codes;
-    for (std::size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at + 1)) {
-        std::size_t start = at + prefix.size();
-        if (start + 6 > text.size()) break;
-        std::string code = text.substr(start, 5);
-        bool shaped = (code[0] == 'E' || code[0] == 'W') && code[1] == '0' &&
-                      std::all_of(code.begin() + 1, code.end(), [](char c) { return c >= '0' && c <= '9'; });
-        if (code[0] == 'E' && (code[2] < '1' || code[2] > '6')) shaped = false;  // E01xx–E06xx
-        if (shaped && text[start + 5] == suffix) codes.insert(code);
+    for (std::size_t at = text.find('"'); at != std::string::npos; at = text.find('"', at + 1)) {
+        if (at + 6 < text.size() && text[at + 6] == '"' && is_code(std::string_view(text).substr(at + 1, 5)))
+            codes.insert(text.substr(at + 1, 5));
     }
     return codes;
 }
 
 } // namespace
 
-TEST_CASE("every emitted diagnostic code is documented, and only those", "[semantics][docs]") {
+TEST_CASE("the registry and docs/diagnostics.md list the same codes, titles and order", "[semantics][docs]") {
+    const auto docs = documented();
+    REQUIRE(docs.size() > 40);
+    std::size_t k = 0;
+    for (const auto& entry : hatp::diag::registry) {
+        INFO("registry entry " << entry.code << " (" << entry.name << ")");
+        REQUIRE(k < docs.size());
+        CHECK(docs[k].code == entry.code);
+        CHECK(docs[k].title == entry.title);
+        ++k;
+    }
+    for (; k < docs.size(); ++k) {
+        INFO("documented but not registered: " << docs[k].code);
+        CHECK(false);
+    }
+}
+
+TEST_CASE("registry entries are well formed and unique", "[semantics][docs]") {
+    std::set<std::string_view> codes, names;
+    for (const auto& entry : hatp::diag::registry) {
+        INFO(entry.code);
+        CHECK(is_code(entry.code));
+        CHECK(codes.insert(entry.code).second);
+        CHECK(names.insert(entry.name).second);
+        // the stage follows from the code's group (docs/diagnostics.md's table)
+        using S = hatp::diag::Stage;
+        const S expected = entry.code[0] == 'W' ? S::warnings
+                                                : std::array{S::syntax, S::syntax, S::names, S::types, S::agents, S::problems,
+                                                             S::limits}[static_cast<std::size_t>(entry.code[2] - '0')];
+        CHECK(entry.stage == expected);
+        CHECK(hatp::diag::find_code(entry.code) == &entry);
+    }
+    CHECK(hatp::diag::find_code("E9999") == nullptr);
+    CHECK(hatp::diag::code::unknown_name.text() == "E0201");
+    CHECK(hatp::diag::Code("E0201") == hatp::diag::code::unknown_name);
+}
+
+TEST_CASE("every code the sources spell as a literal is registered", "[semantics][docs]") {
     std::set<std::string> in_sources;
-    for (const char* dir : {"/src", "/grammar"}) {
+    for (const char* dir : {"/src", "/grammar", "/cli"}) {
         for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(HATP_SOURCE_DIR) + dir)) {
-            if (!entry.is_regular_file()) continue;
-            auto codes = codes_in(read(entry.path()), "\"", '"');
+            if (!entry.is_regular_file() || entry.path().filename() == "diagnostic_codes.hpp") continue;
+            auto codes = literal_codes(read(entry.path()));
             in_sources.insert(codes.begin(), codes.end());
         }
     }
-    auto in_docs = codes_in(read(HATP_SOURCE_DIR "/docs/diagnostics.md"), "### ", ' ');
-    REQUIRE(in_sources.size() > 40);
     for (const auto& code : in_sources) {
-        INFO("emitted but not documented: " << code);
-        CHECK(in_docs.count(code) == 1);
-    }
-    for (const auto& code : in_docs) {
-        INFO("documented but never emitted: " << code);
-        CHECK(in_sources.count(code) == 1);
+        INFO("spelt in the sources but not registered: " << code);
+        CHECK(hatp::diag::find_code(code) != nullptr);
     }
 }
