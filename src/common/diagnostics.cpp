@@ -26,6 +26,9 @@ const char* severity_name(Severity severity) {
     return "error";
 }
 
+// "note" or "help", as the human and JSON styles write a note's kind.
+const char* note_kind_name(NoteKind kind) { return kind == NoteKind::help ? "help" : "note"; }
+
 // ANSI SGR sequences, empty when colour is off so that call sites stay unconditional.
 struct Palette {
     std::string_view reset, bold, error, warning, note, gutter;
@@ -189,16 +192,18 @@ void render_human(std::string& out, const Diagnostic& d, std::string_view file_n
     const std::string blank(gutter, ' ');
     for (const Note& note : d.notes) {
         if (note.span) continue;
-        out += fmt::format("{} {}={} {}note{}: {}\n", blank, p.gutter, p.reset, p.bold, p.reset, note.message);
+        out += fmt::format("{} {}={} {}{}{}: {}\n", blank, p.gutter, p.reset, p.bold, note_kind_name(note.kind), p.reset,
+                           note.message);
     }
     for (const Note& note : d.notes) {
         if (!note.span) continue;
-        out += fmt::format("{}note{}: {}\n", p.note, p.reset, note.message);
+        out += fmt::format("{}{}{}: {}\n", p.note, note_kind_name(note.kind), p.reset, note.message);
         render_snippet(out, p, file_name, text, *note.span, '-', p.note, gutter);
     }
 }
 
-// gnu lines must stay one line each, whatever a message contains.
+// gnu lines must stay one line each (help notes are written as notes there, as GCC writes its
+// fix-it hints: Emacs and vim know the severities error, warning and note), whatever a message contains.
 std::string one_line(std::string_view message) {
     std::string line(message);
     std::replace(line.begin(), line.end(), '\n', ' ');
@@ -239,7 +244,14 @@ void render_json(std::string& out, const Diagnostic& d, std::string_view file_na
     for (const Note& note : d.notes) {
         nlohmann::ordered_json entry;
         entry["message"] = note.message;
+        entry["kind"] = note_kind_name(note.kind);
         if (note.span) add_range(entry, text, *note.span);
+        if (note.replacement) {
+            nlohmann::ordered_json replacement;
+            add_range(replacement, text, note.replacement->span);
+            replacement["text"] = note.replacement->text;
+            entry["replacement"] = std::move(replacement);
+        }
         notes.push_back(std::move(entry));
     }
     object["notes"] = std::move(notes);

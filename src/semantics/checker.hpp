@@ -150,8 +150,10 @@ private:
     void suggest(Diagnostic& d, std::string_view name, const std::vector<std::string>& candidates) {
         if (auto best = closest_of(name, candidates, suggestion_budget_)) add_suggestion(d, best->name);
     }
+    // "did you mean": a help note whose replacement is the known name in place of the unknown
+    // one (every caller's diagnostic points at the unknown name).
     void add_suggestion(Diagnostic& d, const std::string& name) {
-        d.notes.push_back({"did you mean `" + name + "`?", std::nullopt});
+        d.notes.push_back({"did you mean `" + name + "`?", std::nullopt, NoteKind::help, Replacement{d.span, name}});
     }
     // The candidate sets looked up for every unknown name of the bodies, built once (after the
     // declarations are collected, so they no longer change) and indexed (suggest.hpp).

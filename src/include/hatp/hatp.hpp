@@ -29,9 +29,23 @@ struct Span {
     std::uint32_t end = 0;
 };
 
+// An edit that would fix the mistake: the text of `span` replaced by `text` (an empty span
+// inserts). Editors offer it as a quick fix (the language server's code actions).
+struct Replacement {
+    Span span;
+    std::string text;
+};
+
+enum class NoteKind : std::uint8_t {
+    note,  // more about the mistake ("first declared here")
+    help,  // what to write instead ("did you mean `move`?"), often with a replacement
+};
+
 struct Note {
     std::string message;
     std::optional<Span> span;  // where the note points, if anywhere (e.g. a first declaration)
+    NoteKind kind = NoteKind::note;
+    std::optional<Replacement> replacement = std::nullopt;  // help notes: the suggested edit, when there is one
 };
 
 struct Diagnostic {
