@@ -8,6 +8,7 @@
 #include "parser/ast.hpp"
 #include "planner/planner.hpp"
 #include "semantics/check.hpp"
+#include "semantics/consequences.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -26,15 +27,6 @@ bool LoadResult::has_errors() const {
 
 namespace {
 
-// After a syntax error, declarations that failed to parse are missing from the module; checker
-// diagnostics that only say something is missing or unknown would then be consequences of the
-// syntax error, not new mistakes, so they are left out (one mistake, one message).
-bool is_consequence_of_missing_declarations(const Diagnostic& d) {
-    if (d.severity == Severity::warning) return true;
-    const diag::CodeInfo* info = diag::find_code(d.code);
-    return info != nullptr && info->can_follow_missing_declaration;
-}
-
 sema::CompileResult parse_and_check_unguarded(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     syntax::Module module = syntax::parse(text, diagnostics);
     bool syntax_errors = std::any_of(diagnostics.begin(), diagnostics.end(),
@@ -43,9 +35,7 @@ sema::CompileResult parse_and_check_unguarded(std::string_view text, std::vector
     sema::CompileResult compiled = sema::compile(module, diagnostics);
     if (syntax_errors) {
         compiled.domain.reset();
-        diagnostics.erase(std::remove_if(diagnostics.begin() + static_cast<std::ptrdiff_t>(first_checker_diagnostic),
-                                         diagnostics.end(), is_consequence_of_missing_declarations),
-                          diagnostics.end());
+        sema::drop_consequences_of_skipped_text(module, text, diagnostics, first_checker_diagnostic);
     }
     sort_diagnostics(diagnostics);
     return compiled;

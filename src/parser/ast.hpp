@@ -257,8 +257,18 @@ struct Decl {
     std::string doc;   // the `///` comment lines directly above, without the slashes, joined by '\n'
 };
 
+// Text the parser skipped to recover from a syntax error: a whole top-level declaration, or a
+// statement inside a block. Its words tell which names the broken text might have declared or
+// used, so that later stages can tell a consequence of the syntax error from a new mistake.
+struct SkippedText {
+    Span span;
+    bool declaration = false;        // a top-level declaration (else a statement in a block)
+    std::vector<std::string> words;  // its identifiers and keywords, in order (comments left out)
+};
+
 struct Module {
     std::vector<Decl> decls;
+    std::vector<SkippedText> skipped;  // in source order
 };
 
 // Text to AST. Syntax diagnostics (codes E01xx) are appended to `diagnostics`; the module holds

@@ -160,6 +160,7 @@ struct State {
     // of the first (or the same error met again while backtracking), never news.
     std::set<std::uint32_t> reported;
     bool unterminated_comment = false;
+    std::vector<SkippedText> skipped;
 
     State(std::string_view t, std::vector<Diagnostic>& d) : text(t), diagnostics(d) {}
 
@@ -191,6 +192,21 @@ struct State {
         d.at_end_of_input = begin >= text.size();
         diagnostics.push_back(std::move(d));
         ++errors;
+    }
+
+    // Records text skipped by a sync rule, with its words.
+    void skip(std::uint32_t begin, std::uint32_t end, bool declaration) {
+        SkippedText s;
+        s.span = {begin, end};
+        s.declaration = declaration;
+        const char* p = text.data() + begin;
+        const char* stop = text.data() + end;
+        while ((p = g::scan::skip_separators(p, stop)) < stop) {
+            const char* e = g::scan::token_end(p, stop);
+            if (g::scan::is_word_start(*p)) s.words.emplace_back(p, static_cast<std::size_t>(e - p));
+            p = e;
+        }
+        skipped.push_back(std::move(s));
     }
 
     // ", in method `walk` of task `get_pasta`"
@@ -235,6 +251,9 @@ struct record_node {
             // the comment's `/*` is just before the rest of the text that this rule swallowed
             st.report(diag::code::unterminated_comment, "unterminated block comment: `/*` without `*/`", begin - 2, begin);
         }
+        if constexpr (std::is_same_v<Rule, g::declaration_sync> || std::is_same_v<Rule, g::statement_sync>) {
+            st.skip(begin, end, std::is_same_v<Rule, g::declaration_sync>);
+        }
         if constexpr (kind != NodeKind::none) {
             const std::uint32_t first = st.marks.back();
             const auto here = static_cast<std::uint32_t>(st.cst.nodes.size());
@@ -249,6 +268,7 @@ struct record_node {
 template <typename Rule>
 struct action : std::conditional_t<node_kind<Rule>() != NodeKind::none || std::is_base_of_v<g::declared_name, Rule> ||
                                        std::is_same_v<Rule, g::misused_assign_in_condition> ||
+                                       std::is_same_v<Rule, g::declaration_sync> || std::is_same_v<Rule, g::statement_sync> ||
                                        std::is_same_v<Rule, g::unterminated_block_comment>,
                                    record_node<Rule>, pegtl::nothing<Rule>> {};
 
@@ -376,7 +396,9 @@ Module parse(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     } catch (const pegtl::parse_error&) {
         // already reported by control::raise (only reachable outside any recovery point)
     }
-    return cst::lower(st.cst, text, diagnostics);
+    Module module = cst::lower(st.cst, text, diagnostics);
+    module.skipped = std::move(st.skipped);
+    return module;
 }
 
 } // namespace hatp::syntax

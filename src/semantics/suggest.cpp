@@ -9,25 +9,35 @@ std::size_t suggestion_distance(std::string_view name) { return std::max<std::si
 std::size_t bounded_edit_distance(std::string_view a, std::string_view b, std::size_t limit) {
     const std::size_t gap = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
     if (gap > limit) return limit + 1;
-    thread_local std::vector<std::size_t> row;  // reused: this runs up to a million times per check
+    // Three rows of the optimal-string-alignment table (Levenshtein plus adjacent transpositions),
+    // reused: this runs up to a million times per check.
+    thread_local std::vector<std::size_t> before, previous, row;
+    before.assign(b.size() + 1, 0);
+    previous.resize(b.size() + 1);
     row.resize(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
     for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
         row[0] = i;
         std::size_t smallest = row[0];
         for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
+            row[j] = std::min({previous[j] + 1, row[j - 1] + 1, previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                row[j] = std::min(row[j], before[j - 2] + 1);  // `mvoe` → `move` is one edit
             smallest = std::min(smallest, row[j]);
         }
-        if (smallest > limit) return limit + 1;  // every path through this row is already too long
+        // Row minima never decrease, so every path through this row is already too long.
+        if (smallest > limit) return limit + 1;
+        std::swap(before, previous);
+        std::swap(previous, row);
     }
-    return std::min(row[b.size()], limit + 1);
+    return std::min(previous[b.size()], limit + 1);
 }
 
 SuggestionIndex::SuggestionIndex(std::vector<std::string> candidates) : names_(std::move(candidates)) {
+    // Sorted, so that among equally close candidates the alphabetically first wins, whatever
+    // order (a hash table's, say) the candidates came in.
+    std::sort(names_.begin(), names_.end());
+    names_.erase(std::unique(names_.begin(), names_.end()), names_.end());
     for (std::size_t k = 0; k < names_.size(); ++k) {
         const std::size_t length = names_[k].size();
         if (by_length_.size() <= length) by_length_.resize(length + 1);

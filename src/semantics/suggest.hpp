@@ -2,7 +2,9 @@
 // of names and thousands of mistakes.
 //
 // A name is suggested when it is within a third of the unknown name's length in edit distance
-// (at least one edit); among the closest, the first candidate given wins. Candidates are indexed
+// (at least one edit; swapping two adjacent letters counts as one, so `mvoe` suggests `move`);
+// among the closest, the alphabetically first wins, so suggestions do not depend on the order
+// candidates are given in. Candidates are indexed
 // by length, so only those whose length is within that distance are compared, and each
 // comparison stops as soon as it cannot beat the best so far. A `SuggestionBudget` shared by one
 // check bounds the comparisons in all: past it, unknown names get no suggestion (the error is
@@ -44,7 +46,7 @@ private:
 // The largest edit distance a suggestion for `name` may have.
 std::size_t suggestion_distance(std::string_view name);
 
-// The edit distance of `a` and `b` when it is at most `limit`, otherwise limit + 1.
+// The edit distance (optimal string alignment) of `a` and `b` when it is at most `limit`, otherwise limit + 1.
 std::size_t bounded_edit_distance(std::string_view a, std::string_view b, std::size_t limit);
 
 // For a one-off candidate set (no index kept).

@@ -95,12 +95,16 @@ TEST_CASE("did you mean: thousands of unknown names among thousands of constants
     CHECK(distinct == 20);
 }
 
-TEST_CASE("suggestions: bounded edit distance, length index, first candidate on ties", "[semantics][suggest]") {
+TEST_CASE("suggestions: bounded edit distance, length index, transpositions, alphabetical on ties", "[semantics][suggest]") {
     using namespace hatp::sema;
     CHECK(bounded_edit_distance("kitten", "sitting", 5) == 3);
     CHECK(bounded_edit_distance("kitten", "sitting", 2) == 3);  // more than the limit: limit + 1
     CHECK(bounded_edit_distance("abc", "abcdefgh", 2) == 3);
     CHECK(bounded_edit_distance("", "ab", 2) == 2);
+    CHECK(bounded_edit_distance("mvoe", "move", 3) == 1);    // an adjacent transposition is one edit
+    CHECK(bounded_edit_distance("humna", "human", 3) == 1);
+    CHECK(bounded_edit_distance("ca", "abc", 3) == 3);       // optimal string alignment, not Damerau
+    CHECK(bounded_edit_distance("lihgt", "light", 0) == 1);  // over the limit: limit + 1
     CHECK(suggestion_distance("ab") == 1);
     CHECK(suggestion_distance("salt_in_pot") == 3);
 
@@ -109,7 +113,9 @@ TEST_CASE("suggestions: bounded edit distance, length index, first candidate on 
     REQUIRE(index.closest("salt_in_po", budget));
     CHECK(index.closest("salt_in_po", budget)->name == "salt_in_pot");
     CHECK(index.closest("stov", budget)->name == "stove");     // `stove` and `stave`... only `stove` is 1 away
-    CHECK(index.closest("stxve", budget)->name == "stove");    // both 1 away: the first given wins
+    CHECK(index.closest("stxve", budget)->name == "stave");    // both 1 away: the alphabetically first wins
+    SuggestionIndex reversed({"stove", "stave"});
+    CHECK(reversed.closest("stxve", budget)->name == "stave");  // whatever the order given
     CHECK_FALSE(index.closest("zzzzzzz", budget));
 
     SuggestionBudget empty;
