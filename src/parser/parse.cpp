@@ -15,6 +15,10 @@
 
 #include <parser/ast.hpp>
 
+#include <fmt/format.h>
+
+#include <algorithm>
+
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -142,7 +146,14 @@ template <typename Rule> struct unwrapped<g::comma_list<Rule>> : unwrapped<Rule>
 struct Context {
     const g::context_entry* entry;
     std::string_view name;
+    std::uint32_t begin = 0;  // where the construct starts
 };
+
+// Rules that end a construct (`;`, `}`, `)`): when one is missing, the mistake is right after the
+// construct's last token, not at the next token (which is often on the next line).
+template <typename Rule>
+constexpr bool ends_construct = std::is_base_of_v<g::semicolon, Rule> || std::is_base_of_v<g::close_brace, Rule> ||
+                                std::is_base_of_v<g::close_paren, Rule>;
 
 // Thrown (not a parse_error, so no `try_catch` stops it) once there are too many errors.
 struct TooManyErrors {};
@@ -168,10 +179,15 @@ struct State {
 
     // Records a syntax error unless the same error at the same place is already known (the
     // parser may pass over the same text twice while backtracking).
-    void report(diag::Code code, std::string message, std::uint32_t begin, std::uint32_t end) {
+    // Returns the diagnostic recorded, or nullptr when it was not news. `at` is where the
+    // offending token starts (the span may lie before it, after the last good token).
+    Diagnostic* report(diag::Code code, std::string message, std::uint32_t begin, std::uint32_t end) {
+        return report_at(code, std::move(message), begin, end, begin);
+    }
+    Diagnostic* report_at(diag::Code code, std::string message, std::uint32_t begin, std::uint32_t end, std::uint32_t at) {
         // After an unterminated comment ran to the end, whatever is missing there is implied.
-        if (unterminated_comment && begin >= text.size()) return;
-        if (!reported.insert(begin).second) return;
+        if (unterminated_comment && at >= text.size()) return nullptr;
+        if (!reported.insert(at).second) return nullptr;
         if (code == diag::code::unterminated_comment) unterminated_comment = true;
         if (errors == max_errors) {
             Diagnostic d;
@@ -189,9 +205,32 @@ struct State {
         d.code = std::string(code.text());
         d.message = std::move(message);
         d.span = {begin, end};
-        d.at_end_of_input = begin >= text.size();
+        d.at_end_of_input = at >= text.size();
         diagnostics.push_back(std::move(d));
         ++errors;
+        return &diagnostics.back();
+    }
+
+    // Scans the tokens from `from` to `to`: where the last one ends, and the `{`/`(` still open.
+    struct Scanned {
+        std::uint32_t last_token_end;
+        std::vector<std::uint32_t> open_braces, open_parens;
+    };
+    Scanned scan(std::uint32_t from, std::uint32_t to) const {
+        Scanned s{from, {}, {}};
+        const char* p = text.data() + from;
+        const char* stop = text.data() + to;
+        while ((p = g::scan::skip_separators(p, stop)) < stop) {
+            const char* e = g::scan::token_end(p, stop);
+            const std::uint32_t here = offset(p);
+            if (*p == '{') s.open_braces.push_back(here);
+            if (*p == '(') s.open_parens.push_back(here);
+            if (*p == '}' && !s.open_braces.empty()) s.open_braces.pop_back();
+            if (*p == ')' && !s.open_parens.empty()) s.open_parens.pop_back();
+            s.last_token_end = offset(e);
+            p = e;
+        }
+        return s;
     }
 
     // Records text skipped by a sync rule, with its words.
@@ -241,11 +280,13 @@ struct record_node {
                 st.contexts.back().name = st.text.substr(begin, end - begin);
         }
         if constexpr (std::is_same_v<Rule, g::misused_assign_in_condition>) {
-            st.report(diag::code::assign_in_condition, "expected `==` to compare, found `=`" + st.context_suffix(), begin, end);
+            if (Diagnostic* d = st.report(diag::code::assign_in_condition, "expected `==` to compare, found `=`" + st.context_suffix(), begin, end))
+                d->notes.push_back({"write `==` to compare", std::nullopt, NoteKind::help, Replacement{{begin, end}, "=="}});
         }
         if constexpr (std::is_same_v<Rule, g::effect_operator> || std::is_same_v<Rule, g::init_operator>) {
             if (in.string_view() == "==")
-                st.report(diag::code::compare_in_assignment, "use `=` to assign, `==` compares" + st.context_suffix(), begin, end);
+                if (Diagnostic* d = st.report(diag::code::compare_in_assignment, "use `=` to assign, `==` compares" + st.context_suffix(), begin, end))
+                    d->notes.push_back({"write `=` to assign", std::nullopt, NoteKind::help, Replacement{{begin, end}, "="}});
         }
         if constexpr (std::is_same_v<Rule, g::unterminated_block_comment>) {
             // the comment's `/*` is just before the rest of the text that this rule swallowed
@@ -273,6 +314,26 @@ struct action : std::conditional_t<node_kind<Rule>() != NodeKind::none || std::i
                                    record_node<Rule>, pegtl::nothing<Rule>> {};
 
 // ---------------------------------------------------------------------------------------------
+// Hints for what users coming from other languages write
+
+// Help notes for the token a syntax error met: C's `&&`, `||` and `!`, a `#` comment, a letter
+// outside ASCII.
+void add_hints(std::string_view token, const char* at, const char* end, std::uint32_t offset, std::vector<Note>& notes) {
+    const std::string_view rest(at, static_cast<std::size_t>(end - at));
+    auto replace = [&](std::size_t length, const char* by, std::string message) {
+        notes.push_back({std::move(message), std::nullopt, NoteKind::help,
+                         Replacement{{offset, offset + static_cast<std::uint32_t>(length)}, by}});
+    };
+    if (rest.substr(0, 2) == "&&") replace(2, "and", "write `and` for a conjunction");
+    else if (rest.substr(0, 2) == "||") replace(2, "or", "write `or` for a disjunction");
+    else if (rest.substr(0, 1) == "!" && rest.substr(0, 2) != "!=") replace(1, "not ", "write `not` for a negation");
+    else if (rest.substr(0, 1) == "#") replace(1, "//", "comments start with `//` (or are written `/* ... */`)");
+    else if (!token.empty() && static_cast<unsigned char>(token[0]) >= 0x80)
+        notes.push_back({"names are ASCII: letters, digits and `_`, starting with a letter or `_`", std::nullopt,
+                         NoteKind::help});
+}
+
+// ---------------------------------------------------------------------------------------------
 // Control
 
 template <typename Rule>
@@ -290,7 +351,8 @@ struct control : pegtl::normal<Rule> {
             }
             ++st.nesting;
         }
-        if constexpr (context_info_of().unnamed != nullptr) st.contexts.push_back({&g::context_info<Rule>, {}});
+        if constexpr (context_info_of().unnamed != nullptr)
+            st.contexts.push_back({&g::context_info<Rule>, {}, st.offset(in.current())});
         st.marks.push_back(static_cast<std::uint32_t>(st.cst.nodes.size()));
     }
 
@@ -317,14 +379,34 @@ struct control : pegtl::normal<Rule> {
             static_assert(entry.message != nullptr, "every rule that can raise needs an error_info entry");
             const char* at = g::scan::skip_separators(in.current(), in.end());
             const char* token_end = g::scan::token_end(at, in.end());
+            if (at < in.end() && static_cast<unsigned char>(*at) >= 0x80)  // the whole UTF-8 character
+                while (token_end < in.end() && (static_cast<unsigned char>(*token_end) & 0xC0) == 0x80) ++token_end;
             std::string message = entry.message;
             if constexpr (std::is_base_of_v<g::name, Target>) {
                 std::string_view word(at, static_cast<std::size_t>(token_end - at));
                 if (at < in.end() && g::scan::is_word_start(*at) && g::scan::contains(g::reserved_words, word))
                     message += ", found the reserved word `" + std::string(word) + "`";
             }
+            const std::string_view found(at, static_cast<std::size_t>(token_end - at));
+            std::uint32_t begin = st.offset(at), end = st.offset(token_end);
+            std::vector<Note> notes;
+            if constexpr (ends_construct<Target>) {
+                // Reported right after the construct's last token, saying what came instead, with
+                // the `{` or `(` that is still open.
+                const std::uint32_t from = st.contexts.empty() ? 0 : st.contexts.back().begin;
+                const auto scanned = st.scan(std::min(from, begin), begin);
+                message += at < in.end() ? fmt::format(", found `{}`", found) : std::string(", found the end of the file");
+                begin = end = scanned.last_token_end;
+                const auto& open = std::is_base_of_v<g::close_paren, Target> ? scanned.open_parens : scanned.open_braces;
+                if (!std::is_base_of_v<g::semicolon, Target> && !open.empty())
+                    notes.push_back({fmt::format("the `{}` opened here is not closed",
+                                                 std::is_base_of_v<g::close_paren, Target> ? '(' : '{'),
+                                     Span{open.back(), open.back() + 1}});
+            }
+            add_hints(found, at, in.end(), st.offset(at), notes);
             message += st.context_suffix();
-            st.report(entry.code, std::move(message), st.offset(at), st.offset(token_end));
+            if (Diagnostic* d = st.report_at(entry.code, std::move(message), begin, end, st.offset(at)))
+                d->notes.insert(d->notes.end(), notes.begin(), notes.end());
             throw pegtl::parse_error(entry.message, pegtl::position(st.offset(at), 1, 1, std::string()));
         }
     }

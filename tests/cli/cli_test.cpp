@@ -204,7 +204,7 @@ TEST_CASE("check: errors exit 1, reported as gnu lines on stderr when it is not 
     const std::string typo = dir.write("typo.hatp", syntax_error_domain);
     const auto syntax = run_hatp({"check", typo});
     CHECK(syntax.exit_code == 1);
-    CHECK(std::regex_search(syntax.err, std::regex(R"(typo\.hatp:2:15: error: .* \[E01\d\d\])")));
+    CHECK(std::regex_search(syntax.err, std::regex(R"(typo\.hatp:2:14: error: .* \[E01\d\d\])")));
 }
 
 TEST_CASE("check: warnings alone exit 0") {

@@ -5,6 +5,7 @@
 
 #include <parser/ast.hpp>
 
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -31,10 +32,11 @@ std::string codes(const std::vector<Diagnostic>& ds) {
 }
 
 LineColumn where(const std::string& text, const Diagnostic& d) { return line_column(text, d.span.begin); }
+LineColumn where(const std::string& text, std::uint32_t offset) { return line_column(text, offset); }
 
 } // namespace
 
-TEST_CASE("a missing semicolon names the construct and points at the next token", "[errors]") {
+TEST_CASE("a missing semicolon names the construct, points right after the last token and says what came", "[errors]") {
     const std::string text =
         "action move(p: place) by robot {\n"
         "  done at(self) == p;\n"
@@ -44,9 +46,9 @@ TEST_CASE("a missing semicolon names the construct and points at the next token"
     REQUIRE(p.diagnostics.size() == 1);
     const Diagnostic& d = p.diagnostics[0];
     CHECK(d.code == "E0102");
-    CHECK(d.message == "expected `;` after the effect, in action `move`");
-    CHECK(where(text, d).line == 4);
-    CHECK(where(text, d).column == 1);
+    CHECK(d.message == "expected `;` after the effect, found `}`, in action `move`");
+    CHECK(where(text, d).line == 3);
+    CHECK(where(text, d).column == 22);  // just after `p`
     CHECK_FALSE(d.at_end_of_input);
     CHECK(d.severity == Severity::error);
     // the action survives, without the broken clause
@@ -86,7 +88,7 @@ TEST_CASE("messages give the enclosing construct", "[errors]") {
     SECTION("a method inside a task") {
         const Parsed p = parse_text("task t() by h {\n  method walk { move(x) }\n}\n");
         REQUIRE(p.diagnostics.size() == 1);
-        CHECK(p.diagnostics[0].message == "expected `;` after the subtask, in method `walk` of task `t`");
+        CHECK(p.diagnostics[0].message == "expected `;` after the subtask, found `}`, in method `walk` of task `t`");
     }
     SECTION("a missing name does not name the construct") {
         const Parsed p = parse_text("action (p: place) by r { }\n");
@@ -134,7 +136,7 @@ TEST_CASE("five independent mistakes give exactly five errors", "[errors][recove
     const Parsed p = parse_text(text);
     INFO(codes(p.diagnostics));
     REQUIRE(p.diagnostics.size() == 5);
-    const std::uint32_t lines[] = {2, 4, 8, 11, 14};
+    const std::uint32_t lines[] = {2, 4, 7, 11, 14};
     for (std::size_t i = 0; i < 5; ++i) CHECK(where(text, p.diagnostics[i]).line == lines[i]);
     // everything after each mistake was still read
     int actions = 0, tasks = 0, problems = 0, sweeps = 0;
@@ -161,8 +163,14 @@ TEST_CASE("a missing closing brace does not swallow the next declaration", "[err
     const Parsed p = parse_text(text);
     REQUIRE(p.diagnostics.size() == 1);
     CHECK(p.diagnostics[0].code == "E0103");
-    CHECK(p.diagnostics[0].message == "expected `}` to close the action's body, in action `a`");
-    CHECK(where(text, p.diagnostics[0]).line == 4);
+    CHECK(p.diagnostics[0].message == "expected `}` to close the action's body, found `action`, in action `a`");
+    CHECK(where(text, p.diagnostics[0]).line == 2);  // after `pre true;`
+    // with a note at the `{` left open
+    REQUIRE(p.diagnostics[0].notes.size() == 1);
+    CHECK(p.diagnostics[0].notes[0].message == "the `{` opened here is not closed");
+    REQUIRE(p.diagnostics[0].notes[0].span);
+    CHECK(where(text, p.diagnostics[0].notes[0].span->begin).line == 1);
+    CHECK(where(text, p.diagnostics[0].notes[0].span->begin).column == 17);
     REQUIRE(p.module.decls.size() == 1);
     CHECK(std::get<ActionDecl>(p.module.decls[0].body).name.text == "b");
 }
@@ -298,4 +306,36 @@ TEST_CASE("hostile input: a 1 MB file parses without a diagnostic", "[hostile]")
     const Parsed p = parse_text(text);
     CHECK(p.diagnostics.empty());
     CHECK(p.module.decls.size() > 5000);
+}
+
+TEST_CASE("hints where users of other languages go wrong, with the fix as a replacement", "[errors][hints]") {
+    struct Case {
+        std::string text;
+        std::string help;
+        std::string replacement;  // empty: a hint without a replacement
+    };
+    const Case cases[] = {
+        {"action a() by r { pre x && y; }\n", "write `and` for a conjunction", "and"},
+        {"action a() by r { pre x || y; }\n", "write `or` for a disjunction", "or"},
+        {"action a() by r { pre !x; }\n", "write `not` for a negation", "not "},
+        {"# a comment\ndomain d;\n", "comments start with `//` (or are written `/* ... */`)", "//"},
+        {"place k\xC3\xBC" "che;\n", "names are ASCII: letters, digits and `_`, starting with a letter or `_`", ""},
+        {"action a() by r { pre x = y; }\n", "write `==` to compare", "=="},
+        {"problem p { init { x == 1; } }\n", "write `=` to assign", "="},
+    };
+    for (const auto& c : cases) {
+        INFO(c.text);
+        const Parsed p = parse_text(c.text);
+        REQUIRE_FALSE(p.diagnostics.empty());
+        const auto& notes = p.diagnostics[0].notes;
+        const auto help = std::find_if(notes.begin(), notes.end(), [](const Note& n) { return n.kind == NoteKind::help; });
+        REQUIRE(help != notes.end());
+        CHECK(help->message == c.help);
+        if (c.replacement.empty()) {
+            CHECK_FALSE(help->replacement);
+        } else {
+            REQUIRE(help->replacement);
+            CHECK(help->replacement->text == c.replacement);
+        }
+    }
 }
