@@ -156,27 +156,49 @@ Json Document::range_of(Span span) const {
 
 Json Document::location_of(Span span) const { return Json{{"uri", uri_}, {"range", range_of(span)}}; }
 
+Json Document::diagnostic_item(const Diagnostic& d) const {
+    std::string message = d.message;
+    Json related = Json::array();
+    for (const Note& note : d.notes) {
+        if (note.span) {
+            related.push_back({{"location", location_of(*note.span)}, {"message", note.message}});
+        } else {
+            // a note with no place to point at
+            message += (note.kind == NoteKind::help ? "\nhelp: " : "\nnote: ") + note.message;
+        }
+    }
+    Json item = {{"range", range_of(d.span)},
+                 {"severity", lsp_severity(d.severity)},
+                 {"code", d.code},
+                 {"source", "hatp"},
+                 {"message", message}};
+    if (!related.empty()) item["relatedInformation"] = std::move(related);
+    return item;
+}
+
 Json Document::diagnostics() const {
     Json list = Json::array();
-    for (const Diagnostic& d : analysis_.diagnostics) {
-        std::string message = d.message;
-        Json related = Json::array();
-        for (const Note& note : d.notes) {
-            if (note.span) {
-                related.push_back({{"location", location_of(*note.span)}, {"message", note.message}});
-            } else {
-                message += "\nnote: " + note.message;  // a note with no place to point at
-            }
-        }
-        Json item = {{"range", range_of(d.span)},
-                     {"severity", lsp_severity(d.severity)},
-                     {"code", d.code},
-                     {"source", "hatp"},
-                     {"message", message}};
-        if (!related.empty()) item["relatedInformation"] = std::move(related);
-        list.push_back(std::move(item));
-    }
+    for (const Diagnostic& d : analysis_.diagnostics) list.push_back(diagnostic_item(d));
     return list;
+}
+
+Json Document::code_actions(Span range) const {
+    // A span the range touches (an empty range is the cursor: inside the span or at an edge).
+    const auto touches = [&](Span span) { return span.begin <= range.end && std::max(span.begin, span.end) >= range.begin; };
+    Json actions = Json::array();
+    for (const Diagnostic& d : analysis_.diagnostics) {
+        for (const Note& note : d.notes) {
+            if (note.kind != NoteKind::help || !note.replacement) continue;
+            if (!touches(d.span) && !touches(note.replacement->span)) continue;
+            Json edit = {{"range", range_of(note.replacement->span)}, {"newText", note.replacement->text}};
+            actions.push_back({{"title", note.message},
+                               {"kind", "quickfix"},
+                               {"diagnostics", Json::array({diagnostic_item(d)})},
+                               {"isPreferred", true},
+                               {"edit", {{"changes", {{uri_, Json::array({std::move(edit)})}}}}}});
+        }
+    }
+    return actions;
 }
 
 Json Document::document_symbols() const {

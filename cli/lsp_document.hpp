@@ -50,6 +50,7 @@ public:
 
     // `Diagnostic[]` for publishDiagnostics.
     Json diagnostics() const;
+    Json diagnostic_item(const Diagnostic& d) const;  // one LSP Diagnostic
     // `DocumentSymbol[]`, declarations nested in the declaration that contains them.
     Json document_symbols() const;
     // `Hover` or null.
@@ -60,6 +61,9 @@ public:
     Json references(std::uint32_t offset, bool include_declaration) const;
     // `CompletionList` (lsp_completion.hpp decides what fits the position).
     Json completion(std::uint32_t offset) const;
+    // Quick fixes (LSP CodeAction[]): one per help note with a replacement, of every diagnostic
+    // that `range` touches.
+    Json code_actions(Span range) const;
 
     // The symbol named at `offset`: a use of it, or its declaring identifier.
     std::optional<std::uint32_t> symbol_at(std::uint32_t offset) const;

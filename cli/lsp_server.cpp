@@ -150,6 +150,7 @@ void Server::dispatch(const Json& message, std::vector<Json>& out, const std::ve
         {"textDocument/definition", &Server::definition},
         {"textDocument/references", &Server::references},
         {"textDocument/completion", &Server::completion},
+        {"textDocument/codeAction", &Server::code_action},
     };
     static const std::map<std::string, Handler, std::less<>> notifications = {
         {"textDocument/didOpen", &Server::did_open},
@@ -193,6 +194,7 @@ Json Server::initialize(const Json&) {
         {"definitionProvider", true},
         {"referencesProvider", true},
         {"completionProvider", {{"triggerCharacters", {"(", ",", ":"}}}},
+        {"codeActionProvider", {{"codeActionKinds", {"quickfix"}}}},
     };
     return Json{{"capabilities", capabilities}, {"serverInfo", {{"name", "hatp"}, {"version", version()}}}};
 }
@@ -284,6 +286,16 @@ Json Server::completion(const Json& params) {
     const Document* doc = document(params);
     if (!doc) return Json{{"isIncomplete", false}, {"items", Json::array()}};
     return doc->completion(position(params, *doc));
+}
+
+Json Server::code_action(const Json& params) {
+    const Document* doc = document(params);
+    if (!doc) return Json::array();
+    const Json& range = member(params, "range", Json::value_t::object, "range");
+    const auto begin = doc->offset_of(member(range, "start", Json::value_t::object, "range.start"));
+    const auto end = doc->offset_of(member(range, "end", Json::value_t::object, "range.end"));
+    if (!begin || !end) throw InvalidParams("`range` needs positions with non-negative integer `line` and `character`");
+    return doc->code_actions(Span{std::min(*begin, *end), std::max(*begin, *end)});
 }
 
 void Server::publish_diagnostics(const Document& document) {

@@ -59,6 +59,7 @@ private:
     Json definition(const Json& params);
     Json references(const Json& params);
     Json completion(const Json& params);
+    Json code_action(const Json& params);
 
     // The open document `params.textDocument.uri` names, or null when it is not open; a stale
     // one is analysed first (and its diagnostics published). Throws `InvalidParams` when params

@@ -104,6 +104,60 @@ TEST_CASE("Neovim's built-in LSP client receives the diagnostics of hatp lsp") {
     CHECK(result["stopped"] == true);
 }
 
+TEST_CASE("Neovim applies the quick fixes of hatp lsp (code actions from help notes)") {
+    if (!on_path("nvim")) {
+        WARN("skipped: nvim is not installed (apt-get install neovim)");
+        return;
+    }
+    struct Case {
+        std::string line;       // line 6 of the file, with one mistake
+        std::string at;         // where the cursor is (the start of this text on the line)
+        std::string title;      // the first action's title
+        std::string fixed;      // the line after Neovim applied its edit
+    };
+    const std::string before = "action go(p: place) by robot { pre at(self) != p /* \xE2\x86\x92 \xC3\xA9 */ and ";
+    const Case cases[] = {
+        {before + "at(self) != kitchn; effect at(self) = p; }", "kitchn", "did you mean `kitchen`?",
+         before + "at(self) != kitchen; effect at(self) = p; }"},
+        {before + "at(self) != kitchen && true; effect at(self) = p; }", "&&", "write `and` for a conjunction",
+         before + "at(self) != kitchen and true; effect at(self) = p; }"},
+        {"action go(p: place) by robot { pre at(self) = p; effect at(self) = p; }", "= p", "write `==` to compare",
+         "action go(p: place) by robot { pre at(self) == p; effect at(self) = p; }"},
+    };
+    for (const Case& c : cases) {
+        INFO(c.line);
+        ScratchDirectory scratch;
+        const std::string text = "domain editors;\nplace kitchen, hall;\nagent robot controllable;\n"
+                                 "agent human uncontrollable;\n/// Where each agent is.\n"
+                                 "attribute at(a: agent) : place observable position;\n" +
+                                 c.line + "\nproblem start { init { at(robot) = hall; at(human) = hall; } agenda robot { go(kitchen); } }\n";
+        const std::string file = scratch.write("fix.hatp", text);
+        const fs::path out = scratch.path / "nvim.json";
+        // LSP columns are UTF-16 units: the arrow and the accent before the mistake take one each.
+        std::size_t column = 0;
+        const std::string prefix = c.line.substr(0, c.line.find(c.at));
+        for (std::size_t i = 0; i < prefix.size(); ++i)
+            if ((static_cast<unsigned char>(prefix[i]) & 0xC0) != 0x80) ++column;
+        const CommandResult run = run_command(
+            {"env", "HATP_LSP_PROGRAM=" HATP_BINARY, "HATP_NVIM_FILE=" + file, "HATP_NVIM_OUT=" + out.string(),
+             "HATP_NVIM_ACTION=6:" + std::to_string(column), "nvim", "--headless", "--clean", "-u", "NONE", "-i", "NONE",
+             "-c", "luafile " HATP_SOURCE_DIR "/tests/lsp/nvim_diagnostics.lua"},
+            scratch.path.string(), std::chrono::seconds(60));
+        INFO(run.output);
+        REQUIRE_FALSE(run.timed_out);
+        const Json result = read_json(out);
+        REQUIRE(result.is_object());
+        INFO(result.dump(2));
+        CHECK(result["errors"].empty());
+        REQUIRE(result["received"] == true);
+        REQUIRE(result["actions"].is_array());
+        REQUIRE_FALSE(result["actions"].empty());
+        CHECK(result["actions"][0]["title"] == c.title);
+        CHECK(result["actions"][0]["kind"] == "quickfix");
+        CHECK(result["fixed_line"] == c.fixed);
+    }
+}
+
 TEST_CASE("Vim: ftdetect, syntax groups, and :make with the gnu format fills the quickfix list") {
     if (!on_path("vim")) {
         WARN("skipped: vim is not installed");

@@ -6,11 +6,14 @@
 -- It opens the file, starts the server the way docs/editors.md tells users to (vim.lsp.start on
 -- Neovim 0.8+, vim.lsp.start_client + buf_attach_client on 0.7), waits for the diagnostics,
 -- asks for a hover and completions at the position given in HATP_NVIM_HOVER ("line:col",
--- 0-based), stops the client, and writes what it received as JSON to HATP_NVIM_OUT.
+-- 0-based), stops the client, and writes what it received as JSON to HATP_NVIM_OUT. With
+-- HATP_NVIM_ACTION ("line:col"), it also asks for the code actions there, applies the first one's
+-- edit with Neovim's own workspace-edit code, and reports the titles and the edited line.
 local program = os.getenv("HATP_LSP_PROGRAM")
 local file = os.getenv("HATP_NVIM_FILE")
 local out = os.getenv("HATP_NVIM_OUT")
 local hover_at = os.getenv("HATP_NVIM_HOVER") or "0:0"
+local action_at = os.getenv("HATP_NVIM_ACTION")
 
 local result = { nvim = tostring(vim.version().major) .. "." .. tostring(vim.version().minor), errors = {} }
 local function finish()
@@ -54,6 +57,27 @@ local ok, err = pcall(function()
   for _, response in pairs(completion) do
     local items = response.result and (response.result.items or response.result) or {}
     for _, item in ipairs(items) do table.insert(result.completion, item.label) end
+  end
+
+  if action_at then
+    local aline, acol = action_at:match("(%d+):(%d+)")
+    local position = { line = tonumber(aline), character = tonumber(acol) }
+    local action_params = { textDocument = { uri = vim.uri_from_bufnr(bufnr) },
+                            range = { start = position, ["end"] = position },
+                            context = { diagnostics = {} } }
+    local responses = vim.lsp.buf_request_sync(bufnr, "textDocument/codeAction", action_params, 5000) or {}
+    result.actions = {}
+    local first
+    for _, response in pairs(responses) do
+      for _, action in ipairs(response.result or {}) do
+        table.insert(result.actions, { title = action.title, kind = action.kind })
+        first = first or action
+      end
+    end
+    if first and first.edit then
+      vim.lsp.util.apply_workspace_edit(first.edit, "utf-16")
+      result.fixed_line = vim.api.nvim_buf_get_lines(bufnr, position.line, position.line + 1, false)[1]
+    end
   end
 
   -- A clean stop: Neovim sends shutdown and exit, and the server process must go away.
