@@ -156,6 +156,19 @@ void Checker::lower_attributes() {
 }
 
 void Checker::lower_actions() {
+    // Actions and tasks with an agent that is not declared (`by humna`): that agent is reported
+    // once, where it is written; calls to them are not reported again as belonging to another
+    // agent (the agent list is what is wrong, not the call).
+    for (const auto& decl : module_.decls) {
+        const std::vector<syntax::Name>* agents = nullptr;
+        const syntax::Name* name = nullptr;
+        if (const auto* a = std::get_if<syntax::ActionDecl>(&decl.body)) agents = &a->agents, name = &a->name;
+        if (const auto* t = std::get_if<syntax::TaskDecl>(&decl.body)) agents = &t->agents, name = &t->name;
+        if (!agents) continue;
+        for (const auto& agent : *agents)
+            if (std::none_of(agents_.begin(), agents_.end(), [&](const auto& known) { return known.first == agent.text; }))
+                owned_by_unknown_agent_.insert(name->text);
+    }
     std::vector<ActionInfo*> ordered;
     for (auto& [_, a] : actions_) ordered.push_back(&a);
     std::sort(ordered.begin(), ordered.end(), [](auto* a, auto* b) { return a->decl->name.span.begin < b->decl->name.span.begin; });

@@ -522,6 +522,10 @@ std::optional<ir::Subtask> Checker::compile_subtask(const syntax::SubtaskCall& c
         params = &ir_->actions[static_cast<std::size_t>(st.target)].params;
         reference(call.name.span, a->second.symbol);
         a->second.used = true;
+    } else if (owned_by_unknown_agent_.count(call.name.text)) {
+        // declared for an agent that does not exist: already reported there
+        for (auto& arg : call.args) compile_expr(arg, scope);
+        return std::nullopt;
     } else if (a != actions_.end() || task_symbol_by_name_.count(call.name.text)) {
         auto& d = error(code::subtask_of_other_agent, "agent `" + agent_name + "` has no action or task `" + call.name.text + "`", call.name.span);
         d.notes.push_back({std::string("`") + call.name.text + "` is declared for another agent; " + where +

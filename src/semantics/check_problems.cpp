@@ -146,8 +146,12 @@ void Checker::lower_problems() {
             std::string list;
             for (std::size_t k = 0; k < missing.size() && k < 8; ++k) list += (k ? ", " : "") + missing[k];
             if (missing.size() > 8) list += " and " + std::to_string(missing.size() - 8) + " more";
-            auto& d = error(code::instances_without_value, "problem `" + p->name.text + "` leaves " + list + " without a value", p->name.span);
-            d.notes.push_back({"set them in `init { … }` or give their attributes a default (`= VALUE`)", std::nullopt});
+            // At the `init` keyword, where the values go (at the problem's name when it has none).
+            const Span where = p->inits.empty() ? p->name.span : Span{p->inits[0].span.begin, p->inits[0].span.begin + 4};
+            auto& d = error(code::instances_without_value, "problem `" + p->name.text + "` leaves " + list + " without a value", where);
+            d.notes.push_back({p->inits.empty() ? "set them in an `init { … }` block, or give their attributes a default (`= VALUE`)"
+                                                : "set them here, or give their attributes a default (`= VALUE`)",
+                               std::nullopt, NoteKind::help});
         }
         std::vector<bool> belief_seen[2];
         for (std::size_t k = 0; k < p->beliefs.size(); ++k) {

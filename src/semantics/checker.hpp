@@ -25,6 +25,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -132,6 +133,7 @@ private:
     int agent_role_of_const_[2] = {-1, -1};
     std::vector<std::pair<std::string, int>> agents_;  // name, role (0 robot, 1 human, -1 extra)
     bool have_agents_ = false;
+    std::set<std::string> owned_by_unknown_agent_;  // actions and tasks with an undeclared agent
 
     // ---- diagnostics -------------------------------------------------------------------
     Diagnostic& report(Severity severity, diag::Code code, std::string message, Span span) {

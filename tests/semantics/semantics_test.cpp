@@ -144,6 +144,7 @@ problem p { init { at(robot) = kitchen; lit(room) = true; } agenda robot { t(); 
     CHECK(r.diagnostics[0].message.find("`at(human)`") != std::string::npos);
     CHECK(r.diagnostics[0].message.find("`lit(kitchen)`") != std::string::npos);
     CHECK(r.diagnostics[0].message.find("`lit(room)`") == std::string::npos);
+    CHECK(text.compare(r.diagnostics[0].span.begin, 4, "init") == 0);  // where the values go
 }
 
 TEST_CASE("sweeps record their dimensions in order", "[semantics][ir]") {
