@@ -381,6 +381,11 @@ struct control : pegtl::normal<Rule> {
             const char* token_end = g::scan::token_end(at, in.end());
             if (at < in.end() && static_cast<unsigned char>(*at) >= 0x80)  // the whole UTF-8 character
                 while (token_end < in.end() && (static_cast<unsigned char>(*token_end) & 0xC0) == 0x80) ++token_end;
+            if (in.end() - at >= 2) {  // a two-character operator, ours or another language's
+                const std::string_view pair(at, 2);
+                for (std::string_view op : {"&&", "||", "==", "!=", "<=", ">=", "+=", "-=", "->"})
+                    if (pair == op) token_end = at + 2;
+            }
             std::string message = entry.message;
             if constexpr (std::is_base_of_v<g::name, Target>) {
                 std::string_view word(at, static_cast<std::size_t>(token_end - at));

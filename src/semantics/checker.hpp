@@ -237,6 +237,7 @@ private:
         return a.bases.empty() || b.bases.empty() || subset(a, b) || subset(b, a);
     }
     bool value_in_type(const ir::Type& t, const ir::Type& value_type, ir::Value v) const {
+        if (t.bases.empty()) return true;  // the error type (already reported) admits everything
         if (t.is_bool() || t.is_int()) return subset(value_type, t);
         if (value_type.is_bool() || value_type.is_int()) return false;
         if (v < 0 || static_cast<std::size_t>(v) >= ir_->constants.size()) return false;
