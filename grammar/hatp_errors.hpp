@@ -74,6 +74,7 @@ template<> inline constexpr error_entry error_info< about_end > = { code::expect
 template<> inline constexpr error_entry error_info< cost_decl_end > = { code::expected_semicolon, "expected `;` after the cost" };
 template<> inline constexpr error_entry error_info< extern_end > = { code::expected_semicolon, "expected `;` after the result type" };
 template<> inline constexpr error_entry error_info< first_end > = { code::expected_semicolon, "expected `;` after the agent's name" };
+template<> inline constexpr error_entry error_info< goal_end > = { code::expected_semicolon, "expected `;` after the goal" };
 template<> inline constexpr error_entry error_info< vary_end > = { code::expected_semicolon, "expected `,` or `;` after the value" };
 
 // E0103: braces
@@ -124,6 +125,7 @@ template<> inline constexpr error_entry error_info< assignment_value > = { code:
 template<> inline constexpr error_entry error_info< default_value > = { code::expected_expression, "expected the default value after `=`" };
 template<> inline constexpr error_entry error_info< location > = { code::expected_expression, "expected the attribute's location after `at`" };
 template<> inline constexpr error_entry error_info< vary_value > = { code::expected_expression, "expected a value" };
+template<> inline constexpr error_entry error_info< goal_condition > = { code::expected_expression, "expected a condition after `goal`" };
 
 // E0106: a type is missing
 template<> inline constexpr error_entry error_info< type_name > = { code::expected_type, "expected a type (`bool`, `int`, `place`, `agent`, a user type or an enumeration)" };
@@ -146,7 +148,7 @@ template<> inline constexpr error_entry error_info< effect_body > = { code::unex
 template<> inline constexpr error_entry error_info< assignment > = { code::unexpected_in_block, "expected an assignment `NAME = EXPR;` or `}`" };
 template<> inline constexpr error_entry error_info< subtask_call > = { code::unexpected_in_block, "expected a subtask `NAME(ARGS);` or `}`" };
 template<> inline constexpr error_entry error_info< communicate_clause > = { code::unexpected_in_block, "expected `cost INT;`, `about ATTRIBUTES;` or `}`" };
-template<> inline constexpr error_entry error_info< problem_clause > = { code::unexpected_in_block, "expected `init`, `belief`, `agenda`, `first` or `}` in the problem" };
+template<> inline constexpr error_entry error_info< problem_clause > = { code::unexpected_in_block, "expected `init`, `belief`, `agenda`, `first`, `goal` or `}` in the problem" };
 template<> inline constexpr error_entry error_info< vary > = { code::unexpected_in_block, "expected `vary` or `}` in the sweep" };
 template<> inline constexpr error_entry error_info< vary_dimension > = { code::unexpected_in_block, "expected what to vary after `vary`: an attribute instance, `belief AGENT ...` or `first : ...`" };
 
@@ -170,7 +172,8 @@ template<> inline constexpr error_entry error_info< init_operator > = { code::ex
 template<> inline constexpr error_entry error_info< sweep_of > = { code::expected_word, "expected `of` and the base problem" };
 
 // E0118: an integer is missing
-template<> inline constexpr error_entry error_info< cost_value > = { code::expected_integer, "expected an integer cost after `cost`" };
+template<> inline constexpr error_entry error_info< cost_value > = { code::expected_integer, "expected the cost after `cost`: an integer or an `int` expression" };
+template<> inline constexpr error_entry error_info< method_weight_value > = { code::expected_integer, "expected a positive integer weight after `weight`" };
 template<> inline constexpr error_entry error_info< communicate_cost_value > = { code::expected_integer, "expected an integer cost after `cost`" };
 template<> inline constexpr error_entry error_info< cost_decl_value > = { code::expected_integer, "expected an integer cost after `)`" };
 

@@ -63,6 +63,7 @@ enum class Stage : std::uint8_t { syntax, names, types, agents, problems, limits
     X(E0307, negative_cost, "negative cost", types, false) \
     X(E0308, value_as_function, "a value used as a function", types, false) \
     X(E0310, constant_overflow, "overflow in a constant expression", types, false) \
+    X(E0313, method_weight_below_one, "a method weight below 1", types, false) \
     X(E0401, not_one_controllable_agent, "not exactly one controllable agent", agents, true) \
     X(E0402, not_one_uncontrollable_agent, "not exactly one uncontrollable agent", agents, true) \
     X(E0403, subtask_of_other_agent, "a subtask the agent does not have", agents, true) \
@@ -90,8 +91,9 @@ enum class Stage : std::uint8_t { syntax, names, types, agents, problems, limits
     X(W0001, unused_declaration, "unused declaration", warnings, true) \
     X(W0002, unobservable_location, "an observable attribute nobody can see", warnings, true) \
     X(W0003, recursion_without_action, "a task that can expand into itself before any action", warnings, true) \
-    X(W0004, trigger_forever, "a trigger that can fire forever", warnings, true) \
-    X(W0005, unused_channel, "a channel the planner does not use", warnings, true)
+    X(W0004, trigger_forever, "a trigger whose condition, once true, can never become false again", warnings, true) \
+    X(W0005, unused_channel, "a channel the planner does not use", warnings, true) \
+    X(W0008, robot_must_narrate, "a robot action the robot will have to narrate", warnings, true)
 // clang-format on
 
 struct CodeInfo {

@@ -218,6 +218,7 @@ void Checker::lower_problems() {
             int role = resolve_agent(p->firsts[k].agent);
             if (role >= 0) problem.first = role;
         }
+        lower_goal(*p, problem);
         ir_->problems.push_back(std::move(problem));
     }
 }
