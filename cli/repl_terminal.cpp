@@ -6,9 +6,13 @@
 #include <iostream>
 #include <string>
 
+#ifdef HATP_HAVE_LIBEDIT
 #include <editline/readline.h>
+#endif
 
 namespace hatp::cli::repl {
+
+#ifdef HATP_HAVE_LIBEDIT
 
 namespace {
 
@@ -79,6 +83,29 @@ void run_terminal(Session& session) {
     if (!history.empty()) write_history(history.c_str());
     completing = nullptr;
 }
+
+#else
+
+// Built without libedit: the same session on a terminal, with its prompt, over plain lines.
+void run_terminal(Session& session) {
+    std::fputs(session.position().c_str(), stdout);
+    std::fputs("Type `help` for the commands.\n", stdout);
+    std::string line;
+    for (;;) {
+        std::fputs(session.prompt().c_str(), stdout);
+        std::fflush(stdout);
+        if (!std::getline(std::cin, line)) {
+            std::fputs("\n", stdout);
+            break;
+        }
+        const Response response = session.execute(line);
+        std::fputs(response.text.c_str(), stdout);
+        std::fflush(stdout);
+        if (response.quit) break;
+    }
+}
+
+#endif
 
 void run_plain(Session& session) {
     std::string line;
