@@ -43,3 +43,11 @@ if(NOT HATP_SANITIZE AND NOT BUILD_SHARED_LIBS)
       -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DWERROR=${HATP_WERROR}
       -P ${PROJECT_SOURCE_DIR}/cmake/shared_library_test.cmake)
 endif()
+
+# The files in .clang-format-scope obey .clang-format (where clang-format is installed).
+find_program(HATP_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(HATP_CLANG_FORMAT)
+  add_test(NAME "format: files in .clang-format-scope obey .clang-format"
+    COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${HATP_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+endif()

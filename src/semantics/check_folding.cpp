@@ -8,9 +8,15 @@ namespace hatp::sema::detail {
 
 namespace {
 
-bool checked_add(ir::Value a, ir::Value b, ir::Value& out) { return !__builtin_add_overflow(a, b, &out); }
-bool checked_sub(ir::Value a, ir::Value b, ir::Value& out) { return !__builtin_sub_overflow(a, b, &out); }
-bool checked_mul(ir::Value a, ir::Value b, ir::Value& out) { return !__builtin_mul_overflow(a, b, &out); }
+bool checked_add(ir::Value a, ir::Value b, ir::Value& out) {
+    return !__builtin_add_overflow(a, b, &out);
+}
+bool checked_sub(ir::Value a, ir::Value b, ir::Value& out) {
+    return !__builtin_sub_overflow(a, b, &out);
+}
+bool checked_mul(ir::Value a, ir::Value b, ir::Value& out) {
+    return !__builtin_mul_overflow(a, b, &out);
+}
 
 } // namespace
 
@@ -51,7 +57,7 @@ std::optional<std::pair<ir::Value, ir::Type>> Checker::constant_value(const synt
     Typed t = compile_expr(e, scope);
     bool failed = errors_;
     errors_ = errors_before || errors_;
-    ir_->exprs.resize(marks);  // a problem's values are data, not code: drop the nodes
+    ir_->exprs.resize(marks); // a problem's values are data, not code: drop the nodes
     ir_->expr_children.resize(child_marks);
     if (failed || t.type.bases.empty()) return std::nullopt;
     if (!t.is_constant) {
@@ -65,18 +71,22 @@ std::optional<ir::InstanceId> Checker::constant_instance(const syntax::LValue& l
     const AttributeInfo* info = target_attribute(lv);
     if (!info) return std::nullopt;
     const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info->id)];
-    if (info->refused) return std::nullopt;  // too large, already reported
+    if (info->refused) return std::nullopt; // too large, already reported
     ir::InstanceId instance = attr.first_instance;
     std::int32_t stride = attr.instance_count;
     for (std::size_t k = 0; k < lv.args.size(); ++k) {
         auto v = constant_value(lv.args[k]);
         if (!v) return std::nullopt;
         stride /= std::max<std::int32_t>(1, static_cast<std::int32_t>(attr.params[k].domain.size()));
-        std::int32_t pos = (v->first >= 0 && static_cast<std::size_t>(v->first) < attr.domain_position[k].size() && !v->second.is_bool() && !v->second.is_int())
-                               ? attr.domain_position[k][static_cast<std::size_t>(v->first)] : -1;
+        std::int32_t pos = (v->first >= 0 && static_cast<std::size_t>(v->first) < attr.domain_position[k].size() &&
+                            !v->second.is_bool() && !v->second.is_int())
+                               ? attr.domain_position[k][static_cast<std::size_t>(v->first)]
+                               : -1;
         if (pos < 0) {
-            error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +
-                               type_text(attr.params[k].type) + "`", lv.args[k].span);
+            error(code::type_mismatch,
+                  "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +
+                      type_text(attr.params[k].type) + "`",
+                  lv.args[k].span);
             return std::nullopt;
         }
         instance += pos * stride;
@@ -86,7 +96,8 @@ std::optional<ir::InstanceId> Checker::constant_instance(const syntax::LValue& l
 
 // Evaluates an expression knowing only the bound variables and `self`: attribute reads and
 // function calls are unknown (nullopt), and `and`/`or` short-circuit on what is known.
-std::optional<ir::Value> Checker::partial_eval(ir::ExprId id, const std::vector<ir::Value>& slots, ir::ConstId self) const {
+std::optional<ir::Value> Checker::partial_eval(ir::ExprId id, const std::vector<ir::Value>& slots,
+                                               ir::ConstId self) const {
     const ir::Expr& e = ir_->exprs[static_cast<std::size_t>(id)];
     auto child = [&](int k) { return ir_->expr_children[static_cast<std::size_t>(e.first_child + k)]; };
     using Op = ir::Expr::Op;

@@ -14,7 +14,9 @@ bool has_word(const syntax::SkippedText& skipped, std::string_view word) {
     return std::find(skipped.words.begin(), skipped.words.end(), word) != skipped.words.end();
 }
 
-bool inside(Span inner, Span outer) { return inner.begin >= outer.begin && inner.end <= outer.end; }
+bool inside(Span inner, Span outer) {
+    return inner.begin >= outer.begin && inner.end <= outer.end;
+}
 
 bool is_consequence(const Diagnostic& d, const syntax::Module& module, std::string_view text, bool incomplete) {
     const diag::CodeInfo* info = diag::find_code(d.code);
@@ -23,18 +25,21 @@ bool is_consequence(const Diagnostic& d, const syntax::Module& module, std::stri
     const auto& skipped = module.skipped;
     const auto any = [&](auto&& predicate) { return std::any_of(skipped.begin(), skipped.end(), predicate); };
     const diag::Code c = diag::Code::at(static_cast<std::size_t>(info - diag::registry));
-    const std::string_view named =
-        d.span.end <= text.size() && d.span.begin < d.span.end ? text.substr(d.span.begin, d.span.end - d.span.begin)
-                                                                : std::string_view();
-    if (c == code::unused_declaration)
-        return any([&](const syntax::SkippedText& s) { return has_word(s, named); });
+    const std::string_view named = d.span.end <= text.size() && d.span.begin < d.span.end
+                                       ? text.substr(d.span.begin, d.span.end - d.span.begin)
+                                       : std::string_view();
+    if (c == code::unused_declaration) return any([&](const syntax::SkippedText& s) { return has_word(s, named); });
     if (info->stage == diag::Stage::warnings) return !skipped.empty();
     if (c == code::not_one_controllable_agent || c == code::not_one_uncontrollable_agent)
-        return any([](const syntax::SkippedText& s) { return s.declaration && !s.words.empty() && s.words[0] == "agent"; });
+        return any(
+            [](const syntax::SkippedText& s) { return s.declaration && !s.words.empty() && s.words[0] == "agent"; });
     if (c == code::no_position_attribute)
-        return any([](const syntax::SkippedText& s) { return s.declaration && !s.words.empty() && s.words[0] == "attribute"; });
+        return any([](const syntax::SkippedText& s) {
+            return s.declaration && !s.words.empty() && s.words[0] == "attribute";
+        });
     if (c == code::domain_not_first)
-        return any([](const syntax::SkippedText& s) { return s.declaration && !s.words.empty() && s.words[0] == "domain"; });
+        return any(
+            [](const syntax::SkippedText& s) { return s.declaration && !s.words.empty() && s.words[0] == "domain"; });
     if (c == code::instances_without_value) {
         for (const auto& decl : module.decls) {
             if (!std::holds_alternative<syntax::ProblemDecl>(decl.body)) continue;
@@ -51,10 +56,9 @@ bool is_consequence(const Diagnostic& d, const syntax::Module& module, std::stri
 void drop_consequences_of_skipped_text(const syntax::Module& module, std::string_view text,
                                        std::vector<Diagnostic>& diagnostics, std::size_t first) {
     // A syntax error at the very end, or a comment that ran to it: the rest is yet to be written.
-    const bool incomplete =
-        std::any_of(diagnostics.begin(), diagnostics.begin() + static_cast<std::ptrdiff_t>(first), [](const Diagnostic& d) {
-            return d.at_end_of_input || d.code == diag::code::unterminated_comment.text();
-        });
+    const bool incomplete = std::any_of(
+        diagnostics.begin(), diagnostics.begin() + static_cast<std::ptrdiff_t>(first),
+        [](const Diagnostic& d) { return d.at_end_of_input || d.code == diag::code::unterminated_comment.text(); });
     diagnostics.erase(std::remove_if(diagnostics.begin() + static_cast<std::ptrdiff_t>(first), diagnostics.end(),
                                      [&](const Diagnostic& d) { return is_consequence(d, module, text, incomplete); }),
                       diagnostics.end());

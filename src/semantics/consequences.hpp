@@ -6,8 +6,8 @@
 // new mistakes, and are dropped; every other diagnostic is kept, so a file with five independent
 // mistakes still gets five messages. When the text is incomplete (a syntax error at its very end,
 // or a block comment that runs to it), whatever is missing may be in the part not yet written:
-// then every diagnostic that can be a consequence is one. Otherwise a diagnostic is a consequence only when its code can be one
-// (the registry's `can_follow_missing_declaration`) and the skipped text could have caused it:
+// then every diagnostic that can be a consequence is one. Otherwise a diagnostic is a consequence only when its code
+// can be one (the registry's `can_follow_missing_declaration`) and the skipped text could have caused it:
 //   - an unknown name: the name is a word of a skipped declaration;
 //   - an unused declaration (W0001): the name is a word of any skipped text (a use was lost);
 //   - the agent count (E0401/E0402), the position attribute (E0405), the `domain` (E0411): a

@@ -38,14 +38,16 @@ std::map<std::string, std::string> error_table() {
         const auto rule_end = line.find(" >", at);
         const auto message_end = line.rfind("\" }");
         if (rule_end == std::string::npos || message_end == std::string::npos || message_end < quote + 3) continue;
-        table[line.substr(at + opening.size(), rule_end - at - opening.size())] = line.substr(quote + 3, message_end - quote - 3);
+        table[line.substr(at + opening.size(), rule_end - at - opening.size())] =
+            line.substr(quote + 3, message_end - quote - 3);
     }
     return table;
 }
 
 } // namespace
 
-TEST_CASE("every entry of the grammar's error table is reached by a file in tests/diagnostics", "[diagnostics][coverage]") {
+TEST_CASE("every entry of the grammar's error table is reached by a file in tests/diagnostics",
+          "[diagnostics][coverage]") {
     const auto table = error_table();
     REQUIRE(table.size() > 100);
     std::vector<std::string> messages;
@@ -55,7 +57,8 @@ TEST_CASE("every entry of the grammar's error table is reached by a file in test
     }
     std::vector<std::string> unreached;
     for (const auto& [rule, message] : table) {
-        const bool reached = std::any_of(messages.begin(), messages.end(), [&](const std::string& m) { return m.rfind(message, 0) == 0; });
+        const bool reached = std::any_of(messages.begin(), messages.end(),
+                                         [&](const std::string& m) { return m.rfind(message, 0) == 0; });
         if (!reached) unreached.push_back(rule);
     }
     std::vector<std::string> listed;
@@ -67,5 +70,5 @@ TEST_CASE("every entry of the grammar's error table is reached by a file in test
     for (const auto& u : unreached) text += "  " + u + ": " + table.at(u) + "\n";
     INFO(unreached.size() << " of " << table.size() << " entries are reached by no file:\n" << text);
     CHECK(unreached == listed);
-    CHECK(table.size() - unreached.size() >= 39);  // what the files reach today, never less
+    CHECK(table.size() - unreached.size() >= 39); // what the files reach today, never less
 }

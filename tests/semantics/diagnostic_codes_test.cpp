@@ -39,7 +39,7 @@ std::vector<Heading> documented() {
     std::vector<Heading> out;
     std::istringstream lines(read(HATP_SOURCE_DIR "/docs/diagnostics.md"));
     std::string line;
-    const std::string dash = " \xE2\x80\x94 ";  // an em dash between spaces
+    const std::string dash = " \xE2\x80\x94 "; // an em dash between spaces
     while (std::getline(lines, line)) {
         if (line.rfind("### ", 0) != 0) continue;
         const std::string code = line.substr(4, 5);
@@ -89,9 +89,11 @@ TEST_CASE("registry entries are well formed and unique", "[semantics][docs]") {
         CHECK(names.insert(entry.name).second);
         // the stage follows from the code's group (docs/diagnostics.md's table)
         using S = hatp::diag::Stage;
-        const S expected = entry.code[0] == 'W' ? S::warnings
-                                                : std::array{S::syntax, S::syntax, S::names, S::types, S::agents, S::problems,
-                                                             S::limits}[static_cast<std::size_t>(entry.code[2] - '0')];
+        const S expected =
+            entry.code[0] == 'W' ? S::warnings
+                                 : std::array{S::syntax, S::syntax,   S::names, S::types,
+                                              S::agents, S::problems, S::limits}[static_cast<std::size_t>(
+                                       entry.code[2] - '0')];
         CHECK(entry.stage == expected);
         CHECK(hatp::diag::find_code(entry.code) == &entry);
     }
