@@ -1,9 +1,12 @@
-// `hatp plan FILE [--problem NAME] [--beliefs observed|omniscient] [--semantics 2022|2023]
-//  [--delay] [--format tree|plans|json|dot|svg] [--max-nodes N] [--timeout SECONDS]` (tools.md).
+// `hatp plan FILE [PROBLEM | --problem NAME | --sweep S --row N] [--init ATTR=VALUE]…
+//  [--belief ATTR=VALUE]… [--beliefs observed|omniscient] [--semantics 2022|2023] [--delay]
+//  [--format tree|plans|json|dot|svg] [--no-stats] [--selected-only] [--max-vertices N]
+//  [--max-nodes N] [--timeout SECONDS]` (docs/cli.md).
 //
 // The policy goes to stdout in the chosen format; when the problem is not solved, or a limit
 // stopped the search, one line on stderr says so. Exit code: 0 solved, 3 not solved, 4 limit
-// (and 1/2 as for every subcommand). `svg` is the `dot` rendering laid out by Graphviz.
+// (and 1/2 as for every subcommand). `svg` is the `dot` rendering laid out by Graphviz; a picture
+// with more vertices than Graphviz lays out in reasonable time is refused with a suggestion.
 #include "cli.hpp"
 
 #include <fmt/format.h>
@@ -18,6 +21,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
 
 extern char** environ;
 
@@ -26,7 +32,15 @@ namespace {
 
 struct PlanCommandOptions {
     std::string file;
-    std::string problem;
+    std::string problem;             // positional
+    std::string problem_option;      // --problem
+    std::string sweep;               // --sweep, with --row
+    std::string row;                 // a whole number, empty: not given
+    std::vector<std::string> init;   // ATTR=VALUE
+    std::vector<std::string> belief;
+    bool no_stats = false;
+    bool selected_only = false;
+    std::uint64_t max_vertices = 5000;
     std::string beliefs = "observed";
     std::string format = "tree";
     RulesOptions rules;
@@ -114,18 +128,77 @@ std::string failure_text(const Policy& policy) {
     return text;
 }
 
+// `ATTR=VALUE` (spaces around either allowed) as an instance and a value.
+std::optional<InstanceValue> parse_assignment(const std::string& text) {
+    const std::size_t equals = text.find('=');
+    if (equals == std::string::npos) return std::nullopt;
+    auto trim = [](std::string part) {
+        const auto begin = part.find_first_not_of(" \t");
+        const auto end = part.find_last_not_of(" \t");
+        return begin == std::string::npos ? std::string() : part.substr(begin, end - begin + 1);
+    };
+    InstanceValue assignment{trim(text.substr(0, equals)), trim(text.substr(equals + 1))};
+    if (assignment.instance.empty() || assignment.value.empty()) return std::nullopt;
+    return assignment;
+}
+
+std::string rules_text(const PlanCommandOptions& options) {
+    std::string text = options.beliefs + " beliefs, " + options.rules.semantics + " rules";
+    if (options.rules.delay) text += " with delay";
+    return text;
+}
+
 int run_plan(const PlanCommandOptions& options) {
     if (const std::string error = rules_error(options.rules, options.beliefs == "observed"); !error.empty()) {
         print_error(error);
         return exit_usage;
     }
+    const int named = (!options.problem.empty()) + (!options.problem_option.empty()) + (!options.sweep.empty());
+    if (named > 1) {
+        print_error("name the problem once: as PROBLEM, with --problem, or with --sweep S --row N");
+        return exit_usage;
+    }
+    if (options.sweep.empty() != options.row.empty()) {
+        print_error("--sweep and --row go together: --sweep S --row N plans row N of sweep S");
+        return exit_usage;
+    }
     const Loaded loaded = load_and_report(options.file, default_diagnostic_style());
     if (!loaded.domain) return loaded.exit_code;
     const Domain& domain = *loaded.domain;
-    const auto problem = choose("problem", "--problem", options.problem, domain.problems(), options.file);
-    if (!problem) return exit_usage;
 
     PlanOptions plan_options;
+    std::optional<std::string> problem;
+    if (!options.sweep.empty()) {
+        const auto sweep = choose("sweep", "--sweep", options.sweep, domain.sweeps(), options.file);
+        if (!sweep) return exit_usage;
+        Domain::SweepProblem row = domain.sweep_problem(*sweep, std::stoull(options.row));
+        if (!row.error.empty()) {
+            print_error(row.error);
+            return exit_usage;
+        }
+        problem = row.problem;
+        plan_options.overrides = std::move(row.overrides);
+    } else {
+        problem = choose("problem", "--problem", options.problem.empty() ? options.problem_option : options.problem,
+                         domain.problems(), options.file);
+        if (!problem) return exit_usage;
+    }
+    for (const auto& [texts, target] : {std::pair{&options.init, &plan_options.overrides.init},
+                                        std::pair{&options.belief, &plan_options.overrides.belief}}) {
+        for (const std::string& text : *texts) {
+            const auto assignment = parse_assignment(text);
+            if (!assignment) {
+                print_error(fmt::format("`{}` is not ATTR=VALUE (for example `at(human)=kitchen`)", text));
+                return exit_usage;
+            }
+            target->push_back(*assignment);
+        }
+    }
+    if (const std::string error = domain.check_overrides(*problem, plan_options.overrides); !error.empty()) {
+        print_error(error);
+        return exit_usage;
+    }
+
     plan_options.beliefs = options.beliefs == "omniscient" ? BeliefModel::omniscient : BeliefModel::observed;
     plan_options.semantics = options.rules.rules();
     plan_options.delay = options.rules.delay;
@@ -133,14 +206,35 @@ int run_plan(const PlanCommandOptions& options) {
     plan_options.timeout_seconds = options.timeout_seconds;
     const Policy policy = domain.plan(*problem, plan_options);
 
+    RenderOptions render;
+    render.stats = !options.no_stats;
+    render.selected_only = options.selected_only;
+    render.domain = domain.name();
+    render.problem = options.sweep.empty() ? *problem : fmt::format("{}[{}]", options.sweep, options.row);
+    render.rules = rules_text(options);
+    if (options.format == "dot" || options.format == "svg") {
+        // Graphviz's layout takes minutes on a few ten thousand vertices: refuse rather than hang.
+        const std::size_t vertices = dot_vertex_count(policy, options.selected_only);
+        if (options.max_vertices > 0 && vertices > options.max_vertices) {
+            const std::size_t selected = dot_vertex_count(policy, true);
+            std::string suggestion =
+                !options.selected_only && selected <= options.max_vertices
+                    ? fmt::format("--selected-only draws the robot's policy alone ({} vertices)", selected)
+                    : std::string("--format tree or plans shows it as text");
+            print_error(fmt::format("the picture would have {} vertices, more than --max-vertices {} that Graphviz "
+                                    "lays out in reasonable time; {}, or raise --max-vertices (0: no limit)",
+                                    vertices, options.max_vertices, suggestion));
+            return exit_usage;
+        }
+    }
     if (options.format == "svg") {
-        if (!write_svg(render_policy(policy, PolicyFormat::dot))) return exit_usage;
+        if (!write_svg(render_policy(policy, PolicyFormat::dot, render))) return exit_usage;
     } else {
         const PolicyFormat format = options.format == "plans"  ? PolicyFormat::plans
                                     : options.format == "json" ? PolicyFormat::json
                                     : options.format == "dot"  ? PolicyFormat::dot
                                                                : PolicyFormat::tree;
-        std::string text = render_policy(policy, format);
+        std::string text = render_policy(policy, format, render);
         if (!text.empty() && text.back() != '\n') text += '\n';
         std::fputs(text.c_str(), stdout);
     }
@@ -161,7 +255,20 @@ void register_plan(CLI::App& app, int& exit_code) {
     auto options = std::make_shared<PlanCommandOptions>();
     CLI::App* command = app.add_subcommand("plan", "Plan one problem and print the robot's policy");
     command->add_option("file", options->file, "The .hatp file")->required();
-    command->add_option("--problem", options->problem, "The problem to plan (default: the file's only problem)");
+    command->add_option("problem", options->problem, "The problem to plan (default: the file's only problem)");
+    command->add_option("--problem", options->problem_option, "The problem to plan, as an option");
+    command->add_option("--sweep", options->sweep, "Plan a row of this sweep (with --row)");
+    command->add_option("--row", options->row, "The row (problem number n) of --sweep to plan")->check(whole_number());
+    command->add_option("--init", options->init, "Override the true value of an attribute: ATTR=VALUE (repeatable)")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    command->add_option("--belief", options->belief, "Override the human's belief: ATTR=VALUE (repeatable)")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    command->add_flag("--no-stats", options->no_stats, "Leave out the search statistics and timing (for diffs)");
+    command->add_flag("--selected-only", options->selected_only, "dot, svg: draw only the robot's policy");
+    command->add_option("--max-vertices", options->max_vertices,
+                        "dot, svg: refuse a picture with more vertices than N (0: no limit)")
+        ->check(whole_number())
+        ->capture_default_str();
     command->add_option("--beliefs", options->beliefs, "How the human's beliefs evolve: observed or omniscient")
         ->check(CLI::IsMember({"observed", "omniscient"}))
         ->capture_default_str();

@@ -1,6 +1,7 @@
 // The public API's loading and planning entry points: text → parse → check → IR, wrapped in a
 // `hatp::Domain`.
 #include "api/domain_impl.hpp"
+#include "api/locate.hpp"
 #include "api/overrides.hpp"
 #include "api/pipeline.hpp"
 #include "common/errors.hpp"
@@ -261,11 +262,15 @@ Policy Domain::plan(std::string_view problem, const PlanOptions& options) const 
     int index = impl_->problem_index(problem);
     if (index < 0) return error_policy("no problem named `" + std::string(problem) + "`");
     const ir::Problem& base = impl_->ir->problems[static_cast<std::size_t>(index)];
-    if (options.overrides.empty()) return planner::plan(*impl_->ir, base, options, impl_->functions);
-    std::string error;
-    const auto changed = overrides::apply(*impl_->ir, base, options.overrides, error);
-    if (!changed) return error_policy(error);
-    return planner::plan(*impl_->ir, *changed, options, impl_->functions);
+    std::optional<ir::Problem> changed;
+    if (!options.overrides.empty()) {
+        std::string error;
+        changed = overrides::apply(*impl_->ir, base, options.overrides, error);
+        if (!changed) return error_policy(error);
+    }
+    Policy policy = planner::plan(*impl_->ir, changed ? *changed : base, options, impl_->functions);
+    locate::policy(policy, impl_->text);
+    return policy;
 }
 
 std::string Domain::dump_ir() const { return ir::dump(*impl_->ir); }

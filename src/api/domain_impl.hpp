@@ -22,4 +22,11 @@ struct Domain::Impl {
     int sweep_index(std::string_view name) const;
 };
 
+// The way into a `Domain`'s internals, for the library's own modules and its tests: the public
+// header declares only that it exists.
+struct DomainAccess {
+    static const Domain::Impl& impl(const Domain& domain) { return *domain.impl_; }
+};
+inline const Domain::Impl& impl_of(const Domain& domain) { return DomainAccess::impl(domain); }
+
 } // namespace hatp

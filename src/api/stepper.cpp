@@ -6,6 +6,7 @@
 // provides the turns, the policy's picks and the policies; this file keeps the path and turns
 // instance and value texts into the IR's numbers and back.
 #include "api/domain_impl.hpp"
+#include "api/locate.hpp"
 #include "api/overrides.hpp"
 #include "common/errors.hpp"
 #include "planner/planner.hpp"
@@ -59,8 +60,8 @@ struct Stepper::Impl {
     std::string turn_error;
 
     Impl(std::shared_ptr<const Domain> d, ir::Problem p, const PlanOptions& o)
-        : domain(std::move(d)), ir(*domain->impl().ir), problem(std::move(p)), options(o),
-          search(std::make_unique<Search>(ir, problem, options, domain->impl().functions)) {}
+        : domain(std::move(d)), ir(*impl_of(*domain).ir), problem(std::move(p)), options(o),
+          search(std::make_unique<Search>(ir, problem, options, impl_of(*domain).functions)) {}
 
     const Position& here() const { return path.back(); }
 
@@ -198,7 +199,7 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
         error = "no domain";
         return nullptr;
     }
-    const int index = domain->impl().problem_index(problem);
+    const int index = impl_of(*domain).problem_index(problem);
     if (index < 0) {
         error = "there is no problem `" + std::string(problem) + "`";
         return nullptr;
@@ -207,9 +208,9 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
         error = invalid;
         return nullptr;
     }
-    const ir::Problem& base = domain->impl().ir->problems[static_cast<std::size_t>(index)];
+    const ir::Problem& base = impl_of(*domain).ir->problems[static_cast<std::size_t>(index)];
     try {
-        std::optional<ir::Problem> ir_problem = overrides::apply(*domain->impl().ir, base, options.overrides, error);
+        std::optional<ir::Problem> ir_problem = overrides::apply(*impl_of(*domain).ir, base, options.overrides, error);
         if (!ir_problem) return nullptr;
         auto impl = std::make_unique<Impl>(std::move(domain), std::move(*ir_problem), options);
         Impl::Position start;
@@ -238,7 +239,11 @@ std::optional<AgentRole> Stepper::next_actor() const {
 }
 
 bool Stepper::at_end() const { return impl_->here().kind != Impl::Position::Kind::state; }
-std::optional<Failure> Stepper::end_failure() const { return impl_->here().failure; }
+std::optional<Failure> Stepper::end_failure() const {
+    std::optional<Failure> failure = impl_->here().failure;
+    if (failure) locate::failure(*failure, impl_of(*impl_->domain).text);
+    return failure;
+}
 
 std::vector<InstanceValue> Stepper::state() const { return impl_->listing(impl_->here().truth); }
 std::vector<InstanceValue> Stepper::belief() const { return impl_->listing(impl_->here().belief); }
@@ -263,7 +268,25 @@ StepperAgendas Stepper::agendas() const {
                           impl_->search->explore_agenda(state, ir::human)};
 }
 
+namespace {
+
+// Run-time failures name source lines and columns, not byte offsets (locate.hpp).
+void locate_options(StepperOptions& options, std::string_view text) {
+    if (options.failure) locate::failure(*options.failure, text);
+    if (options.first_failure) locate::failure(*options.first_failure, text);
+    for (StepperAlternative& alternative : options.alternatives)
+        if (alternative.failure) locate::failure(*alternative.failure, text);
+}
+
+} // namespace
+
 StepperOptions Stepper::options() {
+    StepperOptions out = options_here();
+    locate_options(out, impl_of(*impl_->domain).text);
+    return out;
+}
+
+StepperOptions Stepper::options_here() {
     StepperOptions out;
     if (at_end()) {
         out.at_end = true;
@@ -286,6 +309,7 @@ StepperOptions Stepper::options() {
     for (const auto& alternative : turn->alternatives) {
         StepperAlternative a;
         a.steps = alternative.steps;
+        a.methods = alternative.methods;
         a.ends_in_success = alternative.end == Search::ExploreAlternative::End::success;
         a.failure = alternative.failure;
         a.solved = alternative.solved;
@@ -341,10 +365,14 @@ StepperStatus Stepper::run(std::vector<Step>& taken) {
 }
 
 Policy Stepper::policy() {
-    if (!at_end()) return impl_->search->explore_policy(impl_->here().state, impl_->here().delaying);
+    if (!at_end()) {
+        Policy policy = impl_->search->explore_policy(impl_->here().state, impl_->here().delaying);
+        locate::policy(policy, impl_of(*impl_->domain).text);
+        return policy;
+    }
     Policy policy;
     PolicyNode node;
-    node.failure = impl_->here().failure;
+    node.failure = end_failure();
     node.solved = !node.failure;
     policy.status = node.solved ? PlanStatus::solved : PlanStatus::unsolved;
     policy.failure = node.failure;
@@ -388,7 +416,7 @@ StepperExplanation Stepper::why() {
                 out.replanned_from = before.step_number;
                 PlanOptions acting_now = impl_->options;
                 acting_now.delay = false;
-                Search counterfactual(impl_->ir, impl_->problem, acting_now, impl_->domain->impl().functions);
+                Search counterfactual(impl_->ir, impl_->problem, acting_now, impl_of(*impl_->domain).functions);
                 out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
                 return out;
             }
@@ -409,7 +437,7 @@ StepperExplanation Stepper::why() {
             PlanOptions silent = impl_->options;
             silent.communicate = false;
             try {
-                Search counterfactual(impl_->ir, impl_->problem, silent, impl_->domain->impl().functions);
+                Search counterfactual(impl_->ir, impl_->problem, silent, impl_of(*impl_->domain).functions);
                 out.without = counterfactual.explore_policy(
                     counterfactual.explore_import(*impl_->search, before.state), before.delaying);
             } catch (const std::bad_alloc&) {

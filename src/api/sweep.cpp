@@ -4,6 +4,7 @@
 #include "api/sweep.hpp"
 
 #include "api/domain_impl.hpp"
+#include "api/locate.hpp"
 #include "common/errors.hpp"
 #include "planner/planner.hpp"
 #include "planner/render.hpp"
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -80,6 +82,8 @@ struct PrintedPolicyScan {
     std::vector<char> seen;
     bool communicates = false;
     bool human_waits = false;
+    std::uint64_t communications = 0;
+    std::uint64_t human_wait_steps = 0;
 
     explicit PrintedPolicyScan(const Policy& p) : policy(p), seen(p.nodes.size(), 0) {}
 
@@ -93,8 +97,14 @@ struct PrintedPolicyScan {
             seen[index] = 1;
             const PolicyNode& node = policy.nodes[index];
             for (const Step& step : node.steps) {
-                if (step.kind == StepKind::communicate) communicates = true;
-                if (step.kind == StepKind::wait && step.agent == AgentRole::human) human_waits = true;
+                if (step.kind == StepKind::communicate) {
+                    communicates = true;
+                    ++communications;
+                }
+                if (step.kind == StepKind::wait && step.agent == AgentRole::human) {
+                    human_waits = true;
+                    ++human_wait_steps;
+                }
             }
             if (node.choice == ChoiceKind::robot && node.solved && node.selected_child) {
                 pending.push_back(node.children[*node.selected_child]);
@@ -120,6 +130,10 @@ SweepRow::Outcome summarise(const Policy& policy) {
     scan.run();
     outcome.communicates = scan.communicates;
     outcome.human_waits = scan.human_waits;
+    outcome.communications = scan.communications;
+    outcome.human_wait_steps = scan.human_wait_steps;
+    outcome.cost = policy.cost;
+    if (policy.status != PlanStatus::solved) outcome.failure = policy.failure;
     if (policy.metrics) {  // the 2023 rules report their own figures (planning.md §9.5)
         outcome.communicates = policy.communicates;
         outcome.human_waits = policy.human_waits;
@@ -127,7 +141,7 @@ SweepRow::Outcome summarise(const Policy& policy) {
         outcome.non_rel_div = policy.non_rel_div;
         outcome.metrics = policy.metrics;
     }
-    outcome.plans = policy.plans();
+    outcome.plans = policy.plans(&outcome.plans_truncated);
     return outcome;
 }
 
@@ -156,7 +170,8 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
         }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
-        const Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions);
+        Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions);
+        locate::policy(policy, impl.text);
         row.outcomes.push_back(sweeps::summarise(policy));
     }
     return row;
@@ -312,6 +327,42 @@ SweepResult Domain::sweep_heading(std::string_view name, const SweepOptions& opt
     return result;
 }
 
+Domain::SweepProblem Domain::sweep_problem(std::string_view name, std::uint64_t n) const {
+    SweepProblem out;
+    const int index = impl_->sweep_index(name);
+    if (index < 0) {
+        out.error = fmt::format("no sweep `{}`", name);
+        return out;
+    }
+    const ir::Domain& domain = *impl_->ir;
+    const ir::Sweep& sweep = domain.sweeps[static_cast<std::size_t>(index)];
+    if (n >= sweep.problem_count()) {
+        out.error = fmt::format("sweep `{}` has {} problems, numbered 0 to {}; there is no row {}", sweep.name,
+                                sweep.problem_count(), sweep.problem_count() - 1, n);
+        return out;
+    }
+    out.problem = domain.problems.at(static_cast<std::size_t>(sweep.base_problem)).name;
+    const std::vector<std::size_t> chosen = sweeps::digits(sweep, n);
+    for (std::size_t d = 0; d < sweep.dimensions.size(); ++d) {
+        const ir::Dimension& dimension = sweep.dimensions[d];
+        if (dimension.values.empty()) continue;
+        const std::string& value = dimension.value_texts.at(chosen[d]);
+        switch (dimension.kind) {
+        case ir::Dimension::Kind::truth:
+            out.overrides.init.push_back(InstanceValue{domain.instances[static_cast<std::size_t>(dimension.instance)].text, value});
+            break;
+        case ir::Dimension::Kind::belief:
+            out.overrides.belief.push_back(
+                InstanceValue{domain.instances[static_cast<std::size_t>(dimension.instance)].text, value});
+            break;
+        case ir::Dimension::Kind::first:
+            out.overrides.first = dimension.values[chosen[d]] == ir::robot ? AgentRole::robot : AgentRole::human;
+            break;
+        }
+    }
+    return out;
+}
+
 SweepResult Domain::sweep(std::string_view name, const SweepOptions& options) const {
     const auto started = std::chrono::steady_clock::now();
     SweepResult result = sweep_heading(name, options);
@@ -352,10 +403,16 @@ struct Ratio {
     std::uint64_t count = 0;
     std::uint64_t total = 0;
 
-    std::string percent() const {
+    std::string percent(unsigned decimals = 2) const {
         if (total == 0) return "-";
-        const std::uint64_t hundredths = count * 10000 / total;
-        return fmt::format("{}.{:02}", hundredths / 100, hundredths % 100);
+        std::uint64_t scale = 1;
+        for (unsigned d = 0; d < decimals; ++d) scale *= 10;
+        // count <= total < 2^64 / 10^8 in any sweep that can run; beyond, fall back to a double.
+        if (count > std::numeric_limits<std::uint64_t>::max() / (100 * scale))
+            return fmt::format("{:.{}f}", static_cast<double>(count) * 100.0 / static_cast<double>(total), decimals);
+        const std::uint64_t units = count * 100 * scale / total;
+        if (decimals == 0) return std::to_string(units);
+        return fmt::format("{}.{:0{}}", units / scale, units % scale, decimals);
     }
     double percent_value() const {
         return total == 0 ? 0.0 : static_cast<double>(count * 10000 / total) / 100.0;
@@ -472,41 +529,86 @@ struct SweepTotals {
     std::uint64_t rows = 0;      // rows seen
     std::vector<bool> rules_2023;     // per model: planned under the 2023 rules (its extra columns)
     std::vector<ModelCounts> counts;  // per model
+    SweepRenderOptions options;
+    // `--by DIM`: the dimension's position (or -1), and per value text (in first-seen order) the
+    // number of rows and each model's counts.
+    int by = -1;
+    struct ByValue {
+        std::string value;
+        std::uint64_t rows = 0;
+        std::vector<ModelCounts> counts;
+    };
+    std::vector<ByValue> by_values;
 
     void add(const SweepRow& row) {
         ++rows;
         for (std::size_t m = 0; m < row.outcomes.size() && m < counts.size(); ++m) counts[m].add(row.outcomes[m]);
+        if (by < 0 || static_cast<std::size_t>(by) >= row.dimension_values.size()) return;
+        const std::string& value = row.dimension_values[static_cast<std::size_t>(by)];
+        auto found = std::find_if(by_values.begin(), by_values.end(), [&](const ByValue& v) { return v.value == value; });
+        if (found == by_values.end()) {
+            by_values.push_back(ByValue{value, 0, std::vector<ModelCounts>(models.size())});
+            found = by_values.end() - 1;
+        }
+        ++found->rows;
+        for (std::size_t m = 0; m < row.outcomes.size() && m < found->counts.size(); ++m)
+            found->counts[m].add(row.outcomes[m]);
     }
     ModelSummary summary(std::size_t m) const { return summarise_model(models[m], rules_2023[m], counts[m], rows); }
 };
 
+struct Line {
+    std::string label;
+    Ratio ratio;
+    bool of_failures = false;  // a share of the failed problems, not of all
+};
+
+std::vector<Line> table_lines(const ModelSummary& summary) {
+    std::vector<Line> lines;
+    lines.push_back({"S", summary.solved});
+    for (const auto& [kind, ratio] : summary.failures) lines.push_back({kind, ratio, true});
+    if (summary.model == BeliefModel::observed || summary.rules_2023) {
+        lines.push_back({"Com", summary.communicates});
+        lines.push_back({"HWait", summary.human_waits});
+    }
+    if (summary.rules_2023) {
+        lines.push_back({"Delayed", summary.delayed});
+        lines.push_back({"NonRelDiv", summary.non_rel_div});
+    }
+    return lines;
+}
+
+// `--by DIM`: for each value of the dimension, each model's shares on one line.
+std::string render_breakdown(const SweepTotals& result) {
+    const unsigned decimals = result.options.decimals;
+    std::string out = fmt::format("\nby {}\n", result.dimension_headers[static_cast<std::size_t>(result.by)]);
+    for (const SweepTotals::ByValue& value : result.by_values) {
+        out += fmt::format("  {} = {} ({} problems)\n", result.dimension_headers[static_cast<std::size_t>(result.by)],
+                           value.value, value.rows);
+        for (std::size_t m = 0; m < result.models.size(); ++m) {
+            const ModelSummary summary = summarise_model(result.models[m], result.rules_2023[m], value.counts[m], value.rows);
+            std::string line;
+            for (const Line& l : table_lines(summary))
+                line += fmt::format("{}{} {} %", line.empty() ? "" : ", ", l.label, l.ratio.percent(decimals));
+            out += fmt::format("    {:<11}{}\n", to_string(summary.model), line);
+        }
+    }
+    return out;
+}
+
 std::string render_table(const SweepTotals& result) {
-    struct Line {
-        std::string label;
-        Ratio ratio;
-        bool of_failures = false;  // a share of the failed problems, not of all
-    };
+    const unsigned decimals = result.options.decimals;
     std::string out = fmt::format("sweep {}: {} problems\n", result.name, result.rows);
     for (std::size_t m = 0; m < result.models.size(); ++m) {
         const ModelSummary summary = result.summary(m);
-        std::vector<Line> lines;
-        lines.push_back({"S", summary.solved});
-        for (const auto& [kind, ratio] : summary.failures) lines.push_back({kind, ratio, true});
-        if (summary.model == BeliefModel::observed || summary.rules_2023) {
-            lines.push_back({"Com", summary.communicates});
-            lines.push_back({"HWait", summary.human_waits});
-        }
-        if (summary.rules_2023) {
-            lines.push_back({"Delayed", summary.delayed});
-            lines.push_back({"NonRelDiv", summary.non_rel_div});
-        }
+        const std::vector<Line> lines = table_lines(summary);
         out += fmt::format("\n{}{}\n", to_string(summary.model), summary.rules_2023 ? " (2023 rules)" : "");
         // The 2022 layout is kept to the byte; the 2023 labels need a wider column.
         const std::size_t label_width = summary.rules_2023 ? 10 : 6;
         for (const Line& line : lines) {
             const std::string fraction = fmt::format("{}/{}", line.ratio.count, line.ratio.total);
             const bool of_solved = summary.rules_2023 && line.label != "S" && !line.of_failures;
-            out += fmt::format("  {:<{}}{:>10}  {:>6} %{}\n", line.label, label_width, fraction, line.ratio.percent(),
+            out += fmt::format("  {:<{}}{:>10}  {:>6} %{}\n", line.label, label_width, fraction, line.ratio.percent(decimals),
                                line.of_failures ? "  (of the failures)"
                                : of_solved      ? "  (of the solved)"
                                                 : "");
@@ -516,6 +618,7 @@ std::string render_table(const SweepTotals& result) {
                                render::number(summary.mean.com), render::number(summary.mean.human_wait),
                                render::number(summary.mean.length), render::number(summary.mean.delay));
     }
+    if (result.by >= 0) out += render_breakdown(result);
     return out;
 }
 
@@ -538,7 +641,7 @@ std::string tsv_header(const SweepTotals& result) {
         const std::string name = to_string(result.models[m]);
         out += fmt::format("\t{0}\t{0}_com\t{0}_human_wait", name);
         if (result.rules_2023[m]) out += fmt::format("\t{0}_delayed\t{0}_non_rel_div\t{0}_metrics", name);
-        out += fmt::format("\t{}_plans", name);
+        out += fmt::format("\t{0}_cost\t{0}_communications\t{0}_human_waits\t{0}_failure\t{0}_plans", name);
     }
     out += '\n';
     return out;
@@ -553,6 +656,8 @@ std::string tsv_row(const SweepTotals& result, const SweepRow& row) {
         if (m < result.rules_2023.size() && result.rules_2023[m])
             out += fmt::format("\t{}\t{}\t{}", outcome.delayed ? 1 : 0, outcome.non_rel_div ? 1 : 0,
                                outcome.metrics ? render::metrics_tuple(*outcome.metrics) : std::string("-"));
+        out += fmt::format("\t{}\t{}\t{}\t{}", render::number(outcome.cost), outcome.communications,
+                           outcome.human_wait_steps, outcome.failure && !outcome.failure->step.empty() ? outcome.failure->step : "-");
         out += "\t" + join_plans(outcome.plans);
     }
     out += '\n';
@@ -582,6 +687,18 @@ std::string json_at_depth(const json& value, int depth) {
     return out;
 }
 
+// A dimension value as JSON: a whole number or a boolean as such, a constant as a string.
+json typed_value(const std::string& text) {
+    if (text == "true") return true;
+    if (text == "false") return false;
+    const bool negative = !text.empty() && text[0] == '-';
+    const std::size_t digits_from = negative ? 1 : 0;
+    if (text.size() > digits_from && text.size() <= 18 &&
+        std::all_of(text.begin() + static_cast<std::ptrdiff_t>(digits_from), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return std::stoll(text);
+    return text;
+}
+
 std::string json_heading(const SweepTotals& result) {
     json models = json::array();
     for (BeliefModel model : result.models) models.push_back(to_string(model));
@@ -595,7 +712,7 @@ std::string json_row(const SweepTotals& result, const SweepRow& row, bool first)
     entry["n"] = row.index;
     json values = json::object();
     for (std::size_t d = 0; d < row.dimension_values.size() && d < result.dimension_headers.size(); ++d)
-        values[result.dimension_headers[d]] = row.dimension_values[d];
+        values[result.dimension_headers[d]] = typed_value(row.dimension_values[d]);
     entry["values"] = values;
     for (std::size_t m = 0; m < row.outcomes.size() && m < result.models.size(); ++m) {
         const SweepRow::Outcome& outcome = row.outcomes[m];
@@ -605,7 +722,16 @@ std::string json_row(const SweepTotals& result, const SweepRow& row, bool first)
             cell["non_rel_div"] = outcome.non_rel_div;
             cell["metrics"] = metrics_json(*outcome.metrics);
         }
+        cell["cost"] = outcome.cost;
+        cell["communications"] = outcome.communications;
+        cell["human_waits"] = outcome.human_wait_steps;
+        if (outcome.failure)
+            cell["failure"] = json{{"kind", to_string(outcome.failure->kind)}, {"step", outcome.failure->step},
+                                   {"message", outcome.failure->message}};
+        else
+            cell["failure"] = nullptr;
         cell["plans"] = outcome.plans;
+        cell["plans_truncated"] = outcome.plans_truncated;
         entry[to_string(result.models[m])] = cell;
     }
     return std::string(first ? "" : ",") + "\n    " + json_at_depth(entry, 2);
@@ -630,8 +756,10 @@ std::string json_ending(const SweepTotals& result, double millis) {
         }
         summary[to_string(model.model)] = figures;
     }
-    return fmt::format("{}],\n  \"summary\": {},\n  \"millis\": {}\n}}\n", result.rows > 0 ? "\n  " : "",
-                       json_at_depth(summary, 1), json(millis).dump());
+    if (!result.options.stats)
+        return fmt::format("{}],\n  \"summary\": {}\n}}\n", result.rows > 0 ? "\n  " : "", json_at_depth(summary, 1));
+    return fmt::format("{}],\n  \"summary\": {},\n  \"stats\": {{\n    \"millis\": {}\n  }}\n}}\n",
+                       result.rows > 0 ? "\n  " : "", json_at_depth(summary, 1), json(millis).dump());
 }
 
 }  // namespace
@@ -641,9 +769,17 @@ struct SweepWriter::State {
     SweepTotals totals;
 };
 
-SweepWriter::SweepWriter(SweepFormat format, const SweepResult& heading) : state_(std::make_unique<State>()) {
+SweepWriter::SweepWriter(SweepFormat format, const SweepResult& heading)
+    : SweepWriter(format, heading, SweepRenderOptions{}) {}
+
+SweepWriter::SweepWriter(SweepFormat format, const SweepResult& heading, const SweepRenderOptions& options)
+    : state_(std::make_unique<State>()) {
     state_->format = format;
     SweepTotals& totals = state_->totals;
+    totals.options = options;
+    totals.options.decimals = std::min(options.decimals, 6u);
+    for (std::size_t d = 0; d < heading.dimension_headers.size(); ++d)
+        if (!options.by.empty() && heading.dimension_headers[d] == options.by) totals.by = static_cast<int>(d);
     totals.name = heading.name;
     totals.dimension_headers = heading.dimension_headers;
     totals.models = heading.models;
@@ -688,8 +824,36 @@ std::string SweepWriter::end(double millis) {
     return {};
 }
 
+std::vector<SweepModelFigures> SweepWriter::figures() const {
+    const SweepTotals& totals = state_->totals;
+    std::vector<SweepModelFigures> out;
+    for (std::size_t m = 0; m < totals.models.size(); ++m) {
+        const ModelSummary summary = totals.summary(m);
+        SweepModelFigures model;
+        model.model = summary.model;
+        model.rules_2023 = summary.rules_2023;
+        for (const Line& line : table_lines(summary)) {
+            SweepFigure figure;
+            figure.label = line.label;
+            figure.count = line.ratio.count;
+            figure.total = line.ratio.total;
+            figure.of = line.of_failures                         ? SweepFigure::Of::failures
+                        : summary.rules_2023 && line.label != "S" ? SweepFigure::Of::solved
+                                                                  : SweepFigure::Of::problems;
+            model.figures.push_back(std::move(figure));
+        }
+        if (summary.rules_2023) model.mean = summary.mean;
+        out.push_back(std::move(model));
+    }
+    return out;
+}
+
 std::string render_sweep(const SweepResult& result, SweepFormat format) {
-    SweepWriter writer(format, result);
+    return render_sweep(result, format, SweepRenderOptions{});
+}
+
+std::string render_sweep(const SweepResult& result, SweepFormat format, const SweepRenderOptions& options) {
+    SweepWriter writer(format, result, options);
     std::string out = writer.begin();
     for (const SweepRow& row : result.rows) out += writer.row(row);
     out += writer.end(result.millis);

@@ -101,6 +101,7 @@ Search::ExploreAlternative Search::explore_alternative(const Edge& edge, std::ve
                                                        std::uint32_t truth_before, std::uint32_t belief_before) const {
     ExploreAlternative alternative;
     alternative.steps = std::move(steps_before);
+    alternative.methods = trail_names(edge.methods);
     for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(edge.steps[s]));
     alternative.truth = edge.step_count ? edge.steps[edge.step_count - 1].truth : truth_before;
     alternative.belief = edge.step_count ? edge.steps[edge.step_count - 1].belief : belief_before;

@@ -8,10 +8,11 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace hatp::render {
 
-inline constexpr std::size_t max_branches = 100'000;  // `plans`: branches listed at most
+inline constexpr std::size_t max_branches = Policy::max_plans;  // `plans`: branches listed at most
 inline constexpr std::size_t max_lines = 1'000'000;   // `tree`/`json`/`dot`: steps written at most
 
 // The shortest text that reads back as the same double, without an exponent below 1e15
@@ -22,9 +23,17 @@ std::string number(double value);
 std::string metrics_tuple(const Metrics& metrics);
 const char* status_name(PlanStatus status);
 
-std::string tree(const Policy& policy);
+// `methods` as `a.b > c.d` (PolicyNode::methods), empty when there are none.
+std::string methods_text(const std::vector<std::string>& methods);
+// How a robot choice picks (what the tree, JSON and DOT say): `value` under 2022, `metrics` under 2023.
+const char* selection_rule(const PolicyNode& choice);
+// The text of divergences, `instance = believed (truth T)`, comma-separated.
+std::string divergence_text(const std::vector<Divergence>& divergences);
+
+std::string tree(const Policy& policy, const RenderOptions& options);
 std::string plans(const Policy& policy);
-std::string json(const Policy& policy);
-std::string dot(const Policy& policy);
+std::string json(const Policy& policy, const RenderOptions& options);
+std::string dot(const Policy& policy, const RenderOptions& options);
+std::size_t dot_vertex_count_of(const Policy& policy, bool selected_only);
 
 } // namespace hatp::render

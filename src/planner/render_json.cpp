@@ -1,7 +1,9 @@
-// The `json` rendering of a policy (tools.md): one object with status, failure, cost, stats,
-// root and plans; under the 2023 rules also the root's metrics and the reported flags (com,
-// human_wait, delayed, non_rel_div), and each node's metrics. Nodes are runs of steps; a run that ends in a choice carries `choice`, `value`
-// and `children`. Written by hand with an explicit stack (nlohmann's serialiser recurses, and a
+// The `json` rendering of a policy (docs/planning.md, docs/schema/plan.schema.json): one object
+// with status, failure, cost, stats (unless left out), initial_divergences, root, plans and
+// plans_truncated; under the 2023 rules also the root's metrics and the reported flags (com,
+// human_wait, delayed, non_rel_div), and each node's metrics. Nodes are runs of steps (each with
+// the fields of the C++ `Step`); a run that ends in a choice carries `choice`, `choice_value`,
+// `selected_by` (robot), `selected_child` and `children`, each child naming its `methods`. Written by hand with an explicit stack (nlohmann's serialiser recurses, and a
 // policy may nest choices deeply); nlohmann is used for string escaping only.
 #include "planner/render.hpp"
 
@@ -34,24 +36,36 @@ std::string failure_object(const Failure& failure) {
            ",\"message\":" + quoted(failure.message) + "}";
 }
 
+std::string string_array(const std::vector<std::string>& texts) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < texts.size(); ++k) out += (k ? "," : "") + quoted(texts[k]);
+    return out + "]";
+}
+
+void append_divergences(std::string& out, const std::vector<Divergence>& divergences) {
+    out += '[';
+    for (std::size_t k = 0; k < divergences.size(); ++k) {
+        if (k) out += ',';
+        out += "{\"instance\":" + quoted(divergences[k].instance) + ",\"believed\":" + quoted(divergences[k].believed) +
+               ",\"truth\":" + quoted(divergences[k].truth) + "}";
+    }
+    out += ']';
+}
+
 void append_step(std::string& out, const Step& step) {
     out += "{\"agent\":\"";
     out += agent_name(step.agent);
     out += "\",\"kind\":\"";
     out += kind_name(step.kind);
-    out += "\",\"step\":" + quoted(step.text()) + ",\"cost\":" + std::to_string(step.cost) + ",\"payload\":[";
+    out += "\",\"name\":" + quoted(step.name) + ",\"args\":" + string_array(step.args);
+    out += ",\"step\":" + quoted(step.text()) + ",\"cost\":" + std::to_string(step.cost) + ",\"payload\":[";
     for (std::size_t k = 0; k < step.payload.size(); ++k) {
         if (k) out += ',';
         out += "{\"instance\":" + quoted(step.payload[k].instance) + ",\"value\":" + quoted(step.payload[k].value) + "}";
     }
-    out += "],\"divergences\":[";
-    for (std::size_t k = 0; k < step.divergences.size(); ++k) {
-        if (k) out += ',';
-        out += "{\"instance\":" + quoted(step.divergences[k].instance) +
-               ",\"believed\":" + quoted(step.divergences[k].believed) +
-               ",\"truth\":" + quoted(step.divergences[k].truth) + "}";
-    }
-    out += "]}";
+    out += "],\"divergences\":";
+    append_divergences(out, step.divergences);
+    out += '}';
 }
 
 const char* choice_name(ChoiceKind kind) { return kind == ChoiceKind::robot ? "robot" : "human"; }
@@ -65,7 +79,7 @@ const char* boolean(bool value) { return value ? "true" : "false"; }
 
 } // namespace
 
-std::string json(const Policy& policy) {
+std::string json(const Policy& policy, const RenderOptions& options) {
     std::string out = "{\"status\":\"";
     out += status_name(policy.status);
     out += "\",\"failure\":" + (policy.failure ? failure_object(*policy.failure) : std::string("null"));
@@ -77,14 +91,13 @@ std::string json(const Policy& policy) {
                boolean(policy.human_waits) + ",\"delayed\":" + boolean(policy.delayed) +
                ",\"non_rel_div\":" + boolean(policy.non_rel_div);
     }
-    out += ",\"stats\":{\"nodes\":" + std::to_string(policy.stats.nodes) +
-           ",\"states\":" + std::to_string(policy.stats.states) + ",\"millis\":" + number(policy.stats.millis) + "}";
-    out += ",\"initial_divergences\":[";
-    for (std::size_t k = 0; k < policy.initial_divergences.size(); ++k) {
-        if (k) out += ',';
-        out += quoted(policy.initial_divergences[k]);
-    }
-    out += "],\"root\":";
+    // Timing varies from run to run: with `stats` off, two runs print the same bytes.
+    if (options.stats)
+        out += ",\"stats\":{\"nodes\":" + std::to_string(policy.stats.nodes) +
+               ",\"states\":" + std::to_string(policy.stats.states) + ",\"millis\":" + number(policy.stats.millis) + "}";
+    out += ",\"initial_divergences\":";
+    append_divergences(out, policy.initial_divergences);
+    out += ",\"root\":";
     if (policy.nodes.empty()) {
         out += "null";
     } else {
@@ -120,6 +133,7 @@ std::string json(const Policy& policy) {
             out += "],\"solved\":";
             out += node.solved ? "true" : "false";
             out += ",\"value\":" + number(node.value);
+            out += ",\"methods\":" + string_array(node.methods);
             if (node.metrics) out += ",\"metrics\":" + metrics_object(*node.metrics);
             if (node.failure) out += ",\"failure\":" + failure_object(*node.failure);
             if (node.choice == ChoiceKind::none) {
@@ -128,20 +142,17 @@ std::string json(const Policy& policy) {
             }
             out += ",\"choice\":\"";
             out += choice_name(node.choice);
-            out += '"';
+            out += "\",\"choice_value\":" + number(node.choice_value);
+            if (node.choice == ChoiceKind::robot) out += std::string(",\"selected_by\":\"") + selection_rule(node) + '"';
             if (node.selected_child) out += ",\"selected_child\":" + std::to_string(*node.selected_child);
             out += ",\"children\":[";
             stack.push_back(Item{0, true, false});
             for (std::size_t k = node.children.size(); k-- > 0;) stack.push_back(Item{node.children[k], false, k > 0});
         }
     }
-    out += ",\"plans\":[";
-    const auto branches = policy.plans();
-    for (std::size_t k = 0; k < branches.size(); ++k) {
-        if (k) out += ',';
-        out += quoted(branches[k]);
-    }
-    out += "]}\n";
+    bool truncated = false;
+    out += ",\"plans\":" + string_array(policy.plans(&truncated));
+    out += std::string(",\"plans_truncated\":") + boolean(truncated) + "}\n";
     return out;
 }
 

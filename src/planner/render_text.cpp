@@ -62,8 +62,9 @@ std::string Step::text() const {
     return out + ")";
 }
 
-std::vector<std::string> Policy::plans() const {
+std::vector<std::string> Policy::plans(bool* truncated) const {
     std::vector<std::string> out;
+    if (truncated) *truncated = false;
     if (nodes.empty()) return out;
     struct Item {
         std::uint32_t node;
@@ -75,7 +76,7 @@ std::vector<std::string> Policy::plans() const {
         const Item item = stack.back();
         stack.pop_back();
         if (out.size() >= render::max_branches) {
-            out.push_back("... (more branches omitted)");
+            if (truncated) *truncated = true;
             break;
         }
         current.resize(item.prefix);
@@ -127,8 +128,6 @@ const char* status_name(PlanStatus status) {
     return "unsolved";
 }
 
-namespace {
-
 std::string divergence_text(const std::vector<Divergence>& divergences) {
     std::string out;
     for (std::size_t k = 0; k < divergences.size(); ++k) {
@@ -137,6 +136,16 @@ std::string divergence_text(const std::vector<Divergence>& divergences) {
     }
     return out;
 }
+
+std::string methods_text(const std::vector<std::string>& methods) {
+    std::string out;
+    for (std::size_t k = 0; k < methods.size(); ++k) out += (k ? " > " : "") + methods[k];
+    return out;
+}
+
+const char* selection_rule(const PolicyNode& choice) { return choice.metrics ? "metrics" : "value"; }
+
+namespace {
 
 std::string failure_text(const Failure& failure) {
     std::string out = std::string("FAIL:") + to_string(failure.kind);
@@ -147,10 +156,12 @@ std::string failure_text(const Failure& failure) {
 
 } // namespace
 
-std::string tree(const Policy& policy) {
+std::string tree(const Policy& policy, const RenderOptions& options) {
     std::string out = status_name(policy.status);
-    out += ", cost " + number(policy.cost) + " (" + std::to_string(policy.stats.nodes) + " nodes, " +
-           std::to_string(policy.stats.states) + " states)\n";
+    out += ", cost " + number(policy.cost);
+    if (options.stats)
+        out += " (" + std::to_string(policy.stats.nodes) + " nodes, " + std::to_string(policy.stats.states) + " states)";
+    out += "\n";
     if (policy.failure) out += "failure: " + failure_text(*policy.failure) + "\n";
     if (policy.metrics) {
         // The 2023 rules' figures (planning.md §9.5); absent under 2022, so those trees are unchanged.
@@ -163,7 +174,8 @@ std::string tree(const Policy& policy) {
     if (policy.initial_divergences.empty()) out += "none";
     for (std::size_t k = 0; k < policy.initial_divergences.size(); ++k) {
         if (k) out += "; ";
-        out += policy.initial_divergences[k];
+        const Divergence& d = policy.initial_divergences[k];
+        out += d.instance + ": " + d.believed + " (" + d.truth + ")";
     }
     out += "\n";
     if (policy.nodes.empty()) return out;
@@ -202,8 +214,13 @@ std::string tree(const Policy& policy) {
             continue;
         }
         // The node's value includes its own steps; the choice is worth what follows them.
+        // A robot choice says how it picks: the cheapest solved alternative (2022), or the best
+        // metrics (2023, planning.md §9.3).
+        const std::string rule = node.choice != ChoiceKind::robot ? std::string()
+                                 : node.metrics ? std::string(", picks by metrics")
+                                                : std::string(", picks the cheapest solved");
         out += body + (node.choice == ChoiceKind::robot ? "robot choice" : "human choice") + ", value " +
-               number(node.choice_value) + (node.metrics ? ", metrics " + metrics_tuple(*node.metrics) : "") +
+               number(node.choice_value) + (node.metrics ? ", metrics " + metrics_tuple(*node.metrics) : "") + rule +
                (node.solved ? "" : ", unsolved") + ":\n";
         ++lines;
         for (std::size_t k = node.children.size(); k-- > 0;) {
@@ -213,6 +230,7 @@ std::string tree(const Policy& policy) {
             heading += ", value " + number(child.value);
             // Under 2023 the metrics decide a robot choice (planning.md §9.3): show what each alternative had.
             if (child.metrics) heading += ", metrics " + metrics_tuple(*child.metrics);
+            if (!child.methods.empty()) heading += ", by " + methods_text(child.methods);
             heading += std::string(child.solved ? "" : ", unsolved") + ":";
             stack.push_back(Item{node.children[k], body_depth + 1, std::move(heading)});
         }
@@ -222,23 +240,27 @@ std::string tree(const Policy& policy) {
 
 std::string plans(const Policy& policy) {
     std::string out;
-    for (const auto& line : policy.plans()) {
+    bool truncated = false;
+    for (const auto& line : policy.plans(&truncated)) {
         out += line;
         out += '\n';
     }
+    if (truncated) out += "... (more than " + std::to_string(max_branches) + " branches; the rest are left out)\n";
     return out;
 }
 
 } // namespace render
 
-std::string render_policy(const Policy& policy, PolicyFormat format) {
+std::string render_policy(const Policy& policy, PolicyFormat format) { return render_policy(policy, format, RenderOptions{}); }
+
+std::string render_policy(const Policy& policy, PolicyFormat format, const RenderOptions& options) {
     switch (format) {
-    case PolicyFormat::tree: return render::tree(policy);
+    case PolicyFormat::tree: return render::tree(policy, options);
     case PolicyFormat::plans: return render::plans(policy);
-    case PolicyFormat::json: return render::json(policy);
-    case PolicyFormat::dot: return render::dot(policy);
+    case PolicyFormat::json: return render::json(policy, options);
+    case PolicyFormat::dot: return render::dot(policy, options);
     }
-    return render::tree(policy);
+    return render::tree(policy, options);
 }
 
 } // namespace hatp

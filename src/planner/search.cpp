@@ -46,6 +46,7 @@ Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanO
       started_(std::chrono::steady_clock::now()) {
     const std::int64_t sentinel[2] = {-1, -1};
     empty_list_ = lists_.intern(sentinel, 2);
+    method_trails_.intern(nullptr, 0);  // id 0: no method
     list_length_.push_back(0);
 
     role_of_constant_.assign(domain.constants.size(), -1);
@@ -154,6 +155,24 @@ std::string Search::step_text(int agent, std::uint32_t call) const {
     return (agent == ir::robot ? "R:" : "H:") + call_text(call);
 }
 
+std::uint32_t Search::extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method) {
+    const auto existing = method_trails_.get(trail);
+    trail_scratch_.assign(existing.begin(), existing.end());
+    trail_scratch_.push_back(task);
+    trail_scratch_.push_back(static_cast<std::int64_t>(method));
+    return method_trails_.intern(trail_scratch_.data(), trail_scratch_.size());
+}
+
+std::vector<std::string> Search::trail_names(std::uint32_t trail) const {
+    std::vector<std::string> names;
+    const auto pairs = method_trails_.get(trail);
+    for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
+        const auto& task = domain_.tasks[static_cast<std::size_t>(pairs[k])];
+        names.push_back(task.name + "." + task.methods[static_cast<std::size_t>(pairs[k + 1])].name);
+    }
+    return names;
+}
+
 // Prepends the body's calls, arguments evaluated in `state` with the current slots, to `rest`.
 std::uint32_t Search::push_subtasks(const std::vector<ir::Subtask>& body, const std::vector<Value>& state,
                                     ir::ConstId self, std::uint32_t rest) {
@@ -200,19 +219,19 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
     out.clear();
     ancestors_.clear();
     refine_stack_.clear();
-    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1, agenda});
+    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1, agenda, 0});
     const ir::ConstId self = domain_.agent_constant[agent];
     while (!refine_stack_.empty()) {
         RefineFrame frame = refine_stack_.back();
         refine_stack_.pop_back();
         if (frame.error >= 0) {
-            out.push_back(Alt{AltKind::error, frame.list, frame.error, frame.base});
+            out.push_back(Alt{AltKind::error, frame.list, frame.error, frame.base, frame.methods});
             continue;
         }
         for (;;) {
             tick();
             if (frame.list == empty_list_) {
-                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1, frame.base});
+                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1, frame.base, frame.methods});
                 break;
             }
             // Leave the expansions the list has used up.
@@ -229,7 +248,7 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                         frame.list = tail(frame.list);
                         continue;
                     }
-                    out.push_back(Alt{AltKind::action, frame.list, -1, frame.base});
+                    out.push_back(Alt{AltKind::action, frame.list, -1, frame.base, frame.methods});
                     break;
                 }
                 const auto& task = domain_.tasks[static_cast<std::size_t>(target)];
@@ -247,13 +266,15 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                                        " tasks before reaching an action (at `" + call_text(call) + "`)"};
                 const std::uint32_t rest = tail(frame.list);
                 method_frames_.clear();
-                for (const auto& method : task.methods) {
+                for (std::size_t m = 0; m < task.methods.size(); ++m) {
+                    const auto& method = task.methods[m];
                     load_call(call);
                     // A task taken from the agenda itself: its expansion ends where the agenda goes on.
                     RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
-                                     frame.base == frame.list ? rest : frame.base};
+                                     frame.base == frame.list ? rest : frame.base, 0};
                     try {
                         if (!eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
+                        next.methods = extend_trail(frame.methods, target, m);
                         if (!method.body.empty()) {
                             next.list = push_subtasks(method.body, state, self, rest);
                             ancestors_.push_back(Ancestor{call, list_length_[rest], frame.ancestry});
@@ -261,12 +282,13 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                         }
                     } catch (const RuntimeError& e) {
                         messages_.push_back(e.message);
-                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base};
+                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base,
+                                           frame.methods};
                     }
                     method_frames_.push_back(next);
                 }
                 if (method_frames_.empty()) {
-                    out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base});
+                    out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base, frame.methods});
                     break;
                 }
                 // Depth first, first method first: push in reverse.
@@ -274,7 +296,8 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                 break;
             } catch (const RuntimeError& e) {
                 messages_.push_back(e.message);
-                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1), frame.base});
+                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1), frame.base,
+                                  frame.methods});
                 break;
             }
         }
@@ -501,7 +524,8 @@ void Search::human_turn(const Key& key, Expansion& out) {
                     failures_.push_back(FailureRec{FailureKind::unresolved,
                                                    first.kind == AltKind::action ? step_text(ir::human, head(first.list))
                                                                                  : std::string("H:WAIT"),
-                                                   "the human's relevant belief divergence cannot be communicated"});
+                                                   "the human's relevant belief divergence cannot be communicated: " +
+                                                       unresolved_reason(truth_, belief_)});
                     out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
                     return;
                 }
@@ -530,6 +554,7 @@ void Search::human_turn(const Key& key, Expansion& out) {
 }
 
 void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) {
+    edge.methods = alt.methods;
     load_vector(key.truth, next_truth_);
     load_vector(key.belief, next_belief_);
     StepRec step;
@@ -602,6 +627,7 @@ void Search::robot_turn(const Key& key, Expansion& out) {
 }
 
 void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) {
+    edge.methods = alt.methods;
     load_vector(key.truth, next_truth_);
     load_vector(key.belief, next_belief_);
     StepRec step;
@@ -636,7 +662,8 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
             if (!found) {
                 fail_edge(edge, FailureKind::unresolved, step_text(ir::robot, call),
                           "the effects of `" + call_text(call) +
-                              "` differ in the human's belief, and no communication can align them");
+                              "` differ in the human's belief, and no communication can align them: " +
+                              unresolved_reason(truth, next_belief_));
                 return;
             }
             edge.steps[0] = communication(chosen_, next_truth_, next_belief_);
@@ -707,7 +734,9 @@ void Search::finish_step(const Key& key, int actor, StepRec step, bool inactive,
         return;
     }
     if (next.inactive[ir::robot] >= 2 && next.inactive[ir::human] >= 2) {
-        fail_edge(edge, FailureKind::idl, make_step(step).text(), "both agents are inactive");
+        fail_edge(edge, FailureKind::idl, make_step(step).text(),
+                  "both agents are inactive: the robot " + inactivity_reason(ir::robot, next, truth, belief) +
+                      "; the human " + inactivity_reason(ir::human, next, truth, belief));
         return;
     }
     next.truth = step.truth;
@@ -715,6 +744,67 @@ void Search::finish_step(const Key& key, int actor, StepRec step, bool inactive,
     next.turn = 1 - actor;
     edge.outcome = Outcome::child;
     edge.target = intern_state(next);
+}
+
+// Only called when a branch ends in IDL, so it may refine again (into its own buffer).
+std::string Search::inactivity_reason(int agent, const Key& key, const std::vector<Value>& truth,
+                                      const std::vector<Value>& belief) {
+    const std::vector<Value>& view = agent == ir::robot ? truth : belief;
+    const char* whose = agent == ir::robot ? "the true state" : "its belief";
+    std::vector<Alt> alts;
+    try {
+        refine(agent, view, key.agenda[agent], false, alts);
+    } catch (const RuntimeError& e) {
+        return "cannot refine its agenda (" + e.message + ")";
+    }
+    std::string reasons;
+    std::size_t shown = 0;
+    for (const Alt& alt : alts) {
+        std::string reason;
+        switch (alt.kind) {
+        case AltKind::empty:
+        case AltKind::both_empty: reason = "has nothing left to do"; break;
+        case AltKind::error: reason = "meets an error (" + messages_[static_cast<std::size_t>(alt.error)] + ")"; break;
+        case AltKind::no_method: {
+            const std::uint32_t call = head(alt.list);
+            const std::int32_t target = load_call(call).second;
+            const auto& task = domain_.tasks[static_cast<std::size_t>(target)];
+            std::string guards;
+            for (const auto& method : task.methods) guards += (guards.empty() ? "`" : ", `") + method.name + "`";
+            reason = "waits for task `" + call_text(call) + "`, which has no applicable method" +
+                     (guards.empty() ? std::string() : " in " + std::string(whose) + " (guards of " + guards + " false)");
+            break;
+        }
+        case AltKind::action: {
+            const std::uint32_t call = head(alt.list);
+            reason = "waits for `" + call_text(call) + "`, whose precondition is false in " + whose;
+            break;
+        }
+        }
+        if (reasons.find(reason) != std::string::npos) continue;
+        if (++shown > 3) {
+            reasons += ", …";
+            break;
+        }
+        reasons += (reasons.empty() ? "" : ", or ") + reason;
+    }
+    return reasons.empty() ? "has no alternative" : reasons;
+}
+
+std::string Search::unresolved_reason(const std::vector<Value>& truth, const std::vector<Value>& belief) const {
+    if (!domain_.channel.exists) return "the domain has no `communicate` declaration";
+    std::string excluded, included;
+    for (std::size_t i = 0; i < truth.size() && i < belief.size(); ++i) {
+        if (truth[i] == belief[i]) continue;
+        const bool communicable = i < domain_.channel.about_instance.size() && domain_.channel.about_instance[i];
+        std::string& list = communicable ? included : excluded;
+        list += (list.empty() ? "`" : ", `") + domain_.instances[i].text + "`";
+    }
+    if (!excluded.empty())
+        return "the `communicate` declaration's `about` list excludes " + excluded +
+               (included.empty() ? std::string() : " (communicating " + included + " is not enough)");
+    if (!included.empty()) return "communicating " + included + " does not remove the difference";
+    return "the human's belief does not diverge in any attribute the robot may tell";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -764,7 +854,10 @@ std::uint32_t Search::finish_frame(Frame& frame) {
         const int turn = decode(frame.state).turn;
         ChoiceRec choice;
         choice.kind = turn == ir::robot ? ChoiceKind::robot : ChoiceKind::human;
-        for (std::size_t k = 0; k < count; ++k) choice.heads.push_back(heads[k].link);
+        for (std::size_t k = 0; k < count; ++k) {
+            choice.heads.push_back(heads[k].link);
+            choice.methods.push_back(heads[k].methods);
+        }
         Link link;
         link.kind = Link::Kind::choice;
         if (choice.kind == ChoiceKind::robot) {
@@ -852,14 +945,14 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
                                                    "the branch comes back to a state already on its path"});
                     const std::uint32_t leaf =
                         terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
-                    head_stack_.push_back(Head{edge_chain(edge, leaf), true});
+                    head_stack_.push_back(Head{edge_chain(edge, leaf), true, edge.methods});
                     frame.min_loop = std::min(frame.min_loop, depth_[child]);
                     visited_stack_.push_back(child);
                     ++frame.next;
                 } else if ((status_[child] == Status::shared || status_[child] == Status::path_dependent) &&
                            reusable_here(child)) {
                     frame.min_loop = std::min(frame.min_loop, reuse_record(child));
-                    head_stack_.push_back(Head{edge_chain(edge, result_[child]), false});
+                    head_stack_.push_back(Head{edge_chain(edge, result_[child]), false, edge.methods});
                     ++frame.next;
                 } else {
                     push(child);  // invalidates `frame` and `edge`
@@ -869,7 +962,7 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
             const std::uint32_t leaf = edge.outcome == Outcome::success
                                            ? terminal_link(Link::Kind::success, 0, true)
                                            : terminal_link(Link::Kind::failure, edge.target, false);
-            head_stack_.push_back(Head{edge_chain(edge, leaf), edge.outcome == Outcome::failure});
+            head_stack_.push_back(Head{edge_chain(edge, leaf), edge.outcome == Outcome::failure, edge.methods});
             ++frame.next;
             continue;
         }
@@ -890,7 +983,7 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         if (!frames_.empty()) {
             Frame& parent = frames_.back();
             const Edge& edge = edge_stack_[parent.expansion.edges_begin + parent.next];
-            head_stack_.push_back(Head{edge_chain(edge, result), false});
+            head_stack_.push_back(Head{edge_chain(edge, result), false, edge.methods});
             parent.min_loop = std::min(parent.min_loop, min_loop);
             ++parent.next;
         }
@@ -964,15 +1057,21 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
         std::optional<std::uint32_t> selected;
         std::optional<Failure> failure;
         ChoiceKind kind = ChoiceKind::none;
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> child_methods;  // (child node, trail)
         if (terminal.kind == Link::Kind::failure) {
             const FailureRec& f = failures_[terminal.ref];
             failure = Failure{f.kind, f.step, f.message};
         } else if (terminal.kind == Link::Kind::choice) {
             const ChoiceRec& choice = choices_[terminal.ref];
             kind = choice.kind;
-            for (const auto h : choice.heads) children.push_back(node_for(h));
+            for (std::size_t k = 0; k < choice.heads.size(); ++k) {
+                children.push_back(node_for(choice.heads[k]));
+                if (k < choice.methods.size() && choice.methods[k] != 0)
+                    child_methods.emplace_back(children.back(), choice.methods[k]);
+            }
             if (choice.selected >= 0) selected = static_cast<std::uint32_t>(choice.selected);
         }
+        for (const auto& [child, trail] : child_methods) policy.nodes[child].methods = trail_names(trail);
         PolicyNode& node = policy.nodes[index];
         node.steps = std::move(steps);
         node.choice = kind;
@@ -999,9 +1098,9 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
     const auto belief = vectors_.get(key.belief);
     for (std::size_t i = 0; i < truth.size(); ++i)
         if (truth[i] != belief[i])
-            policy.initial_divergences.push_back(domain_.instances[i].text + ": " +
-                                                 domain_.value_text(static_cast<ir::InstanceId>(i), belief[i]) + " (" +
-                                                 domain_.value_text(static_cast<ir::InstanceId>(i), truth[i]) + ")");
+            policy.initial_divergences.push_back(Divergence{domain_.instances[i].text,
+                                                            domain_.value_text(static_cast<ir::InstanceId>(i), belief[i]),
+                                                            domain_.value_text(static_cast<ir::InstanceId>(i), truth[i])});
     return policy;
 }
 

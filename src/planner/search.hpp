@@ -42,6 +42,7 @@ public:
     // has not been evaluated yet), and renders the policy from any state.
     struct ExploreAlternative {
         std::vector<Step> steps;  // the alternative's own steps (a robot action may follow its communication)
+        std::vector<std::string> methods;  // the methods that produced it (PolicyNode::methods)
         enum class End : std::uint8_t { state, success, failure } end = End::state;
         std::uint32_t state = 0;  // End::state: the state it leads to
         std::optional<Failure> failure;  // End::failure
@@ -99,6 +100,7 @@ private:
         // The part of the agenda no expansion produced (a suffix of `list`): what follows the
         // expansion the first action came from (X8.3).
         std::uint32_t base = 0;
+        std::uint32_t methods = 0;  // the methods taken to reach it: an id in method_trails_
     };
     struct RefineFrame {
         std::uint32_t list = 0;
@@ -106,6 +108,7 @@ private:
         std::uint32_t expansions = 0;
         std::int32_t error = -1;     // a pending error alternative (a method whose guard failed to evaluate)
         std::uint32_t base = 0;      // see Alt::base
+        std::uint32_t methods = 0;   // see Alt::methods
     };
     struct Ancestor {
         std::uint32_t call = 0;
@@ -147,6 +150,7 @@ private:
         std::uint8_t step_count = 0;
         Outcome outcome = Outcome::success;
         std::uint32_t target = 0;  // child: state id; failure: index into failures_
+        std::uint32_t methods = 0;  // the alternative's Alt::methods
     };
     // What a state's turn produced: an optional communication before every alternative (human
     // turn), or a failure before any; the alternatives' edges live in `edge_stack_`.
@@ -187,6 +191,15 @@ private:
     std::uint32_t push_subtasks(const std::vector<ir::Subtask>& body, const std::vector<ir::Value>& state,
                                 ir::ConstId self, std::uint32_t rest);
     std::string call_text(std::uint32_t call) const;
+    // Method trails (Alt::methods): `trail` followed by method `method` of task `task`, and the
+    // `task.method` names of a trail.
+    std::uint32_t extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method);
+    std::vector<std::string> trail_names(std::uint32_t trail) const;
+    // Why `agent` is inactive in this state (an IDL explanation): what it waits for.
+    std::string inactivity_reason(int agent, const Key& key, const std::vector<ir::Value>& truth,
+                                  const std::vector<ir::Value>& belief);
+    // Why no communication could resolve a divergence (an UNRESOLVED explanation).
+    std::string unresolved_reason(const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief) const;
     std::string step_text(int agent, std::uint32_t call) const;
     std::uint32_t intern_vector(const std::vector<ir::Value>& v) { return vectors_.intern(v.data(), v.size()); }
     void load_vector(std::uint32_t id, std::vector<ir::Value>& out) const;
@@ -203,6 +216,7 @@ private:
     struct ChoiceRec {
         ChoiceKind kind = ChoiceKind::none;
         std::vector<std::uint32_t> heads;
+        std::vector<std::uint32_t> methods;  // parallel to heads: each alternative's Alt::methods
         std::int32_t selected = -1;
     };
     struct FailureRec {
@@ -224,6 +238,7 @@ private:
     struct Head {
         std::uint32_t link = 0;
         bool direct_failure = false;  // the alternative failed on its own first step
+        std::uint32_t methods = 0;    // its edge's methods
     };
     std::uint32_t step_link(const StepRec& step, std::uint32_t next);
     std::uint32_t terminal_link(Link::Kind kind, std::uint32_t ref, bool solved);
@@ -270,6 +285,7 @@ private:
         std::uint32_t link = 0;
         bool direct_failure = false;
         Metrics metrics;
+        std::uint32_t methods = 0;    // its edge's methods
     };
     // One turn on the depth-first path of the 2023 search (a tree: see search_2023.cpp).
     struct Frame2023 {
@@ -324,6 +340,8 @@ private:
     std::chrono::steady_clock::time_point started_;
 
     SequenceInterner vectors_, calls_, lists_, states_;
+    SequenceInterner method_trails_;  // (task, method) pairs, outermost first; id 0 is the empty trail
+    std::vector<std::int64_t> trail_scratch_;
     std::vector<std::uint32_t> list_length_;
     std::uint32_t empty_list_ = 0;
     std::vector<ir::InstanceId> observable_;        // instances situation assessment may update

@@ -106,7 +106,7 @@ void Search::robot_turn_2023(const Key& key, Frame2023& frame) {
                     failures_.push_back(FailureRec{FailureKind::unresolved, step_text(ir::robot, call),
                                                    "the effects of `" + call_text(call) +
                                                        "` differ in the human's belief, and no communication can "
-                                                       "align them"});
+                                                       "align them: " + unresolved_reason(truth_, belief_)});
                     frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
                     return;
                 }
@@ -293,7 +293,7 @@ void Search::abandon_delay_2023() {
                                                  false, top.after_pre.metrics(), false);
         const std::size_t own = top.edges_end - top.edges_begin;
         const Edge& edge = top.next < own ? edge_stack_[top.edges_begin + top.next] : top.delay_edges[top.next - own];
-        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, top.after_pre.metrics()});
+        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, top.after_pre.metrics(), edge.methods});
         ++top.next;
         return;
     }
@@ -342,7 +342,10 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
             frame.key.turn == ir::robot && (frame.pre_end == frame.pre_begin || own == 1);
         ChoiceRec choice;
         choice.kind = robot_choice ? ChoiceKind::robot : ChoiceKind::human;
-        for (std::size_t k = 0; k < count; ++k) choice.heads.push_back(heads[k].link);
+        for (std::size_t k = 0; k < count; ++k) {
+            choice.heads.push_back(heads[k].link);
+            choice.methods.push_back(heads[k].methods);
+        }
         Link link;
         link.kind = Link::Kind::choice;
         if (robot_choice) {
@@ -421,7 +424,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                                        "the branch comes back to a state already on its path"});
                         const std::uint32_t leaf = terminal_2023(
                             Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false, counts.metrics(), false);
-                        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, counts.metrics()});
+                        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, counts.metrics(), edge.methods});
                         ++frame.next;
                     } else if (!push_2023(edge.target, child_delaying, counts)) {
                         abandon_delay_2023();
@@ -432,7 +435,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                 const bool diverges = success && frame.turn_key.truth != frame.turn_key.belief;
                 const std::uint32_t leaf = success ? terminal_2023(Link::Kind::success, 0, true, counts.metrics(), diverges)
                                                    : terminal_2023(Link::Kind::failure, edge.target, false, counts.metrics(), false);
-                heads_2023_.push_back(Head2023{edge_chain(edge, leaf), !success, counts.metrics()});
+                heads_2023_.push_back(Head2023{edge_chain(edge, leaf), !success, counts.metrics(), edge.methods});
                 ++frame.next;
                 continue;
             }
@@ -461,7 +464,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                 const std::size_t parent_own = parent.edges_end - parent.edges_begin;
                 const Edge& edge = parent.next < parent_own ? edge_stack_[parent.edges_begin + parent.next]
                                                             : parent.delay_edges[parent.next - parent_own];
-                heads_2023_.push_back(Head2023{edge_chain(edge, result), false, metrics});
+                heads_2023_.push_back(Head2023{edge_chain(edge, result), false, metrics, edge.methods});
                 ++parent.next;
             }
         }

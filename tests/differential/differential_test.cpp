@@ -55,7 +55,7 @@ TEST_CASE("the planner agrees with a naive tree search on generated domains") {
         INFO("seed " << seed << "\n" << generated.text << messages);
         REQUIRE_FALSE(loaded.has_errors());
         ++domains;
-        const auto& ir = *loaded.domain->impl().ir;
+        const auto& ir = *hatp::impl_of(*loaded.domain).ir;
         for (const auto& name : generated.problems) {
             const auto found = std::find_if(ir.problems.begin(), ir.problems.end(),
                                             [&](const auto& p) { return p.name == name; });
@@ -136,7 +136,7 @@ TEST_CASE("the naive planner gives the cases' answers (its independence check)")
         text << in.rdbuf();
         const auto loaded = hatp::load_string(text.str());
         REQUIRE_FALSE(loaded.has_errors());
-        const auto& ir = *loaded.domain->impl().ir;
+        const auto& ir = *hatp::impl_of(*loaded.domain).ir;
         for (auto model : {hatp::BeliefModel::omniscient, hatp::BeliefModel::observed}) {
             INFO(c.file << ", " << hatp::to_string(model));
             const auto naive = differential::naive_plan(ir, ir.problems.front(), model, 10'000);

@@ -75,7 +75,7 @@ TEST_CASE("scenario_c (oracle row 9): omniscient fails NA, observed sees the pas
     CHECK(omniscient.failure->kind == hatp::FailureKind::na);
     CHECK(omniscient.failure->step == "H:grab_pasta()");
     CHECK(joined(omniscient) == "H:move(room) R:add_salt() FAIL:NA");
-    CHECK(omniscient.initial_divergences == std::vector<std::string>{"pasta_at: room (kitchen)"});
+    CHECK(divergence_texts(omniscient.initial_divergences) == std::vector<std::string>{"pasta_at: room (kitchen)"});
 
     const auto observed = plan(cooking(), "scenario_c", BeliefModel::observed);
     CHECK(observed.status == hatp::PlanStatus::solved);

@@ -48,6 +48,13 @@ inline std::string joined(const hatp::Policy& policy) {
     return out;
 }
 
+// Divergences as `instance: believed (truth)`, one string each.
+inline std::vector<std::string> divergence_texts(const std::vector<hatp::Divergence>& divergences) {
+    std::vector<std::string> out;
+    for (const auto& d : divergences) out.push_back(d.instance + ": " + d.believed + " (" + d.truth + ")");
+    return out;
+}
+
 // A two-agent skeleton: places `here` and `there`, agents `robot` and `human`, the position
 // attribute `at`; `body` adds the rest of the domain and its problems.
 inline std::string domain_with(const std::string& body) {

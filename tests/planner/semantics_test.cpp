@@ -34,7 +34,7 @@ TEST_CASE("situation assessment runs before the first step") {
     CHECK(joined(together) == "H:read()");
 
     const auto apart = plan(text, "apart");
-    CHECK(apart.initial_divergences == std::vector<std::string>{"lamp: false (true)"});
+    CHECK(divergence_texts(apart.initial_divergences) == std::vector<std::string>{"lamp: false (true)"});
     CHECK(joined(apart) == "R:COM(lamp=true) H:read()");
 }
 

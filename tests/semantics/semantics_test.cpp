@@ -29,7 +29,7 @@ std::string read(const std::filesystem::path& p) {
     return s.str();
 }
 
-const hatp::ir::Domain& ir_of(const hatp::LoadResult& r) { return *r.domain->impl().ir; }
+const hatp::ir::Domain& ir_of(const hatp::LoadResult& r) { return *hatp::impl_of(*r.domain).ir; }
 
 } // namespace
 

@@ -93,7 +93,7 @@ Agreement compare_2023(const std::string& example, const std::string& oracle_fil
     REQUIRE(result.rows.size() == oracle.rows.size());
     agreement.rows = result.rows.size();
 
-    const hatp::Domain::Impl& impl = loaded.domain->impl();
+    const hatp::Domain::Impl& impl = hatp::impl_of(*loaded.domain);
     const hatp::ir::Sweep& sweep = impl.ir->sweeps[static_cast<std::size_t>(impl.sweep_index("paper"))];
     hatp::PlanOptions plan_options;
     plan_options.semantics = hatp::Semantics::v2023;

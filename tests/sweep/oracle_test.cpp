@@ -51,7 +51,7 @@ std::vector<std::string> compare_with_oracle(const std::string& example, const s
     const hatp::SweepResult result = loaded.domain->sweep("paper", options);
     REQUIRE(result.rows.size() == oracle.rows.size());
 
-    const hatp::Domain::Impl& impl = loaded.domain->impl();
+    const hatp::Domain::Impl& impl = hatp::impl_of(*loaded.domain);
     const hatp::ir::Sweep& sweep = impl.ir->sweeps[static_cast<std::size_t>(impl.sweep_index("paper"))];
 
     for (std::size_t r = 0; r < oracle.rows.size(); ++r) {

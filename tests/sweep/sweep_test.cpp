@@ -53,9 +53,9 @@ std::shared_ptr<hatp::Domain> load_tiny() {
 }
 
 const hatp::ir::Sweep& sweep_named(const hatp::Domain& domain, const std::string& name) {
-    const int index = domain.impl().sweep_index(name);
+    const int index = hatp::impl_of(domain).sweep_index(name);
     REQUIRE(index >= 0);
-    return domain.impl().ir->sweeps[static_cast<std::size_t>(index)];
+    return hatp::impl_of(domain).ir->sweeps[static_cast<std::size_t>(index)];
 }
 
 hatp::ir::InstanceId instance_named(const hatp::ir::Domain& ir, const std::string& text) {
@@ -87,7 +87,7 @@ TEST_CASE("problem n of a sweep takes the first dimension as its most significan
 
 TEST_CASE("an instantiated problem applies truth, then belief, then first", "[sweep]") {
     const auto domain = load_tiny();
-    const hatp::ir::Domain& ir = *domain->impl().ir;
+    const hatp::ir::Domain& ir = *hatp::impl_of(*domain).ir;
     const hatp::ir::Sweep& sweep = sweep_named(*domain, "mixed");
     const hatp::ir::InstanceId at_r = instance_named(ir, "at(r)");
     const hatp::ir::InstanceId flag = instance_named(ir, "flag");
@@ -115,7 +115,7 @@ TEST_CASE("an instantiated problem applies truth, then belief, then first", "[sw
 
 TEST_CASE("a belief dimension replaces the base problem's override of the same instance", "[sweep]") {
     const auto domain = load_tiny();
-    const hatp::ir::Domain& ir = *domain->impl().ir;
+    const hatp::ir::Domain& ir = *hatp::impl_of(*domain).ir;
     const hatp::ir::Sweep& sweep = sweep_named(*domain, "override");
     const hatp::ir::InstanceId flag = instance_named(ir, "flag");
     for (std::uint64_t n = 0; n < 2; ++n) {

@@ -134,6 +134,10 @@ struct PolicyNode {
     double value = 0;  // cost of the steps of this node plus the value of what follows
     double choice_value = 0;  // a choice: its own value, what follows the steps (each converted from the exact value)
     std::optional<Metrics> metrics;  // 2023 rules only: the metrics of the branch(es) through this node
+    // An alternative of a choice (a child): the methods the refinement took to produce its first
+    // step, outermost first, as `task.method` (`cook.default`, `come_add_salt.walk`); empty when
+    // the step came from the agenda without a method (an action, WAIT, IDLE) or for the root.
+    std::vector<std::string> methods;
 };
 
 struct PlanStats {
@@ -151,7 +155,7 @@ struct Policy {
     PlanStats stats;
     std::vector<PolicyNode> nodes;
     std::uint32_t root = 0;
-    std::vector<std::string> initial_divergences;  // before the first step, as `attr: believed (truth)`
+    std::vector<Divergence> initial_divergences;  // before the first step, like a step's divergences
 
     // The reported results of the 2023 rules (planning.md §9.5); empty/false under 2022.
     std::optional<Metrics> metrics;  // the root's (com, human_wait, length, delay)
@@ -160,13 +164,31 @@ struct Policy {
     bool delayed = false;            // ... a DELAY
     bool non_rel_div = false;        // some solved leaf of the whole tree ends with a divergence
 
-    // One string per branch, `plans` format (tools.md): at a solved robot choice only the
-    // selected child's branches; every branch elsewhere.
-    std::vector<std::string> plans() const;
+    // One string per branch, `plans` format (docs/planning.md): at a solved robot choice only the
+    // selected child's branches; every branch elsewhere. At most `max_plans` branches are listed;
+    // `truncated`, when given, says whether some were left out (the list itself holds plans only).
+    static constexpr std::size_t max_plans = 100'000;
+    std::vector<std::string> plans(bool* truncated = nullptr) const;
 };
 
 enum class PolicyFormat : std::uint8_t { tree, plans, json, dot };
+// How a policy is rendered besides its format.
+struct RenderOptions {
+    // json, tree: include `stats` (nodes, states, milliseconds); false makes two runs' outputs
+    // identical, so that they can be diffed.
+    bool stats = true;
+    // dot: draw only the robot's policy (at a solved robot choice, only the selected alternative).
+    bool selected_only = false;
+    // dot: the title's names (empty: left out) and the belief model / rules it was planned with.
+    std::string domain;
+    std::string problem;
+    std::string rules;  // e.g. `observed, 2022 rules`
+};
 std::string render_policy(const Policy& policy, PolicyFormat format);
+std::string render_policy(const Policy& policy, PolicyFormat format, const RenderOptions& options);
+// The number of steps (vertices) the `dot` rendering of `policy` would draw with `selected_only`,
+// counting shared nodes once: what decides whether Graphviz can lay it out.
+std::size_t dot_vertex_count(const Policy& policy, bool selected_only);
 
 // Which planner rules apply: the 2022 model (planning.md §1–§8, the AAAI23 reference) or the
 // 2023 rules of the follow-up papers (planning.md §9: communication before the robot's
@@ -215,6 +237,13 @@ struct SweepRow {
         std::string result;  // `S` or the failure kind
         bool communicates = false;
         bool human_waits = false;
+        double cost = 0;                    // the policy's cost (the root's value)
+        // In the printed policy (the branches `plans` lists), each shared node counted once: the
+        // robot's communications and the human's WAIT steps.
+        std::uint64_t communications = 0;
+        std::uint64_t human_wait_steps = 0;
+        std::optional<Failure> failure;     // not solved: the failure met first
+        bool plans_truncated = false;       // `plans` was capped at Policy::max_plans
         bool delayed = false;         // 2023 rules (planning.md §9.5)
         bool non_rel_div = false;     // 2023 rules
         std::optional<Metrics> metrics;  // 2023 rules: the root's metrics
@@ -239,15 +268,42 @@ struct SweepResult {
 
 enum class SweepFormat : std::uint8_t { table, tsv, json };
 std::string render_sweep(const SweepResult& result, SweepFormat format);
+struct SweepRenderOptions;
+std::string render_sweep(const SweepResult& result, SweepFormat format, const SweepRenderOptions& options);
 
 // The same rendering written as the rows come (with SweepOptions::on_row): `begin` before the
 // first row, `row` for each row in index order, `end` after the last. Their concatenation is
 // exactly `render_sweep` of the whole result; the writer keeps per-model counts, never rows.
 // `heading` gives the name, dimension headers, models and `problems` (its rows are not read
 // when empty, counted otherwise).
+// How a sweep is rendered besides its format.
+struct SweepRenderOptions {
+    unsigned decimals = 2;  // table: digits after the point of each percentage (truncated), 0–6
+    // table: also the figures of each value of this dimension (a header of the sweep's `vary`s);
+    // empty: none.
+    std::string by;
+    bool stats = true;      // json: the `stats` object (the sweep's milliseconds); false for diffs
+};
+
+// One figure of Table 1: `label` (`S`, a failure kind, `Com`, …), a count over a total, and
+// what the total is (all problems, the failed ones, or the solved ones under the 2023 rules).
+struct SweepFigure {
+    std::string label;
+    std::uint64_t count = 0;
+    std::uint64_t total = 0;
+    enum class Of : std::uint8_t { problems, failures, solved } of = Of::problems;
+};
+struct SweepModelFigures {
+    BeliefModel model = BeliefModel::observed;
+    bool rules_2023 = false;
+    std::vector<SweepFigure> figures;
+    std::optional<Metrics> mean;  // 2023 rules: the mean root metrics of the solved problems
+};
+
 class SweepWriter {
 public:
     SweepWriter(SweepFormat format, const SweepResult& heading);
+    SweepWriter(SweepFormat format, const SweepResult& heading, const SweepRenderOptions& options);
     ~SweepWriter();
     SweepWriter(const SweepWriter&) = delete;
     SweepWriter& operator=(const SweepWriter&) = delete;
@@ -255,6 +311,8 @@ public:
     std::string begin();                    // table: nothing; tsv: the header; json: up to `"rows": [`
     std::string row(const SweepRow& row);   // table: nothing; tsv, json: the row
     std::string end(double millis);         // table: everything; tsv: nothing; json: the summary
+    // The Table-1 figures of the rows seen so far, per model (what `table` prints).
+    std::vector<SweepModelFigures> figures() const;
 
 private:
     struct State;
@@ -353,13 +411,24 @@ public:
     // shard's number of problems, or the error of invalid options), for a SweepWriter.
     SweepResult sweep_heading(std::string_view sweep, const SweepOptions& options = {}) const;
 
+    // Problem n of a sweep (numbered as the sweep's rows are) as its base problem and the
+    // overrides its dimensions make, so that `plan(problem, options with these overrides)` plans
+    // exactly that row. `error` is set (and the rest empty) for an unknown sweep or n out of range.
+    struct SweepProblem {
+        std::string problem;
+        ProblemOverrides overrides;
+        std::string error;
+    };
+    SweepProblem sweep_problem(std::string_view sweep, std::uint64_t n) const;
+
     std::string dump_ir() const;
 
+    // The library's internals (src/api/domain_impl.hpp); not part of the API.
     struct Impl;
     explicit Domain(std::unique_ptr<Impl> impl);
-    const Impl& impl() const { return *impl_; }
 
 private:
+    friend struct DomainAccess;
     std::unique_ptr<Impl> impl_;
 };
 
@@ -382,6 +451,7 @@ struct StepperStatus {
 // One alternative of the next turn.
 struct StepperAlternative {
     std::vector<Step> steps;           // its steps: one, or a communication and the robot's action
+    std::vector<std::string> methods;  // the methods that produced it (PolicyNode::methods)
     bool ends_in_success = false;      // the branch ends right after it, solved
     std::optional<Failure> failure;    // the branch ends right after it, failing
     bool solved = false;               // the policy from here through this alternative is solved
@@ -478,6 +548,7 @@ public:
     struct Impl;
 private:
     explicit Stepper(std::unique_ptr<Impl> impl);
+    StepperOptions options_here();  // options() before failures are located in the source
     std::unique_ptr<Impl> impl_;
 };
 
