@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <condition_variable>
 #include <exception>
@@ -722,7 +723,11 @@ std::string json_row(const SweepTotals& result, const SweepRow& row, bool first)
             cell["non_rel_div"] = outcome.non_rel_div;
             cell["metrics"] = metrics_json(*outcome.metrics);
         }
-        cell["cost"] = outcome.cost;
+        // A whole cost as a JSON integer (`9`, not `9.0`), a fractional one (a human choice's mean) as is.
+        if (outcome.cost == std::floor(outcome.cost) && std::fabs(outcome.cost) < 1e15)
+            cell["cost"] = static_cast<std::int64_t>(outcome.cost);
+        else
+            cell["cost"] = outcome.cost;
         cell["communications"] = outcome.communications;
         cell["human_waits"] = outcome.human_wait_steps;
         if (outcome.failure)

@@ -184,7 +184,8 @@ std::string dot(const Policy& policy, const RenderOptions& options) {
             if (!changed.removed.empty()) {
                 std::string names;
                 for (const auto& name : changed.removed) names += (names.empty() ? "" : ", ") + name;
-                label += "\nremoves the divergence of " + names;
+                label += step.kind == StepKind::communicate ? "\nremoves the divergence of " + names
+                                                            : "\nthe human observes the truth of " + names;
             }
             if (grey) style += grey_style;
             out += "  " + prefix + std::to_string(k) + " [label=\"" + escaped(label) + "\", " + style + "];\n";
