@@ -4,7 +4,7 @@
 // each search the session makes (the first `options`, a replan after `set`, `why`).
 //
 // The file is loaded as for `plan` (diagnostics on stderr, exit 1 on errors, 2 when unreadable
-// or the problem is unknown); the session then runs until `quit` or the end of input and ends
+// or the problem is unknown, or the file declares none); the session then runs until `quit` or the end of input and ends
 // with status 0 whatever happened inside it: errors in commands are answers, not exits.
 #include "cli.hpp"
 #include "repl_session.hpp"
@@ -36,6 +36,11 @@ int run_repl(const ReplCommandOptions& options) {
     const Loaded loaded = load_and_report(options.file, default_diagnostic_style());
     if (!loaded.domain) return loaded.exit_code;
     std::string problem = options.problem;
+    if (loaded.domain->problems().empty()) {
+        // Nothing to step through: the same message and exit code as `plan`.
+        choose("problem", "--problem", problem, {}, options.file);
+        return exit_usage;
+    }
     if (!problem.empty() && !loaded.domain->has_problem(problem)) {
         // `choose` prints the error naming the choices.
         if (!choose("problem", "--problem", problem, loaded.domain->problems(), options.file)) return exit_usage;

@@ -281,8 +281,11 @@ std::string Session::cmd_options() {
                                             : std::string();
         // Under the 2023 rules the metrics are what the robot compares (planning.md §11).
         const std::string metrics = a.metrics ? ", metrics " + metrics_text(*a.metrics) : std::string();
-        text += fmt::format("{} {}  {}  (value {}{}, {}{})\n", options.chosen == k ? '*' : ' ', k + 1,
-                            steps_text(a.steps), a.value, metrics, a.solved ? "solved" : "not solved", end);
+        // Which methods produced the alternative (PolicyNode::methods).
+        std::string methods;
+        for (const std::string& m : a.methods) methods += (methods.empty() ? ", by " : " > ") + m;
+        text += fmt::format("{} {}  {}  (value {}{}, {}{}{})\n", options.chosen == k ? '*' : ' ', k + 1,
+                            steps_text(a.steps), a.value, metrics, a.solved ? "solved" : "not solved", methods, end);
     }
     return text;
 }

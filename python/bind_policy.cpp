@@ -28,7 +28,11 @@ bool same_metrics(const std::optional<Metrics>& a, const std::optional<Metrics>&
 bool same_outcome(const SweepRow::Outcome& a, const SweepRow::Outcome& b) {
     return a.result == b.result && a.communicates == b.communicates && a.human_waits == b.human_waits &&
            a.delayed == b.delayed && a.non_rel_div == b.non_rel_div && same_metrics(a.metrics, b.metrics) &&
-           a.plans == b.plans;
+           a.plans == b.plans && a.cost == b.cost && a.communications == b.communications &&
+           a.human_wait_steps == b.human_wait_steps && a.plans_truncated == b.plans_truncated &&
+           a.failure.has_value() == b.failure.has_value() &&
+           (!a.failure || (a.failure->kind == b.failure->kind && a.failure->step == b.failure->step &&
+                           a.failure->message == b.failure->message));
 }
 
 bool same_row(const SweepRow& a, const SweepRow& b) {
@@ -49,7 +53,10 @@ std::optional<Metrics> metrics_from(const py::handle& state) {
     return Metrics{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
 }
 py::tuple outcome_state(const SweepRow::Outcome& o) {
-    return py::make_tuple(o.result, o.communicates, o.human_waits, o.delayed, o.non_rel_div, metrics_state(o.metrics), o.plans);
+    py::object failure = py::none();
+    if (o.failure) failure = py::make_tuple(static_cast<int>(o.failure->kind), o.failure->step, o.failure->message);
+    return py::make_tuple(o.result, o.communicates, o.human_waits, o.delayed, o.non_rel_div, metrics_state(o.metrics), o.plans,
+                          o.cost, o.communications, o.human_wait_steps, failure, o.plans_truncated);
 }
 SweepRow::Outcome outcome_from(const py::tuple& t) {
     SweepRow::Outcome o;
@@ -60,6 +67,14 @@ SweepRow::Outcome outcome_from(const py::tuple& t) {
     o.non_rel_div = t[4].cast<bool>();
     o.metrics = metrics_from(t[5]);
     o.plans = t[6].cast<std::vector<std::string>>();
+    o.cost = t[7].cast<double>();
+    o.communications = t[8].cast<std::uint64_t>();
+    o.human_wait_steps = t[9].cast<std::uint64_t>();
+    if (!t[10].is_none()) {
+        const auto f = t[10].cast<py::tuple>();
+        o.failure = Failure{static_cast<FailureKind>(f[0].cast<int>()), f[1].cast<std::string>(), f[2].cast<std::string>()};
+    }
+    o.plans_truncated = t[11].cast<bool>();
     return o;
 }
 py::tuple row_state(const SweepRow& row) {
@@ -137,6 +152,8 @@ void bind_policy(py::module_& m) {
         .def_property_readonly("choice", [](const PolicyNode& n) { return choice_word(n.choice); },
                                "'none' (a leaf), 'robot' or 'human': who chooses between the children.")
         .def_readonly("children", &PolicyNode::children, "Indices into Policy.nodes.")
+        .def_readonly("methods", &PolicyNode::methods,
+                      "An alternative of a choice: the methods that produced its first step, outermost first, as 'task.method'.")
         .def_readonly("selected_child", &PolicyNode::selected_child, "At a robot choice: the position in `children` of the alternative the robot takes (the node is nodes[children[selected_child]]), else None.")
         .def_readonly("failure", &PolicyNode::failure, "A failing leaf's Failure, else None.")
         .def_readonly("solved", &PolicyNode::solved, "Whether the policy from this node on is solved.")
@@ -163,7 +180,7 @@ void bind_policy(py::module_& m) {
         .def_readonly("nodes", &Policy::nodes, "Every node (list of PolicyNode); children refer to it by index.")
         .def_readonly("root", &Policy::root, "The index of the root node in nodes.")
         .def_readonly("initial_divergences", &Policy::initial_divergences,
-                      "The human's false beliefs before the first step, as 'attr: believed (truth)'.")
+                      "The human's false beliefs before the first step (list of Divergence).")
         .def_readonly("metrics", &Policy::metrics, "2023 rules: the root's Metrics; None under 2022.")
         .def_readonly("communicates", &Policy::communicates, "2023 rules: some branch has a communication.")
         .def_readonly("human_waits", &Policy::human_waits, "2023 rules: some branch has a human WAIT.")
@@ -191,6 +208,13 @@ void bind_policy(py::module_& m) {
         .def_readonly("non_rel_div", &SweepRow::Outcome::non_rel_div, "2023 rules: a solved leaf ends with a divergence.")
         .def_readonly("metrics", &SweepRow::Outcome::metrics, "2023 rules: the root's Metrics.")
         .def_readonly("plans", &SweepRow::Outcome::plans, "The plans, as Policy.plans() gives them.")
+        .def_readonly("cost", &SweepRow::Outcome::cost, "The policy's cost (the root's value).")
+        .def_readonly("communications", &SweepRow::Outcome::communications,
+                      "The communications in the printed policy (each shared node once).")
+        .def_readonly("human_wait_steps", &SweepRow::Outcome::human_wait_steps,
+                      "The human WAIT steps in the printed policy (each shared node once).")
+        .def_readonly("failure", &SweepRow::Outcome::failure, "Not solved: the Failure met first, else None.")
+        .def_readonly("plans_truncated", &SweepRow::Outcome::plans_truncated, "plans was capped (some branches left out).")
         .def("__eq__", [](const SweepRow::Outcome& a, const SweepRow::Outcome& b) { return same_outcome(a, b); })
         .def("__repr__", [](const SweepRow::Outcome& o) { return "<SweepOutcome " + o.result + ">"; })
         .def(py::pickle([](const SweepRow::Outcome& o) { return outcome_state(o); },

@@ -58,6 +58,7 @@ void bind_stepper(py::module_& m) {
 
     py::class_<StepperAlternative>(m, "StepperAlternative", "One alternative of the next turn.")
         .def_readonly("steps", &StepperAlternative::steps, "Its steps: one, or a communication and the robot's action.")
+        .def_readonly("methods", &StepperAlternative::methods, "The methods that produced it, outermost first, as 'task.method'.")
         .def_readonly("ends_in_success", &StepperAlternative::ends_in_success, "The branch ends right after it, solved.")
         .def_readonly("failure", &StepperAlternative::failure, "The branch ends right after it in this Failure, else None.")
         .def_readonly("solved", &StepperAlternative::solved, "The policy through this alternative is solved.")

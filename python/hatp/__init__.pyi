@@ -132,6 +132,9 @@ class PolicyNode:
     def children(self) -> list[int]:
         """Indices into Policy.nodes."""
     @property
+    def methods(self) -> list[str]:
+        """An alternative of a choice: the methods that produced its first step, outermost first, as 'task.method'."""
+    @property
     def selected_child(self) -> Optional[int]:
         """At a robot choice: the position in `children` of the alternative the robot takes (the node is nodes[children[selected_child]]), else None."""
     @property
@@ -171,7 +174,7 @@ class Policy:
     @property
     def root(self) -> int: ...
     @property
-    def initial_divergences(self) -> list[str]: ...
+    def initial_divergences(self) -> list[Divergence]: ...
     @property
     def metrics(self) -> Optional[Metrics]: ...
     @property
@@ -211,6 +214,18 @@ class SweepOutcome:
     def metrics(self) -> Optional[Metrics]: ...
     @property
     def plans(self) -> list[str]: ...
+    @property
+    def cost(self) -> float: ...
+    @property
+    def communications(self) -> int:
+        """The communications in the printed policy (each shared node once)."""
+    @property
+    def human_wait_steps(self) -> int:
+        """The human WAIT steps in the printed policy (each shared node once)."""
+    @property
+    def failure(self) -> Optional[Failure]: ...
+    @property
+    def plans_truncated(self) -> bool: ...
 
 
 class SweepRow:
@@ -269,6 +284,8 @@ class StepperAlternative:
     """One alternative of the next turn."""
     @property
     def steps(self) -> list[Step]: ...
+    @property
+    def methods(self) -> list[str]: ...
     @property
     def ends_in_success(self) -> bool: ...
     @property

@@ -97,7 +97,7 @@ def test_sweeps_equal_the_cli(example, sweep):
     table = run_cli("sweep", f"examples/{example}", "--sweep", sweep)
     assert result.to_table() == table.stdout
     ours, theirs = result.to_dict(), json.loads(run_cli("sweep", f"examples/{example}", "--sweep", sweep, "--format", "json").stdout)
-    ours.pop("millis"), theirs.pop("millis")
+    ours.pop("stats"), theirs.pop("stats")
     assert ours == theirs
 
 

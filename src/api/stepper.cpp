@@ -162,12 +162,13 @@ struct Stepper::Impl {
     }
 
     StepperStatus set(std::string_view instance_text, std::string_view value_text, bool in_belief) {
-        if (here().kind != Position::Kind::state) return {"the branch has ended here: `back` first, then `set`"};
+        // An invalid instance or value is named wherever the stepper stands, the end of a branch too.
         const auto instance = find_instance(instance_text);
         if (!instance) return {"there is no attribute instance `" + without_spaces(instance_text) + "`"};
         std::string error;
         const auto value = parse_value(*instance, value_text, error);
         if (!value) return {error};
+        if (here().kind != Position::Kind::state) return {"the branch has ended here: `back` first, then `set`"};
         auto truth = values(here().truth);
         auto belief = values(here().belief);
         (in_belief ? belief : truth)[static_cast<std::size_t>(*instance)] = *value;

@@ -66,7 +66,7 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 // The sweep JSON without its timing, which differs from run to run.
 nlohmann::json without_millis(const std::string& text) {
     auto parsed = nlohmann::json::parse(text);
-    parsed.erase("millis");
+    parsed.erase("stats");
     return parsed;
 }
 

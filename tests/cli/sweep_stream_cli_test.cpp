@@ -58,8 +58,8 @@ TEST_CASE("sweep: the streamed table and JSON equal the rendering of the whole r
     CHECK(json.exit_code == 0);
     auto streamed = nlohmann::json::parse(json.out);
     auto expected = nlohmann::json::parse(hatp::render_sweep(whole, hatp::SweepFormat::json));
-    streamed.erase("millis");  // the one figure that differs between two runs
-    expected.erase("millis");
+    streamed.erase("stats");  // the one figure that differs between two runs
+    expected.erase("stats");
     CHECK(streamed == expected);
 }
 

@@ -114,6 +114,22 @@ TEST_CASE("the session's file and problem are checked before it starts") {
         CHECK(repl.err().find("scenario_b") != std::string::npos);
         CHECK(repl.out().empty());
     }
+    SECTION("a file without problems: status 2 and the message `plan` gives") {
+        ReplProcess repl({"repl", "tests/repl/noproblem.hatp"}, false);
+        CHECK(repl.finish() == 2);
+        CHECK(repl.err() == "hatp: `tests/repl/noproblem.hatp` declares no problem\n");
+        CHECK(repl.out().empty());
+        ReplProcess plan({"plan", "tests/repl/noproblem.hatp"}, false);  // the same words from `plan`
+        CHECK(plan.finish() == 2);
+        CHECK(plan.err() == repl.err());
+    }
+    SECTION("`set` names an invalid value even at the end of a branch") {
+        ReplProcess repl({"repl", "examples/cooking.hatp", "--problem", "scenario_b"}, false);
+        repl.send("run\nset stove = banana\n");
+        CHECK(repl.finish() == 0);
+        CHECK(repl.out().find("banana") != std::string::npos);
+        CHECK(repl.out().find("the branch has ended here") == std::string::npos);
+    }
     SECTION("a file with errors: status 1, its diagnostics on stderr") {
         TempDir tmp;
         const fs::path file = tmp.path / "broken.hatp";
