@@ -1,5 +1,5 @@
 // What the `hatp` subcommands share: exit codes, the subcommand registry, and the few rules about
-// output that every subcommand follows (tools.md).
+// output that every subcommand follows (docs/cli.md).
 //
 // The program is a client of the public header only (hatp/hatp.hpp). Each subcommand lives in its
 // own file `cli/cmd_NAME.cpp`, which defines `register_NAME(CLI::App&, int& exit_code)` — it adds

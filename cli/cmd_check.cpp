@@ -1,5 +1,5 @@
 // `hatp check FILE… [--format human|gnu|json]`: parse and check files, report every error and
-// warning of every file in one run (tools.md).
+// warning of every file in one run (docs/cli.md).
 //
 // human and gnu go to stderr like any diagnostics; json is the command's data, so it goes to
 // stdout as a single array covering all files. Exit code: 2 if a file could not be read, else 1

@@ -1,4 +1,4 @@
-// `hatp dump --stage ast|ir FILE`: debug views of the pipeline's stages (tools.md).
+// `hatp dump --stage ast|ir FILE`: debug views of the pipeline's stages (docs/cli.md).
 //
 // `ast` shows what the parser built, even for a text with errors (the diagnostics go to stderr
 // and the exit code is 1), since seeing how far the parser got is the point of dumping it. `ir`

@@ -1,4 +1,4 @@
-// `hatp lsp`: the Language Server Protocol server on stdin/stdout (tools.md, docs/editors.md).
+// `hatp lsp`: the Language Server Protocol server on stdin/stdout (docs/editors.md).
 //
 // This file is only the transport: it reads framed messages from stdin, hands them to
 // `lsp::Server`, and writes what comes back to stdout. stdout carries nothing but protocol.

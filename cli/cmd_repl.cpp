@@ -1,6 +1,6 @@
 // `hatp repl FILE [--problem NAME] [--beliefs observed|omniscient] [--semantics 2022|2023] [--delay]
 //  [--max-nodes N] [--timeout S]`:
-// step through a problem's policy interactively (tools.md, docs/repl.md). The limits apply to
+// step through a problem's policy interactively (docs/cli.md, docs/repl.md). The limits apply to
 // each search the session makes (the first `options`, a replan after `set`, `why`).
 //
 // The file is loaded as for `plan` (diagnostics on stderr, exit 1 on errors, 2 when unreadable

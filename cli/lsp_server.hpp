@@ -2,7 +2,7 @@
 //
 // `Server` knows nothing about file descriptors, so the protocol logic is separate from the
 // transport (cmd_lsp.cpp pumps messages between the two). It keeps the open documents by URI
-// and answers the requests of tools.md. A change does not re-analyse at once: the document is
+// and answers the requests docs/editors.md lists. A change does not re-analyse at once: the document is
 // marked stale and analysed (and its diagnostics published) when the transport reports a pause
 // in typing (`analyse_pending`), so a burst of changes costs one analysis, and a newer change
 // supersedes an older one that was never analysed. A request about a stale document analyses it

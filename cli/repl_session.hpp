@@ -1,4 +1,4 @@
-// The REPL's session: one command line in, one response out (tools.md, `hatp repl`).
+// The REPL's session: one command line in, one response out (docs/repl.md).
 //
 // A session holds the loaded file and a `hatp::Stepper` for the current problem. It parses a
 // command (unambiguous prefixes accepted), asks the stepper, and formats the answer as text; the

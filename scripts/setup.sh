@@ -30,13 +30,14 @@ while [[ $# -gt 0 ]]; do
 done
 
 # Build tools and libraries (the -dev packages carry the CMake configs), plus what the later
-# tests drive: tmux (REPL on a real terminal), neovim (LSP client) and graphviz (`--format svg`).
+# tests drive: tmux (REPL on a real terminal), neovim (LSP client), graphviz (`--format svg`, and
+# the pictures rendered in the tests) and python3-jsonschema (the outputs checked against docs/schema).
 # The Python module needs python3-dev and pybind11; its tests use pytest, pandas, Dask
 # (python3-distributed) and matplotlib (docs/python.md's examples).
 packages=(
   cmake ninja-build g++ pkg-config git ccache
   tao-pegtl-dev libfmt-dev catch2 libcli11-dev nlohmann-json3-dev libedit-dev
-  tmux neovim graphviz
+  tmux neovim graphviz python3-jsonschema
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pandas python3-distributed python3-matplotlib
 )
 

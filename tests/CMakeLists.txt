@@ -23,6 +23,14 @@ endforeach()
 # The server's protocol logic is tested in-process as well as through the program.
 target_link_libraries(test_lsp PRIVATE hatp_lsp)
 
+# The JSON outputs of `plan` and `sweep` on the examples validate against docs/schema/.
+if(NOT Python_EXECUTABLE)
+  find_program(Python_EXECUTABLE NAMES python3)
+endif()
+add_test(NAME "schema: plan and sweep JSON outputs validate against docs/schema"
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/schema/validate_outputs.py $<TARGET_FILE:hatp_cli>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Every test name must reach ctest intact (see the script for how it can fail silently).
 get_property(test_programs GLOBAL PROPERTY hatp_test_programs)
 string(REPLACE ";" "|" test_programs "${test_programs}")

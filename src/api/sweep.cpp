@@ -1,6 +1,6 @@
 // Sweeps: instantiating a sweep's problems, planning them (one shard of them, in parallel when
 // asked, rows handed over in order within a bounded window), and the Table-1 renderings, written
-// row by row (planning.md §7, tools.md `hatp sweep`, docs/limits.md).
+// row by row (planning.md §7, docs/cli.md `hatp sweep`, docs/limits.md).
 #include "api/sweep.hpp"
 
 #include "api/domain_impl.hpp"

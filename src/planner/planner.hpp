@@ -1,7 +1,7 @@
 // The HATP/EHDA planner: from a compiled domain and one problem to a policy tree.
 //
 // `plan` explores the whole joint tree of the robot's and the human's refinements as
-// ../shared/spec/planning.md defines it, in either belief model, and returns the policy as the
+// docs/planning.md describes it, in either belief model, and returns the policy as the
 // public `hatp::Policy` data. It reads the IR only (never the AST), owns its search state, and
 // never prints. The IR is shared and immutable, so several plans may run at once.
 #pragma once

@@ -1,4 +1,4 @@
-// The renderings of a policy behind `hatp::render_policy` (tools.md: tree, plans, json, dot),
+// The renderings of a policy behind `hatp::render_policy` (docs/planning.md: tree, plans, json, dot),
 // with the helpers they share. All of them walk the policy with explicit stacks and bound their
 // output, so a pathological policy (deep, or a DAG whose unfolding is huge) cannot exhaust the
 // stack or the memory.

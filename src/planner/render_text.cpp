@@ -1,5 +1,5 @@
 // Textual views of a policy: `Step::text`, `Policy::plans`, the `tree` and `plans` renderings,
-// and the names of failure kinds and belief models (tools.md). Every walk over the policy uses an
+// and the names of failure kinds and belief models (docs/planning.md). Every walk over the policy uses an
 // explicit stack: a policy can be deep (long chains of choices) and must never exhaust the stack.
 #include "planner/render.hpp"
 
