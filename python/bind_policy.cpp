@@ -42,6 +42,12 @@ bool same_row(const SweepRow& a, const SweepRow& b) {
     return true;
 }
 
+RenderOptions render_options(bool stats) {
+    RenderOptions options;
+    options.stats = stats;
+    return options;
+}
+
 // Pickling (sweep shards travel between processes): plain tuples of the fields.
 py::object metrics_state(const std::optional<Metrics>& m) {
     if (!m) return py::none();
@@ -186,15 +192,25 @@ void bind_policy(py::module_& m) {
         .def_readonly("human_waits", &Policy::human_waits, "2023 rules: some branch has a human WAIT.")
         .def_readonly("delayed", &Policy::delayed, "2023 rules: some branch has a DELAY.")
         .def_readonly("non_rel_div", &Policy::non_rel_div, "2023 rules: some solved leaf ends with a divergence.")
-        .def("plans", &Policy::plans,
+        .def("plans", [](const Policy& p) { return p.plans(); },
              "One string per branch ('R:move(kitchen) H:grab_pasta() …'): at a solved robot choice only the "
-             "selected child's branches, every branch elsewhere.")
-        .def("to_json", [](const Policy& p) { return render_policy(p, PolicyFormat::json); },
-             "The JSON text `hatp plan --format json` prints.")
-        .def("to_dict", [](const Policy& p) { return parse_json(render_policy(p, PolicyFormat::json)); },
-             "The structure `hatp plan --format json` prints, as dicts and lists.")
-        .def("to_dot", [](const Policy& p) { return render_policy(p, PolicyFormat::dot); }, "The Graphviz DOT text of the policy.")
-        .def("to_tree", [](const Policy& p) { return render_policy(p, PolicyFormat::tree); }, "The indented tree `hatp plan` prints.")
+             "selected child's branches, every branch elsewhere (at most Policy.max_plans).")
+        .def("plans_truncated", [](const Policy& p) {
+            bool truncated = false;
+            p.plans(&truncated);
+            return truncated;
+        }, "Whether plans() was capped (some branches left out).")
+        .def("to_json", [](const Policy& p, bool stats) { return render_policy(p, PolicyFormat::json, render_options(stats)); },
+             py::arg("stats") = true, "The JSON text `hatp plan --format json` prints (stats=False: as with --no-stats).")
+        .def("to_dict", [](const Policy& p, bool stats) { return parse_json(render_policy(p, PolicyFormat::json, render_options(stats))); },
+             py::arg("stats") = true, "The structure `hatp plan --format json` prints, as dicts and lists.")
+        .def("to_dot", [](const Policy& p, bool selected_only) {
+            RenderOptions options;
+            options.selected_only = selected_only;
+            return render_policy(p, PolicyFormat::dot, options);
+        }, py::arg("selected_only") = false, "The Graphviz DOT text of the policy (selected_only: the robot's policy alone).")
+        .def("to_tree", [](const Policy& p, bool stats) { return render_policy(p, PolicyFormat::tree, render_options(stats)); },
+             py::arg("stats") = true, "The indented tree `hatp plan` prints.")
         .def("__str__", [](const Policy& p) { return render_policy(p, PolicyFormat::tree); })
         .def("__repr__", [](const Policy& p) {
             return py::str("<Policy {} cost={} nodes={}>").format(status_word(p.status), p.cost, p.nodes.size());

@@ -265,12 +265,14 @@ TEST_CASE("rules: plan --format json adds metrics, com, human_wait, delayed and 
 TEST_CASE("rules: sweep under 2023 adds the observed model's 2023 columns and figures only") {
     const auto tsv = run_hatp({"sweep", salt_delay, "--semantics", "2023", "--delay", "--format", "tsv"});
     CHECK(tsv.exit_code == 0);
-    CHECK(tsv_header(tsv.out) == std::vector<std::string>{"n", "at(human)", "first", "omniscient", "omniscient_com",
-                                                           "omniscient_human_wait", "omniscient_plans", "observed",
-                                                           "observed_com", "observed_human_wait", "observed_delayed",
-                                                           "observed_non_rel_div", "observed_metrics",
-                                                           "observed_plans"});
-    CHECK(contains(tsv.out, "\tS\t0\t0\t1\t0\t(0, 0, 5, 1)\tH:grab_pasta() R:DELAY H:move(kitchen) R:add_salt() H:pour_pasta()\n"));
+    CHECK(tsv_header(tsv.out) ==
+          std::vector<std::string>{"n", "at(human)", "first", "omniscient", "omniscient_com", "omniscient_human_wait",
+                                   "omniscient_cost", "omniscient_communications", "omniscient_human_waits",
+                                   "omniscient_failure", "omniscient_plans", "observed", "observed_com",
+                                   "observed_human_wait", "observed_delayed", "observed_non_rel_div", "observed_metrics",
+                                   "observed_cost", "observed_communications", "observed_human_waits", "observed_failure",
+                                   "observed_plans"});
+    CHECK(contains(tsv.out, "\tS\t0\t0\t1\t0\t(0, 0, 5, 1)\t5\t0\t0\t-\tH:grab_pasta() R:DELAY H:move(kitchen) R:add_salt() H:pour_pasta()\n"));
 
     const auto table = run_hatp({"sweep", salt_delay, "--semantics", "2023", "--delay"});
     INFO(table.out);

@@ -51,13 +51,17 @@ hatp::SweepResult result_2023() {
 TEST_CASE("2023 TSV: delayed, non_rel_div and metrics follow the model's human_wait column", "[sweep][render][2023]") {
     const sweep_test::Table table = sweep_test::parse_tsv(hatp::render_sweep(result_2023(), hatp::SweepFormat::tsv));
     CHECK(table.header == std::vector<std::string>{"n", "first", "omniscient", "omniscient_com",
-                                                   "omniscient_human_wait", "omniscient_plans", "observed",
+                                                   "omniscient_human_wait", "omniscient_cost",
+                                                   "omniscient_communications", "omniscient_human_waits",
+                                                   "omniscient_failure", "omniscient_plans", "observed",
                                                    "observed_com", "observed_human_wait", "observed_delayed",
-                                                   "observed_non_rel_div", "observed_metrics", "observed_plans"});
+                                                   "observed_non_rel_div", "observed_metrics", "observed_cost",
+                                                   "observed_communications", "observed_human_waits",
+                                                   "observed_failure", "observed_plans"});
     REQUIRE(table.rows.size() == 10);
-    CHECK(table.rows[1] == std::vector<std::string>{"1", "human", "S", "0", "0", "R:add_salt()", "S", "0", "1", "0",
-                                                    "0", "(0, 0.3333333333333333, 5.5, 0)",
-                                                    "R:DELAY H:move(kitchen) / R:COM(salt=true)"});
+    CHECK(table.rows[1] == std::vector<std::string>{"1", "human", "S", "0", "0", "0", "0", "0", "-", "R:add_salt()", "S",
+                                                    "0", "1", "0", "0", "(0, 0.3333333333333333, 5.5, 0)", "0", "0", "0",
+                                                    "-", "R:DELAY H:move(kitchen) / R:COM(salt=true)"});
     CHECK(table.cell(2, "observed_delayed") == "1");
     CHECK(table.cell(2, "observed_metrics") == "(1, 0, 6, 1)");
     CHECK(table.cell(4, "observed_non_rel_div") == "1");
