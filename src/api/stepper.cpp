@@ -419,6 +419,7 @@ StepperExplanation Stepper::why() {
                 acting_now.delay = false;
                 Search counterfactual(impl_->ir, impl_->problem, acting_now, impl_of(*impl_->domain).functions);
                 out.without = counterfactual.explore_policy(counterfactual.explore_import(*impl_->search, before.state));
+                locate::policy(out.without, impl_of(*impl_->domain).text);
                 return out;
             }
             if (steps[s].kind != StepKind::communicate) continue;
@@ -441,6 +442,7 @@ StepperExplanation Stepper::why() {
                 Search counterfactual(impl_->ir, impl_->problem, silent, impl_of(*impl_->domain).functions);
                 out.without = counterfactual.explore_policy(
                     counterfactual.explore_import(*impl_->search, before.state), before.delaying);
+                locate::policy(out.without, impl_of(*impl_->domain).text);
             } catch (const std::bad_alloc&) {
                 out.status.message = out_of_memory_message("replanning without the communication");
             }

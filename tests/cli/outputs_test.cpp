@@ -96,8 +96,8 @@ TEST_CASE("outputs: the DOT pictures of the example problems are laid out by Gra
                 std::vector<std::string> args = plan_args(example, "dot");
                 if (selected_only) args.push_back("--selected-only");
                 const auto dot_text = run_hatp(args);
-                const std::string dot_file = (tmp.path / "policy.dot").string();
-                const std::string svg_file = (tmp.path / "policy.svg").string();
+                const std::string dot_file = (tmp.path() / "policy.dot").string();
+                const std::string svg_file = (tmp.path() / "policy.svg").string();
                 write_text(dot_file, dot_text.out);
                 CHECK(std::system(("dot -Tsvg " + dot_file + " -o " + svg_file + " 2>/dev/null").c_str()) == 0);
                 const std::string laid_out = read_text(svg_file);
@@ -121,7 +121,10 @@ TEST_CASE("outputs: the picture shows the robot's way, values, methods and where
     CHECK(robot_choice.out.find("1: value 5\\nby cook.salt_first > come_add_salt.here\\n(selected)") != std::string::npos);
     CHECK(robot_choice.out.find("fillcolor=\"#eeeeee\"") != std::string::npos);  // the alternative not taken, greyed
     const auto selected = run_hatp({"plan", "examples/cooking_2023.hatp", "--format", "dot", "--selected-only"});
-    CHECK(selected.out.find("fillcolor=\"#eeeeee\", fontcolor") == std::string::npos);
+    // Only the legend's sample is grey.
+    const std::string grey = "fillcolor=\"#eeeeee\", fontcolor";
+    CHECK(selected.out.find(grey) == selected.out.rfind(grey));
+    CHECK(selected.out.find(grey) < selected.out.find("legend_robot ->"));
     CHECK(selected.out.find("cook.fire_first") == std::string::npos);
 
     const auto divergence = run_hatp({"plan", "examples/cooking.hatp", "scenario_b", "--format", "dot"});
@@ -166,13 +169,13 @@ TEST_CASE("outputs: failures say why, with source lines and columns") {
                            "`count(box2)`, whose precondition is false in its belief") != std::string::npos);
     }
     SECTION("UNRESOLVED says the domain has no communicate") {
-        const std::string file = (tmp.path / "silent.hatp").string();
+        const std::string file = (tmp.path() / "silent.hatp").string();
         write_text(file, domain +
                              "attribute lamp : bool inferable at here = false;\n"
-                             "action see() by human { pre lamp; effect at(self) = here; }\n"
-                             "task look by human { method go { see(); } }\n"
-                             "problem p { init at(robot) = here; init at(human) = here; init lamp = true;\n"
-                             "  belief human lamp = false; agenda human look(); }\n");
+                             "action see() by human { effect at(self) = there; }\n"
+                             "task look() by human { method lit when lamp { see(); } }\n"
+                             "problem p {\n  init { at(robot) = here; at(human) = here; lamp = true; }\n"
+                             "  belief human { lamp = false; }\n  agenda human { look(); }\n  first human;\n}\n");
         const auto run = run_hatp({"plan", file});
         INFO(run.err);
         CHECK(run.exit_code == 3);
@@ -180,11 +183,11 @@ TEST_CASE("outputs: failures say why, with source lines and columns") {
         CHECK(run.err.find("the domain has no `communicate` declaration") != std::string::npos);
     }
     SECTION("ERROR names the source line and column, not a byte offset") {
-        const std::string file = (tmp.path / "extern.hatp").string();
+        const std::string file = (tmp.path() / "extern.hatp").string();
         write_text(file, domain +
                              "extern function ready() : bool;\n"
                              "action go() by robot {\n  pre ready();\n  effect at(self) = there;\n}\n"
-                             "problem p { init at(robot) = here; init at(human) = here; agenda robot go(); }\n");
+                             "problem p {\n  init { at(robot) = here; at(human) = here; }\n  agenda robot { go(); }\n}\n");
         const auto run = run_hatp({"plan", file, "--format", "json", "--no-stats"});
         INFO(run.err);
         CHECK(run.exit_code == 3);
@@ -253,7 +256,7 @@ TEST_CASE("outputs: sweep --merge of the shards' outputs is exactly the unsharde
                     shard.insert(shard.end(), {"--shard", std::to_string(k) + "/3", "--jobs", "2"});
                     const auto part = run_hatp(shard);
                     REQUIRE(part.exit_code == 0);
-                    const std::string path = (tmp.path / ("shard" + std::to_string(k) + "." + format)).string();
+                    const std::string path = (tmp.path() / ("shard" + std::to_string(k) + "." + format)).string();
                     write_text(path, part.out);
                     merge.push_back(path);
                 }
@@ -274,7 +277,7 @@ TEST_CASE("outputs: sweep --merge of the shards' outputs is exactly the unsharde
         }
     }
     SECTION("overlapping shards are refused") {
-        const std::string path = (tmp.path / "one.tsv").string();
+        const std::string path = (tmp.path() / "one.tsv").string();
         write_text(path, run_hatp({"sweep", "examples/cooking.hatp", "--format", "tsv", "--shard", "0/2"}).out);
         const auto merged = run_hatp({"sweep", "--merge", path, path});
         CHECK(merged.exit_code == 2);
