@@ -131,7 +131,7 @@ TEST_CASE("usage errors exit 2 with a message on stderr and nothing on stdout") 
         {"plan", file, "--timeout", "-1"},           // negative timeout
         {"plan", file, "--max-nodes", "many"},       // not a number
         {"plan", file, "--max-nodes", "-1"},         // negative: not "no limit", not a huge limit
-        {"sweep", file, "--jobs", "0"},              // no workers
+        {"sweep", file, "--jobs", "1025"},           // more workers than allowed (0 is one per core)
         {"dump", "--stage", "cst", file},            // unknown stage
         {"plan", file, "--problem", "easy", "--no-such-option"},
     };

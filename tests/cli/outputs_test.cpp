@@ -285,7 +285,7 @@ TEST_CASE("outputs: sweep --merge of the shards' outputs is exactly the unsharde
     }
 }
 
-TEST_CASE("outputs: sweep rows carry cost, counts and the failure; tables side by side") {
+TEST_CASE("outputs: sweep rows carry cost, counts and the failure, and tables go side by side") {
     const auto json = nlohmann::json::parse(
         run_hatp({"sweep", "examples/cooking.hatp", "--format", "json", "--no-stats"}).out);
     const auto& row = json.at("rows").at(1);

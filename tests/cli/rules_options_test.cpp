@@ -238,7 +238,7 @@ TEST_CASE("rules: under 2023 with --delay the robot delays instead of communicat
 
     const auto dot = run_hatp({"plan", salt_delay, "--semantics", "2023", "--delay", "--format", "dot"});
     CHECK(contains(dot.out, "label=\"R:DELAY\\ncost 1\", shape=box, style=\"dashed,filled\""));
-    CHECK(contains(dot.out, "[label=\"2 (0, 0, 5, 1)\", penwidth=2.5]"));
+    CHECK(contains(dot.out, "[label=\"2: value 4\\nmetrics (0, 0, 5, 1)\\n(selected)\", penwidth=3"));
 }
 
 TEST_CASE("rules: plan --format json adds metrics, com, human_wait, delayed and non_rel_div under 2023") {

@@ -97,7 +97,7 @@ TEST_CASE("sweep --shard: an invalid shard is a usage error") {
 TEST_CASE("sweep: a problem stopped at a limit makes the sweep exit 4, after every row is written") {
     const auto r = run_hatp({"sweep", cooking, "--format", "tsv", "--max-nodes", "2"});
     CHECK(r.exit_code == 4);
-    CHECK(r.err.find("a limit stopped at least one problem of the sweep") != std::string::npos);
+    CHECK(r.err.find("a limit stopped at least one problem of sweep `paper`") != std::string::npos);
     const auto written = lines(r.out);
     CHECK(written.size() == 513);  // the header and all 512 rows
     CHECK(r.out.find("\tLIMIT\t") != std::string::npos);

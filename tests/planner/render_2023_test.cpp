@@ -91,7 +91,7 @@ TEST_CASE("2023 tree: the root's figures, DELAY steps and each alternative's met
                          "metrics (com, human_wait, length, delay): (0, 0, 4.5, 1)\n"
                          "com 0, human_wait 0, delayed 1, non_rel_div 1\n"
                          "initial divergences: none\n"));
-    CHECK(contains(tree, "robot choice, value 3, metrics (0, 0, 4.5, 1):\n"));
+    CHECK(contains(tree, "robot choice, value 3, metrics (0, 0, 4.5, 1), picks by metrics:\n"));
     CHECK(contains(tree, "  alternative 1, value 5, metrics (1, 0, 3, 0):\n"));
     CHECK(contains(tree, "  alternative 2 (selected), value 3, metrics (0, 0, 4.5, 1):\n"));
     CHECK(contains(tree, "R:DELAY  [cost 0]\n"));
@@ -126,9 +126,10 @@ TEST_CASE("2023 dot: DELAY steps dashed, metrics on choices and on the edges to 
     const std::string dot = hatp::render_policy(delayed_policy(), hatp::PolicyFormat::dot);
     INFO(dot);
     CHECK(contains(dot, "[label=\"R:DELAY\\ncost 0\", shape=box, style=\"dashed,filled\""));
-    CHECK(contains(dot, "robot choice\\nvalue 3\\nmetrics (0, 0, 4.5, 1)\""));
-    CHECK(contains(dot, "n0_end -> n1_0 [label=\"1 (1, 0, 3, 0)\"];"));
-    CHECK(contains(dot, "n0_end -> n2_0 [label=\"2 (0, 0, 4.5, 1)\", penwidth=2.5];"));
+    CHECK(contains(dot, "robot choice\\nvalue 3\\nmetrics (0, 0, 4.5, 1)\\npicks by metrics\""));
+    // The edges give each alternative's value and metrics; the robot's pick is drawn bold, the other greyed.
+    CHECK(contains(dot, "n0_end -> n1_0 [label=\"1: value 5\\nmetrics (1, 0, 3, 0)\", color=\"#bbbbbb\""));
+    CHECK(contains(dot, "n0_end -> n2_0 [label=\"2: value 3\\nmetrics (0, 0, 4.5, 1)\\n(selected)\", penwidth=3"));
 }
 
 TEST_CASE("metrics print as the shortest text that reads back as the same double", "[render][2023]") {

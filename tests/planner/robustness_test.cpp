@@ -72,13 +72,16 @@ TEST_CASE("tens of millions of branches over a few shared states") {
     CHECK(policy.cost == 25);
     CHECK(policy.stats.states < 200);
     CHECK(policy.nodes.size() < 200);
-    const auto branches = policy.plans();
-    // `plans` lists the first 100,000 branches and says that more were left out.
-    REQUIRE(branches.size() == 100001);
+    bool truncated = false;
+    const auto branches = policy.plans(&truncated);
+    // `plans` lists the first 100,000 branches and says (in a flag, not a fake plan) that more were left out.
+    REQUIRE(branches.size() == 100000);
+    CHECK(truncated);
     std::string all_left;
     for (int k = 0; k < 25; ++k) all_left += k ? " H:left() R:IDLE" : "H:left() R:IDLE";
     CHECK(branches.front() == all_left);
-    CHECK(branches.back().find("omitted") != std::string::npos);
+    CHECK(branches.back().find("omitted") == std::string::npos);
+    CHECK(hatp::render_policy(policy, hatp::PolicyFormat::plans).find("... (more than 100000 branches") != std::string::npos);
     const std::string tree = hatp::render_policy(policy, hatp::PolicyFormat::tree);
     CHECK(tree.find("truncated") != std::string::npos);
     CHECK(hatp::render_policy(policy, hatp::PolicyFormat::dot).size() < 100000);  // each node drawn once

@@ -219,7 +219,7 @@ TEST_CASE("the streamed JSON is one valid object with every row and the summary"
     CHECK(json["problems"] == 24);
     CHECK(json["rows"].size() == 24);
     CHECK(json["summary"]["observed"]["S"]["of"] == 24);
-    CHECK(json["millis"] == 1.5);
+    CHECK(json["stats"]["millis"] == 1.5);
 
     hatp::SweepOptions empty_shard;
     empty_shard.shard_index = 25;

@@ -211,14 +211,19 @@ TEST_CASE("the table shows counts and percentages truncated to two decimals", "[
     CHECK(table.find("omniscient") < table.find("observed"));
 }
 
-TEST_CASE("the TSV has one column per dimension and four per belief model", "[sweep][render]") {
+TEST_CASE("the TSV has one column per dimension and eight per belief model", "[sweep][render]") {
     const std::string tsv = hatp::render_sweep(published_cooking_counts(), hatp::SweepFormat::tsv);
     const sweep_test::Table table = sweep_test::parse_tsv(tsv);
     CHECK(table.header == std::vector<std::string>{"n", "at(robot)", "first", "omniscient", "omniscient_com",
-                                                   "omniscient_human_wait", "omniscient_plans", "observed",
-                                                   "observed_com", "observed_human_wait", "observed_plans"});
+                                                   "omniscient_human_wait", "omniscient_cost",
+                                                   "omniscient_communications", "omniscient_human_waits",
+                                                   "omniscient_failure", "omniscient_plans", "observed",
+                                                   "observed_com", "observed_human_wait", "observed_cost",
+                                                   "observed_communications", "observed_human_waits",
+                                                   "observed_failure", "observed_plans"});
     REQUIRE(table.rows.size() == 512);
-    CHECK(table.rows[1] == std::vector<std::string>{"1", "room", "robot", "S", "0", "0", "R:add_salt()", "S", "1", "1",
+    CHECK(table.rows[1] == std::vector<std::string>{"1", "room", "robot", "S", "0", "0", "0", "0", "0", "-",
+                                                    "R:add_salt()", "S", "1", "1", "0", "0", "0", "-",
                                                     "R:add_salt() H:WAIT / R:COM(stove=off)"});
     CHECK(table.cell(400, "omniscient") == "NA");
     CHECK(table.cell(500, "observed_com") == "0");
