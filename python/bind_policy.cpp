@@ -204,11 +204,17 @@ void bind_policy(py::module_& m) {
              py::arg("stats") = true, "The JSON text `hatp plan --format json` prints (stats=False: as with --no-stats).")
         .def("to_dict", [](const Policy& p, bool stats) { return parse_json(render_policy(p, PolicyFormat::json, render_options(stats))); },
              py::arg("stats") = true, "The structure `hatp plan --format json` prints, as dicts and lists.")
-        .def("to_dot", [](const Policy& p, bool selected_only) {
+        .def("to_dot", [](const Policy& p, bool selected_only, const std::string& domain, const std::string& problem,
+                          const std::string& rules) {
             RenderOptions options;
             options.selected_only = selected_only;
+            options.domain = domain;
+            options.problem = problem;
+            options.rules = rules;
             return render_policy(p, PolicyFormat::dot, options);
-        }, py::arg("selected_only") = false, "The Graphviz DOT text of the policy (selected_only: the robot's policy alone).")
+        }, py::arg("selected_only") = false, py::arg("domain") = "", py::arg("problem") = "", py::arg("rules") = "",
+             "The Graphviz DOT text of the policy (selected_only: the robot's policy alone; domain, problem and rules "
+             "name it in the title, as `hatp plan` does: rules like 'observed beliefs, 2022 rules').")
         .def("to_tree", [](const Policy& p, bool stats) { return render_policy(p, PolicyFormat::tree, render_options(stats)); },
              py::arg("stats") = true, "The indented tree `hatp plan` prints.")
         .def("__str__", [](const Policy& p) { return render_policy(p, PolicyFormat::tree); })

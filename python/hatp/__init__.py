@@ -122,12 +122,13 @@ def checks(text: str, name: str = "<string>") -> list[Diagnostic]:
 
 # --- Policy drawing -------------------------------------------------------------------------
 
-def _policy_to_svg(self: Policy) -> str:
-    """The policy drawn as SVG by Graphviz's ``dot`` (raises RuntimeError without Graphviz)."""
+def _policy_to_svg(self: Policy, **dot_options) -> str:
+    """The policy drawn as SVG by Graphviz's ``dot`` (raises RuntimeError without Graphviz);
+    ``dot_options`` are to_dot's (selected_only, domain, problem, rules)."""
     dot = shutil.which("dot")
     if dot is None:
         raise RuntimeError("drawing a policy needs Graphviz's `dot` program (apt-get install graphviz)")
-    done = subprocess.run([dot, "-Tsvg"], input=self.to_dot(), capture_output=True, text=True, check=False)
+    done = subprocess.run([dot, "-Tsvg"], input=self.to_dot(**dot_options), capture_output=True, text=True, check=False)
     if done.returncode != 0:
         raise RuntimeError(f"`dot -Tsvg` failed on the policy's graph: {done.stderr.strip()}")
     return done.stdout

@@ -31,7 +31,8 @@ def test_plans_equal_the_cli_json(example, problem, beliefs):
     cli_plans = run_cli("plan", f"examples/{example}", "--problem", problem, "--beliefs", beliefs, "--format", "plans")
     assert "\n".join(policy.plans()) == cli_plans.stdout.rstrip("\n")
     cli_dot = run_cli("plan", f"examples/{example}", "--problem", problem, "--beliefs", beliefs, "--format", "dot")
-    assert policy.to_dot().rstrip("\n") == cli_dot.stdout.rstrip("\n")
+    title = {"domain": domain.name, "problem": problem, "rules": f"{beliefs} beliefs, 2022 rules"}
+    assert policy.to_dot(**title).rstrip("\n") == cli_dot.stdout.rstrip("\n")
     cli_tree = run_cli("plan", f"examples/{example}", "--problem", problem, "--beliefs", beliefs)
     assert policy.to_tree().rstrip("\n") == cli_tree.stdout.rstrip("\n")
     assert str(policy) == policy.to_tree()
@@ -116,7 +117,8 @@ def test_repr_svg_draws_the_policy(cooking):
     assert svg is not None and "<svg" in svg and "</svg>" in svg
     assert "COM" in svg
     cli = run_cli("plan", "examples/cooking.hatp", "--problem", "scenario_b", "--format", "svg")
-    assert svg == cli.stdout
+    titled = cooking.plan("scenario_b").to_svg(domain="cooking", problem="scenario_b", rules="observed beliefs, 2022 rules")
+    assert titled == cli.stdout
 
 
 def test_overrides_from_dicts(cooking):

@@ -105,8 +105,9 @@ class Session:
                     text += f"  the robot first communicates: {o.communication.text}  [cost {o.communication.cost}]\n"
                 for k, a in enumerate(o.alternatives):
                     end = ", then success" if a.ends_in_success else f", then {failure_text(a.failure)}" if a.failure else ""
+                    methods = ", by " + " > ".join(a.methods) if a.methods else ""
                     text += (f"{'*' if o.chosen == k else ' '} {k + 1}  {a.text or '(no step: both agendas are done)'}  (value {number(a.value)}, "
-                             f"{'solved' if a.solved else 'not solved'}{end})\n")
+                             f"{'solved' if a.solved else 'not solved'}{methods}{end})\n")
                 return text
             if command == "step":
                 before = s.step_number
