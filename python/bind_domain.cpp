@@ -316,6 +316,23 @@ void bind_domain(py::module_& m) {
             return d.domain->check_overrides(problem, problem_overrides(init, belief, agenda, first));
         }, py::arg("problem"), py::arg("init") = py::none(), py::arg("belief") = py::none(), py::arg("agenda") = py::none(),
            py::arg("first") = py::none(), "'' when these overrides fit the problem, else what is wrong.")
+        .def("sweep_problem", [](const DomainHandle& d, const std::string& sweep, std::uint64_t n) {
+            if (!d.domain->has_sweep(sweep)) throw py::key_error("domain `" + d.domain->name() + "` has no sweep `" + sweep + "`");
+            const Domain::SweepProblem row = d.domain->sweep_problem(sweep, n);
+            if (!row.error.empty()) throw py::index_error(row.error);
+            py::dict init, belief, out;
+            for (const auto& iv : row.overrides.init) init[py::str(iv.instance)] = iv.value;
+            for (const auto& iv : row.overrides.belief) belief[py::str(iv.instance)] = iv.value;
+            out["problem"] = row.problem;
+            out["init"] = init;
+            out["belief"] = belief;
+            out["first"] = row.overrides.first ? py::object(py::str(*row.overrides.first == AgentRole::robot ? "robot" : "human"))
+                                               : py::object(py::none());
+            return out;
+        }, py::arg("sweep"), py::arg("n"),
+           "Problem n of a sweep as plan()'s arguments: {'problem', 'init', 'belief', 'first'}, so that "
+           "domain.plan(**domain.sweep_problem('paper', 7)) plans row 7 exactly. Raises KeyError for an unknown "
+           "sweep, IndexError for n out of range.")
         .def("plan", [](const DomainHandle& d, const std::string& problem, const std::string& beliefs, const py::object& semantics_value,
                         bool delay, std::uint64_t max_nodes, double timeout, bool communicate, py::object init,
                         py::object belief, py::object agenda, py::object first) {

@@ -395,6 +395,8 @@ class Domain:
                         belief: Optional[Mapping[str, DomainValue]] = None,
                         agenda: Optional[Mapping[AgentWord, Sequence[str]]] = None,
                         first: Optional[AgentWord] = None) -> str: ...
+    def sweep_problem(self, sweep: str, n: int) -> dict[str, Any]:
+        """Problem n of a sweep as plan()'s arguments: {'problem', 'init', 'belief', 'first'}."""
     def plan(self, problem: str, *, beliefs: BeliefWord = "observed", semantics: SemanticsWord = "2022",
              delay: bool = False, max_nodes: int = 0, timeout: float = 0.0, communicate: bool = True,
              init: Optional[Mapping[str, DomainValue]] = None, belief: Optional[Mapping[str, DomainValue]] = None,

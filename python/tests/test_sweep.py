@@ -202,3 +202,12 @@ def test_rows_stream_to_on_row(box):
             raise RuntimeError("disk full")
     with pytest.raises(RuntimeError, match="disk full"):
         box.sweep("full", jobs=2, on_row=stop)
+
+
+def test_a_sweep_row_is_planned_by_plan_with_its_overrides(cooking):
+    result = cooking.sweep("paper", beliefs="observed")
+    for n in (0, 7, 300, 511):
+        policy = cooking.plan(**cooking.sweep_problem("paper", n))
+        assert policy.plans() == list(result[n].outcomes[0].plans)
+    with pytest.raises(IndexError):
+        cooking.sweep_problem("paper", 512)
