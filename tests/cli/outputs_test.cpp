@@ -182,6 +182,21 @@ TEST_CASE("outputs: failures say why, with source lines and columns") {
         CHECK(run.err.find("UNRESOLVED") != std::string::npos);
         CHECK(run.err.find("the domain has no `communicate` declaration") != std::string::npos);
     }
+    SECTION("UNRESOLVED names the attribute the `about` list excludes") {
+        const std::string file = (tmp.path() / "excluded.hatp").string();
+        write_text(file, domain +
+                             "attribute lamp : bool inferable at here = false;\n"
+                             "attribute door : bool inferable at here = false;\n"
+                             "action see() by human { effect at(self) = there; }\n"
+                             "task look() by human { method lit when lamp { see(); } }\n"
+                             "communicate robot -> human { about door; }\n"
+                             "problem p {\n  init { at(robot) = here; at(human) = here; lamp = true; }\n"
+                             "  belief human { lamp = false; }\n  agenda human { look(); }\n  first human;\n}\n");
+        const auto run = run_hatp({"plan", file});
+        INFO(run.err);
+        CHECK(run.exit_code == 3);
+        CHECK(run.err.find("the `communicate` declaration's `about` list excludes `lamp`") != std::string::npos);
+    }
     SECTION("ERROR names the source line and column, not a byte offset") {
         const std::string file = (tmp.path() / "extern.hatp").string();
         write_text(file, domain +
