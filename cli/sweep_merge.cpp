@@ -197,8 +197,8 @@ struct Column {
 };
 
 std::vector<std::string> figure_labels(const std::vector<ComparedSweep>& sweeps) {
-    static const std::vector<std::string> order = {"S",     "NA",  "IDL",   "UNRESOLVED", "LOOP",     "ERROR",
-                                                   "LIMIT", "GOAL", "Com", "HWait",      "Delayed", "NonRelDiv"};
+    static const std::vector<std::string> order = {"S",     "NA",    "IDL", "GOAL",  "UNRESOLVED", "LOOP",
+                                                   "ERROR", "LIMIT", "Com", "HWait", "Delayed",    "NonRelDiv"};
     std::vector<std::string> labels;
     for (const std::string& label : order)
         for (const ComparedSweep& sweep : sweeps)

@@ -209,6 +209,7 @@ std::string dot(const Policy& policy, const RenderOptions& options) {
                 // compares): its value, its metrics under 2023, and the methods it came from.
                 std::string edge_label = std::to_string(k + 1) + ": value " + number(child.value);
                 if (child.metrics) edge_label += "\nmetrics " + metrics_tuple(*child.metrics);
+                if (shows_weights(policy, node)) edge_label += "\nweight " + std::to_string(child.weight);
                 if (!child.methods.empty()) edge_label += "\nby " + methods_text(child.methods);
                 if (selected) edge_label += "\n(selected)";
                 std::string attributes = "label=\"" + escaped(edge_label) + "\"";

@@ -51,6 +51,7 @@ public:
         double value = 0;
         std::optional<Metrics> metrics;  // 2023 rules: from the explored state
         bool delaying = false;           // 2023 rules with delay: the state it leads to is delaying (§9.4 D4)
+        std::int64_t weight = 1;         // X5: the edge's weight (meaningful at a human turn)
     };
     struct ExploreTurn {
         int actor = 0;
@@ -100,6 +101,7 @@ private:
         // The part of the agenda no expansion produced (a suffix of `list`): what follows the
         // expansion the first action came from (X8.3).
         std::uint32_t base = 0;
+        std::int64_t weight = 1;  // X5: the product of the weights of the methods applied
         std::uint32_t methods = 0;  // the methods taken to reach it: an id in method_trails_
     };
     struct RefineFrame {
@@ -108,6 +110,7 @@ private:
         std::uint32_t expansions = 0;
         std::int32_t error = -1;     // a pending error alternative (a method whose guard failed to evaluate)
         std::uint32_t base = 0;      // see Alt::base
+        std::int64_t weight = 1;     // see Alt::weight
         std::uint32_t methods = 0;   // see Alt::methods
     };
     struct Ancestor {
@@ -150,6 +153,7 @@ private:
         std::uint8_t step_count = 0;
         Outcome outcome = Outcome::success;
         std::uint32_t target = 0;  // child: state id; failure: index into failures_
+        std::int64_t weight = 1;   // X5: the alternative's weight (Alt::weight)
         std::uint32_t methods = 0;  // the alternative's Alt::methods
     };
     // What a state's turn produced: an optional communication before every alternative (human
@@ -164,6 +168,7 @@ private:
         std::uint32_t truth, belief, agenda[2];
         int turn;
         int inactive[2];
+        std::uint32_t armed;  // X2: vector id of the triggers' armed bits (1 armed), in declaration order
     };
     Key decode(std::uint32_t state) const;
     std::uint32_t intern_state(const Key& key);
@@ -176,6 +181,16 @@ private:
     void finish_step(const Key& key, int actor, StepRec step, bool inactive, std::vector<ir::Value>& truth,
                      std::vector<ir::Value>& belief, std::uint32_t actor_agenda, bool robot_communicated, Edge& edge);
     void fail_edge(Edge& edge, FailureKind kind, std::string step, std::string message = {});
+    // X3: a BOTH_EMPTY alternative: success when the goal holds in the truth, GOAL otherwise.
+    void finish_both_empty(const Key& key, int actor, Edge& edge);
+    // X2: checks every trigger against its agent's view (robot: truth, human: belief): an armed
+    // one that holds fires (its subtasks, with those of the other triggers firing at this check,
+    // go in front of the agent's agenda, in declaration order) and is disarmed; a disarmed one
+    // that does not hold is armed again. `armed` is updated in place.
+    void check_triggers(const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief,
+                        std::vector<ir::Value>& armed, std::uint32_t agenda[2]);
+    // X6: an action's cost in the actor's state `state` (the call's arguments loaded).
+    std::int64_t action_cost(std::uint32_t call, const std::vector<ir::Value>& state);
     void situation_assessment(const std::vector<ir::Value>& truth, std::vector<ir::Value>& belief);
     bool copresent(const std::vector<ir::Value>& truth) const;
     StepRec communication(const std::vector<ir::InstanceId>& chosen, const std::vector<ir::Value>& truth,
@@ -216,6 +231,7 @@ private:
     struct ChoiceRec {
         ChoiceKind kind = ChoiceKind::none;
         std::vector<std::uint32_t> heads;
+        std::vector<std::int64_t> weights;  // X5: a human choice's alternatives' weights (else empty)
         std::vector<std::uint32_t> methods;  // parallel to heads: each alternative's Alt::methods
         std::int32_t selected = -1;
     };
@@ -238,6 +254,7 @@ private:
     struct Head {
         std::uint32_t link = 0;
         bool direct_failure = false;  // the alternative failed on its own first step
+        std::int64_t weight = 1;      // X5: the alternative's weight
         std::uint32_t methods = 0;    // its edge's methods
     };
     std::uint32_t step_link(const StepRec& step, std::uint32_t next);
@@ -285,6 +302,7 @@ private:
         std::uint32_t link = 0;
         bool direct_failure = false;
         Metrics metrics;
+        std::int64_t weight = 1;  // X5: the alternative's weight
         std::uint32_t methods = 0;    // its edge's methods
     };
     // One turn on the depth-first path of the 2023 search (a tree: see search_2023.cpp).
@@ -345,6 +363,10 @@ private:
     std::vector<std::uint32_t> list_length_;
     std::uint32_t empty_list_ = 0;
     std::vector<ir::InstanceId> observable_;        // instances situation assessment may update
+    std::vector<std::uint8_t> refutable_;           // per instance of observable_: X4 refutable
+    bool any_refutable_ = false;
+    std::vector<std::uint8_t> hidden_instance_;     // per instance: X1, not learned by watching
+    std::vector<ir::Value> armed_scratch_, belief_before_;
     std::vector<int> role_of_constant_;             // ConstId -> 0/1/-1
     std::vector<std::vector<std::int32_t>> triggers_of_;  // per agent, trigger indices in order
 

@@ -77,6 +77,10 @@ unsolved = check("plan", ["plan", "examples/cooking.hatp", "scenario_c", "--form
 if unsolved is not None and unsolved["status"] != "unsolved":
     failures.append("cooking scenario_c should be unsolved with --beliefs omniscient")
 check("plan", ["plan", "tests/repl/choices.hatp", "stuck", "--format", "json", "--no-stats"], expect_stats=False)
+# The modelling rules' outputs: method weights on a human choice's children, and GOAL failures.
+for file in ("tests/planner/modelling/weights.hatp", "tests/planner/modelling/goal_unreachable.hatp"):
+    for problem in problems(ROOT / file):
+        check("plan", ["plan", file, problem, "--format", "json"])
 
 for failure in failures:
     print("FAIL:", failure)

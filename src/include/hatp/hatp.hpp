@@ -138,6 +138,9 @@ struct PolicyNode {
     // step, outermost first, as `task.method` (`cook.default`, `come_add_salt.walk`); empty when
     // the step came from the agenda without a method (an action, WAIT, IDLE) or for the root.
     std::vector<std::string> methods;
+    // X5: as a child of a human choice, the product of the weights of the methods that produced
+    // this alternative (the choice's value is the weighted mean of its children's); 1 elsewhere.
+    std::uint64_t weight = 1;
 };
 
 struct PlanStats {
@@ -457,6 +460,7 @@ struct StepperAlternative {
     bool solved = false;               // the policy from here through this alternative is solved
     double value = 0;                  // its cost (expected cost across later human choices)
     std::optional<Metrics> metrics;    // 2023 rules: its metrics (planning.md §9.3), counted from here
+    std::uint64_t weight = 1;          // X5: at a human turn, its weight (product of its methods' weights)
 };
 
 struct StepperOptions {
