@@ -121,14 +121,14 @@ TEST_CASE("X5: the weights of a human choice's alternatives are shown in the tre
         planner_test::read_file(std::string(HATP_SOURCE_DIR) + "/tests/planner/modelling/weights.hatp"));
     const hatp::Policy weighted = domain->plan("weighted");
     const std::string tree = hatp::render_policy(weighted, hatp::PolicyFormat::tree);
-    CHECK(tree.find("alternative 1, value 1, weight 5:") != std::string::npos);
-    CHECK(tree.find("alternative 2, value 5, weight 1:") != std::string::npos);
+    CHECK(tree.find("alternative 1, value 1, weight 5, by drink.enjoy:") != std::string::npos);
+    CHECK(tree.find("alternative 2, value 5, weight 1, by drink.grumble:") != std::string::npos);
     CHECK(tree.find("human choice, value 1.6666666666666667:") != std::string::npos);
     const std::string json = hatp::render_policy(weighted, hatp::PolicyFormat::json);
     CHECK(json.find("\"weight\":5") != std::string::npos);
     const std::string dot = hatp::render_policy(weighted, hatp::PolicyFormat::dot);
-    CHECK(dot.find("[label=\"1 weight 5\"") != std::string::npos);
-    CHECK(dot.find("[label=\"2 weight 1\"") != std::string::npos);
+    CHECK(dot.find("[label=\"1: value 1\\nweight 5\\nby drink.enjoy\"") != std::string::npos);
+    CHECK(dot.find("[label=\"2: value 5\\nweight 1\\nby drink.grumble\"") != std::string::npos);
     // Without weights, nothing changes in the outputs.
     const hatp::Policy plain = domain->plan("plain");
     for (auto format : {hatp::PolicyFormat::tree, hatp::PolicyFormat::json, hatp::PolicyFormat::dot})

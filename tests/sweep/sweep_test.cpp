@@ -432,7 +432,8 @@ sweep cans of base { vary can_full : true, false; vary watered : true, false; }
     // Beside NA and IDL in the omniscient column.
     CHECK(table.find("IDL          0/1    0.00 %  (of the failures)\n  GOAL") != std::string::npos);
     const std::string tsv = hatp::render_sweep(result, hatp::SweepFormat::tsv);
-    CHECK(tsv.find("3\tfalse\tfalse\tGOAL\t0\t0\tFAIL:GOAL\tGOAL\t0\t0\tFAIL:GOAL\n") != std::string::npos);
+    CHECK(tsv.find("3\tfalse\tfalse\tGOAL\t0\t0\t0\t0\t0\t-\tFAIL:GOAL\tGOAL\t0\t0\t0\t0\t0\t-\tFAIL:GOAL\n") !=
+          std::string::npos);
     const auto json = nlohmann::json::parse(hatp::render_sweep(result, hatp::SweepFormat::json));
     for (const char* model : {"omniscient", "observed"}) {
         CHECK(json["summary"][model]["GOAL"]["count"] == 1);
