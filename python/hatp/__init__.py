@@ -153,15 +153,18 @@ def _sweep_columns(self: SweepResult) -> list[str]:
     columns = ["n", *self.dimensions]
     for model in self.models:
         columns += [model, f"{model}_com", f"{model}_human_wait", f"{model}_delayed", f"{model}_non_rel_div",
-                    f"{model}_plans"]
+                    f"{model}_plans", f"{model}_cost", f"{model}_communications", f"{model}_human_wait_steps",
+                    f"{model}_failure_step", f"{model}_plans_truncated"]
     return columns
 
 
 def _sweep_to_pandas(self: SweepResult):
     """The rows as a pandas DataFrame, one row per problem: ``n``, one column per dimension
     (its header), then per belief model ``M``: ``M`` (the result: 'S' or the failure kind),
-    ``M_com``, ``M_human_wait``, ``M_delayed``, ``M_non_rel_div`` (bools) and ``M_plans`` (list
-    of str). Needs pandas."""
+    ``M_com``, ``M_human_wait``, ``M_delayed``, ``M_non_rel_div`` (bools), ``M_plans`` (list
+    of str), ``M_cost`` (float), ``M_communications`` and ``M_human_wait_steps`` (int: how many
+    in the printed branches), ``M_failure_step`` (the failing step, or None when solved or when the
+    failure names no step) and ``M_plans_truncated`` (bool). Needs pandas."""
     try:
         import pandas
     except ImportError as missing:
@@ -170,8 +173,10 @@ def _sweep_to_pandas(self: SweepResult):
     for row in self.rows:
         record = [row.index, *row.values]
         for outcome in row.outcomes:
+            failure_step = outcome.failure.step if outcome.failure is not None and outcome.failure.step else None
             record += [outcome.result, outcome.communicates, outcome.human_waits, outcome.delayed,
-                       outcome.non_rel_div, list(outcome.plans)]
+                       outcome.non_rel_div, list(outcome.plans), outcome.cost, outcome.communications,
+                       outcome.human_wait_steps, failure_step, outcome.plans_truncated]
         records.append(record)
     return pandas.DataFrame.from_records(records, columns=_sweep_columns(self))
 

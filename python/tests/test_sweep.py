@@ -139,9 +139,19 @@ def test_to_pandas_shape_and_columns(cooking):
     frame = cooking.sweep("paper").to_pandas()
     columns = ["n", *cooking.sweep("paper", beliefs="observed").dimensions]
     for model in ("omniscient", "observed"):
-        columns += [model, f"{model}_com", f"{model}_human_wait", f"{model}_delayed", f"{model}_non_rel_div", f"{model}_plans"]
+        columns += [model, f"{model}_com", f"{model}_human_wait", f"{model}_delayed", f"{model}_non_rel_div", f"{model}_plans",
+                    f"{model}_cost", f"{model}_communications", f"{model}_human_wait_steps", f"{model}_failure_step",
+                    f"{model}_plans_truncated"]
     assert list(frame.columns) == columns
-    assert frame.shape == (512, 22)
+    assert frame.shape == (512, 32)
+    # The per-row figures agree with the rows they come from.
+    rows = cooking.sweep("paper").rows
+    observed = cooking.sweep("paper").models.index("observed")
+    assert list(frame["observed_cost"]) == [row.outcomes[observed].cost for row in rows]
+    assert list(frame["observed_communications"]) == [row.outcomes[observed].communications for row in rows]
+    assert (frame["observed_communications"] > 0).sum() == frame["observed_com"].sum()
+    assert frame["observed_failure_step"].isna().all()  # every observed problem is solved
+    assert not frame["observed_plans_truncated"].any()
     assert list(frame["n"]) == list(range(512))
     assert (frame["observed"] == "S").all()
     assert frame["observed_com"].dtype == bool
