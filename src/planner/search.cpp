@@ -46,6 +46,7 @@ Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanO
       started_(std::chrono::steady_clock::now()) {
     const std::int64_t sentinel[2] = {-1, -1};
     empty_list_ = lists_.intern(sentinel, 2);
+    method_trails_.intern(nullptr, 0);  // id 0: no method
     list_length_.push_back(0);
 
     role_of_constant_.assign(domain.constants.size(), -1);
@@ -204,19 +205,19 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
     out.clear();
     ancestors_.clear();
     refine_stack_.clear();
-    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1, agenda, 1});
+    refine_stack_.push_back(RefineFrame{agenda, -1, 0, -1, agenda, 1, 0});
     const ir::ConstId self = domain_.agent_constant[agent];
     while (!refine_stack_.empty()) {
         RefineFrame frame = refine_stack_.back();
         refine_stack_.pop_back();
         if (frame.error >= 0) {
-            out.push_back(Alt{AltKind::error, frame.list, frame.error, frame.base, frame.weight});
+            out.push_back(Alt{AltKind::error, frame.list, frame.error, frame.base, frame.weight, frame.methods});
             continue;
         }
         for (;;) {
             tick();
             if (frame.list == empty_list_) {
-                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1, frame.base, frame.weight});
+                out.push_back(Alt{other_empty ? AltKind::both_empty : AltKind::empty, frame.list, -1, frame.base, frame.weight, frame.methods});
                 break;
             }
             // Leave the expansions the list has used up.
@@ -233,7 +234,7 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                         frame.list = tail(frame.list);
                         continue;
                     }
-                    out.push_back(Alt{AltKind::action, frame.list, -1, frame.base, frame.weight});
+                    out.push_back(Alt{AltKind::action, frame.list, -1, frame.base, frame.weight, frame.methods});
                     break;
                 }
                 const auto& task = domain_.tasks[static_cast<std::size_t>(target)];
@@ -251,15 +252,17 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                                        " tasks before reaching an action (at `" + call_text(call) + "`)"};
                 const std::uint32_t rest = tail(frame.list);
                 method_frames_.clear();
-                for (const auto& method : task.methods) {
+                for (std::size_t m = 0; m < task.methods.size(); ++m) {
+                    const auto& method = task.methods[m];
                     load_call(call);
                     // A task taken from the agenda itself: its expansion ends where the agenda goes on.
                     RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
-                                     frame.base == frame.list ? rest : frame.base, frame.weight};
+                                     frame.base == frame.list ? rest : frame.base, frame.weight, frame.methods};
                     if (method.weight != 1 && __builtin_mul_overflow(frame.weight, method.weight, &next.weight))
                         throw LimitReached{"the product of the method weights along a refinement exceeds 64 bits"};
                     try {
                         if (!eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
+                        next.methods = extend_trail(frame.methods, target, m);
                         if (!method.body.empty()) {
                             next.list = push_subtasks(method.body, state, self, rest);
                             ancestors_.push_back(Ancestor{call, list_length_[rest], frame.ancestry});
@@ -267,12 +270,12 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                         }
                     } catch (const RuntimeError& e) {
                         messages_.push_back(e.message);
-                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base, frame.weight};
+                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base, frame.weight, frame.methods};
                     }
                     method_frames_.push_back(next);
                 }
                 if (method_frames_.empty()) {
-                    out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base, frame.weight});
+                    out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base, frame.weight, frame.methods});
                     break;
                 }
                 // Depth first, first method first: push in reverse.
@@ -280,7 +283,7 @@ void Search::refine(int agent, const std::vector<Value>& state, std::uint32_t ag
                 break;
             } catch (const RuntimeError& e) {
                 messages_.push_back(e.message);
-                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1), frame.base, frame.weight});
+                out.push_back(Alt{AltKind::error, frame.list, static_cast<std::int32_t>(messages_.size() - 1), frame.base, frame.weight, frame.methods});
                 break;
             }
         }
@@ -572,7 +575,8 @@ void Search::human_turn(const Key& key, Expansion& out) {
                     failures_.push_back(FailureRec{FailureKind::unresolved,
                                                    first.kind == AltKind::action ? step_text(ir::human, head(first.list))
                                                                                  : std::string("H:WAIT"),
-                                                   "the human's relevant belief divergence cannot be communicated"});
+                                                   "the human's relevant belief divergence cannot be communicated: " +
+                                                       unresolved_reason(truth_, belief_)});
                     out.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
                     return;
                 }
@@ -601,6 +605,7 @@ void Search::human_turn(const Key& key, Expansion& out) {
 }
 
 void Search::take_human_alternative(const Key& key, const Alt& alt, Edge& edge) {
+    edge.methods = alt.methods;
     load_vector(key.truth, next_truth_);
     load_vector(key.belief, next_belief_);
     edge.weight = alt.weight;
@@ -675,6 +680,7 @@ void Search::robot_turn(const Key& key, Expansion& out) {
 }
 
 void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) {
+    edge.methods = alt.methods;
     load_vector(key.truth, next_truth_);
     load_vector(key.belief, next_belief_);
     edge.weight = alt.weight;
@@ -710,7 +716,8 @@ void Search::take_robot_alternative(const Key& key, const Alt& alt, Edge& edge) 
             if (!found) {
                 fail_edge(edge, FailureKind::unresolved, step_text(ir::robot, call),
                           "the effects of `" + call_text(call) +
-                              "` differ in the human's belief, and no communication can align them");
+                              "` differ in the human's belief, and no communication can align them: " +
+                              unresolved_reason(truth, next_belief_));
                 return;
             }
             edge.steps[0] = communication(chosen_, next_truth_, next_belief_);
@@ -786,7 +793,9 @@ void Search::finish_step(const Key& key, int actor, StepRec step, bool inactive,
         return;
     }
     if (next.inactive[ir::robot] >= 2 && next.inactive[ir::human] >= 2) {
-        fail_edge(edge, FailureKind::idl, make_step(step).text(), "both agents are inactive");
+        fail_edge(edge, FailureKind::idl, make_step(step).text(),
+                  "both agents are inactive: the robot " + inactivity_reason(ir::robot, next, truth, belief) +
+                      "; the human " + inactivity_reason(ir::human, next, truth, belief));
         return;
     }
     next.truth = step.truth;
@@ -843,7 +852,10 @@ std::uint32_t Search::finish_frame(Frame& frame) {
         const int turn = decode(frame.state).turn;
         ChoiceRec choice;
         choice.kind = turn == ir::robot ? ChoiceKind::robot : ChoiceKind::human;
-        for (std::size_t k = 0; k < count; ++k) choice.heads.push_back(heads[k].link);
+        for (std::size_t k = 0; k < count; ++k) {
+            choice.heads.push_back(heads[k].link);
+            choice.methods.push_back(heads[k].methods);
+        }
         Link link;
         link.kind = Link::Kind::choice;
         if (choice.kind == ChoiceKind::robot) {
@@ -935,14 +947,14 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
                                                    "the branch comes back to a state already on its path"});
                     const std::uint32_t leaf =
                         terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false);
-                    head_stack_.push_back(Head{edge_chain(edge, leaf), true, edge.weight});
+                    head_stack_.push_back(Head{edge_chain(edge, leaf), true, edge.weight, edge.methods});
                     frame.min_loop = std::min(frame.min_loop, depth_[child]);
                     visited_stack_.push_back(child);
                     ++frame.next;
                 } else if ((status_[child] == Status::shared || status_[child] == Status::path_dependent) &&
                            reusable_here(child)) {
                     frame.min_loop = std::min(frame.min_loop, reuse_record(child));
-                    head_stack_.push_back(Head{edge_chain(edge, result_[child]), false, edge.weight});
+                    head_stack_.push_back(Head{edge_chain(edge, result_[child]), false, edge.weight, edge.methods});
                     ++frame.next;
                 } else {
                     push(child);  // invalidates `frame` and `edge`
@@ -952,7 +964,7 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
             const std::uint32_t leaf = edge.outcome == Outcome::success
                                            ? terminal_link(Link::Kind::success, 0, true)
                                            : terminal_link(Link::Kind::failure, edge.target, false);
-            head_stack_.push_back(Head{edge_chain(edge, leaf), edge.outcome == Outcome::failure, edge.weight});
+            head_stack_.push_back(Head{edge_chain(edge, leaf), edge.outcome == Outcome::failure, edge.weight, edge.methods});
             ++frame.next;
             continue;
         }
@@ -973,7 +985,7 @@ std::uint32_t Search::search_loop(Push& push, std::uint32_t root) {
         if (!frames_.empty()) {
             Frame& parent = frames_.back();
             const Edge& edge = edge_stack_[parent.expansion.edges_begin + parent.next];
-            head_stack_.push_back(Head{edge_chain(edge, result), false, edge.weight});
+            head_stack_.push_back(Head{edge_chain(edge, result), false, edge.weight, edge.methods});
             parent.min_loop = std::min(parent.min_loop, min_loop);
             ++parent.next;
         }
@@ -1057,6 +1069,7 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
                 const std::uint32_t child = node_for(choice.heads[k]);
                 children.push_back(child);
                 if (k < choice.weights.size()) policy.nodes[child].weight = static_cast<std::uint64_t>(choice.weights[k]);
+                if (k < choice.methods.size() && choice.methods[k] != 0) policy.nodes[child].methods = trail_names(choice.methods[k]);
             }
             if (choice.selected >= 0) selected = static_cast<std::uint32_t>(choice.selected);
         }
@@ -1086,9 +1099,9 @@ Policy Search::build_policy(std::uint32_t root_link, std::uint32_t root_state) {
     const auto belief = vectors_.get(key.belief);
     for (std::size_t i = 0; i < truth.size(); ++i)
         if (truth[i] != belief[i])
-            policy.initial_divergences.push_back(domain_.instances[i].text + ": " +
-                                                 domain_.value_text(static_cast<ir::InstanceId>(i), belief[i]) + " (" +
-                                                 domain_.value_text(static_cast<ir::InstanceId>(i), truth[i]) + ")");
+            policy.initial_divergences.push_back(Divergence{domain_.instances[i].text,
+                                                            domain_.value_text(static_cast<ir::InstanceId>(i), belief[i]),
+                                                            domain_.value_text(static_cast<ir::InstanceId>(i), truth[i])});
     return policy;
 }
 
