@@ -28,7 +28,11 @@ bool same_metrics(const std::optional<Metrics>& a, const std::optional<Metrics>&
 bool same_outcome(const SweepRow::Outcome& a, const SweepRow::Outcome& b) {
     return a.result == b.result && a.communicates == b.communicates && a.human_waits == b.human_waits &&
            a.delayed == b.delayed && a.non_rel_div == b.non_rel_div && same_metrics(a.metrics, b.metrics) &&
-           a.plans == b.plans;
+           a.plans == b.plans && a.cost == b.cost && a.communications == b.communications &&
+           a.human_wait_steps == b.human_wait_steps && a.plans_truncated == b.plans_truncated &&
+           a.failure.has_value() == b.failure.has_value() &&
+           (!a.failure || (a.failure->kind == b.failure->kind && a.failure->step == b.failure->step &&
+                           a.failure->message == b.failure->message));
 }
 
 bool same_row(const SweepRow& a, const SweepRow& b) {
@@ -36,6 +40,12 @@ bool same_row(const SweepRow& a, const SweepRow& b) {
     for (std::size_t k = 0; k < a.outcomes.size(); ++k)
         if (!same_outcome(a.outcomes[k], b.outcomes[k])) return false;
     return true;
+}
+
+RenderOptions render_options(bool stats) {
+    RenderOptions options;
+    options.stats = stats;
+    return options;
 }
 
 // Pickling (sweep shards travel between processes): plain tuples of the fields.
@@ -49,7 +59,10 @@ std::optional<Metrics> metrics_from(const py::handle& state) {
     return Metrics{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
 }
 py::tuple outcome_state(const SweepRow::Outcome& o) {
-    return py::make_tuple(o.result, o.communicates, o.human_waits, o.delayed, o.non_rel_div, metrics_state(o.metrics), o.plans);
+    py::object failure = py::none();
+    if (o.failure) failure = py::make_tuple(static_cast<int>(o.failure->kind), o.failure->step, o.failure->message);
+    return py::make_tuple(o.result, o.communicates, o.human_waits, o.delayed, o.non_rel_div, metrics_state(o.metrics), o.plans,
+                          o.cost, o.communications, o.human_wait_steps, failure, o.plans_truncated);
 }
 SweepRow::Outcome outcome_from(const py::tuple& t) {
     SweepRow::Outcome o;
@@ -60,6 +73,14 @@ SweepRow::Outcome outcome_from(const py::tuple& t) {
     o.non_rel_div = t[4].cast<bool>();
     o.metrics = metrics_from(t[5]);
     o.plans = t[6].cast<std::vector<std::string>>();
+    o.cost = t[7].cast<double>();
+    o.communications = t[8].cast<std::uint64_t>();
+    o.human_wait_steps = t[9].cast<std::uint64_t>();
+    if (!t[10].is_none()) {
+        const auto f = t[10].cast<py::tuple>();
+        o.failure = Failure{static_cast<FailureKind>(f[0].cast<int>()), f[1].cast<std::string>(), f[2].cast<std::string>()};
+    }
+    o.plans_truncated = t[11].cast<bool>();
     return o;
 }
 py::tuple row_state(const SweepRow& row) {
@@ -137,6 +158,8 @@ void bind_policy(py::module_& m) {
         .def_property_readonly("choice", [](const PolicyNode& n) { return choice_word(n.choice); },
                                "'none' (a leaf), 'robot' or 'human': who chooses between the children.")
         .def_readonly("children", &PolicyNode::children, "Indices into Policy.nodes.")
+        .def_readonly("methods", &PolicyNode::methods,
+                      "An alternative of a choice: the methods that produced its first step, outermost first, as 'task.method'.")
         .def_readonly("selected_child", &PolicyNode::selected_child, "At a robot choice: the position in `children` of the alternative the robot takes (the node is nodes[children[selected_child]]), else None.")
         .def_readonly("failure", &PolicyNode::failure, "A failing leaf's Failure, else None.")
         .def_readonly("solved", &PolicyNode::solved, "Whether the policy from this node on is solved.")
@@ -164,21 +187,37 @@ void bind_policy(py::module_& m) {
         .def_readonly("nodes", &Policy::nodes, "Every node (list of PolicyNode); children refer to it by index.")
         .def_readonly("root", &Policy::root, "The index of the root node in nodes.")
         .def_readonly("initial_divergences", &Policy::initial_divergences,
-                      "The human's false beliefs before the first step, as 'attr: believed (truth)'.")
+                      "The human's false beliefs before the first step (list of Divergence).")
         .def_readonly("metrics", &Policy::metrics, "2023 rules: the root's Metrics; None under 2022.")
         .def_readonly("communicates", &Policy::communicates, "2023 rules: some branch has a communication.")
         .def_readonly("human_waits", &Policy::human_waits, "2023 rules: some branch has a human WAIT.")
         .def_readonly("delayed", &Policy::delayed, "2023 rules: some branch has a DELAY.")
         .def_readonly("non_rel_div", &Policy::non_rel_div, "2023 rules: some solved leaf ends with a divergence.")
-        .def("plans", &Policy::plans,
+        .def("plans", [](const Policy& p) { return p.plans(); },
              "One string per branch ('R:move(kitchen) H:grab_pasta() …'): at a solved robot choice only the "
-             "selected child's branches, every branch elsewhere.")
-        .def("to_json", [](const Policy& p) { return render_policy(p, PolicyFormat::json); },
-             "The JSON text `hatp plan --format json` prints.")
-        .def("to_dict", [](const Policy& p) { return parse_json(render_policy(p, PolicyFormat::json)); },
-             "The structure `hatp plan --format json` prints, as dicts and lists.")
-        .def("to_dot", [](const Policy& p) { return render_policy(p, PolicyFormat::dot); }, "The Graphviz DOT text of the policy.")
-        .def("to_tree", [](const Policy& p) { return render_policy(p, PolicyFormat::tree); }, "The indented tree `hatp plan` prints.")
+             "selected child's branches, every branch elsewhere (at most Policy.max_plans).")
+        .def("plans_truncated", [](const Policy& p) {
+            bool truncated = false;
+            p.plans(&truncated);
+            return truncated;
+        }, "Whether plans() was capped (some branches left out).")
+        .def("to_json", [](const Policy& p, bool stats) { return render_policy(p, PolicyFormat::json, render_options(stats)); },
+             py::arg("stats") = true, "The JSON text `hatp plan --format json` prints (stats=False: as with --no-stats).")
+        .def("to_dict", [](const Policy& p, bool stats) { return parse_json(render_policy(p, PolicyFormat::json, render_options(stats))); },
+             py::arg("stats") = true, "The structure `hatp plan --format json` prints, as dicts and lists.")
+        .def("to_dot", [](const Policy& p, bool selected_only, const std::string& domain, const std::string& problem,
+                          const std::string& rules) {
+            RenderOptions options;
+            options.selected_only = selected_only;
+            options.domain = domain;
+            options.problem = problem;
+            options.rules = rules;
+            return render_policy(p, PolicyFormat::dot, options);
+        }, py::arg("selected_only") = false, py::arg("domain") = "", py::arg("problem") = "", py::arg("rules") = "",
+             "The Graphviz DOT text of the policy (selected_only: the robot's policy alone; domain, problem and rules "
+             "name it in the title, as `hatp plan` does: rules like 'observed beliefs, 2022 rules').")
+        .def("to_tree", [](const Policy& p, bool stats) { return render_policy(p, PolicyFormat::tree, render_options(stats)); },
+             py::arg("stats") = true, "The indented tree `hatp plan` prints.")
         .def("__str__", [](const Policy& p) { return render_policy(p, PolicyFormat::tree); })
         .def("__repr__", [](const Policy& p) {
             return py::str("<Policy {} cost={} nodes={}>").format(status_word(p.status), p.cost, p.nodes.size());
@@ -192,6 +231,13 @@ void bind_policy(py::module_& m) {
         .def_readonly("non_rel_div", &SweepRow::Outcome::non_rel_div, "2023 rules: a solved leaf ends with a divergence.")
         .def_readonly("metrics", &SweepRow::Outcome::metrics, "2023 rules: the root's Metrics.")
         .def_readonly("plans", &SweepRow::Outcome::plans, "The plans, as Policy.plans() gives them.")
+        .def_readonly("cost", &SweepRow::Outcome::cost, "The policy's cost (the root's value).")
+        .def_readonly("communications", &SweepRow::Outcome::communications,
+                      "The communications in the printed policy (each shared node once).")
+        .def_readonly("human_wait_steps", &SweepRow::Outcome::human_wait_steps,
+                      "The human WAIT steps in the printed policy (each shared node once).")
+        .def_readonly("failure", &SweepRow::Outcome::failure, "Not solved: the Failure met first, else None.")
+        .def_readonly("plans_truncated", &SweepRow::Outcome::plans_truncated, "plans was capped (some branches left out).")
         .def("__eq__", [](const SweepRow::Outcome& a, const SweepRow::Outcome& b) { return same_outcome(a, b); })
         .def("__repr__", [](const SweepRow::Outcome& o) { return "<SweepOutcome " + o.result + ">"; })
         .def(py::pickle([](const SweepRow::Outcome& o) { return outcome_state(o); },

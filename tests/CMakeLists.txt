@@ -23,6 +23,14 @@ endforeach()
 # The server's protocol logic is tested in-process as well as through the program.
 target_link_libraries(test_lsp PRIVATE hatp_lsp)
 
+# The JSON outputs of `plan` and `sweep` on the examples validate against docs/schema/.
+if(NOT Python_EXECUTABLE)
+  find_program(Python_EXECUTABLE NAMES python3)
+endif()
+add_test(NAME "schema: plan and sweep JSON outputs validate against docs/schema"
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/schema/validate_outputs.py $<TARGET_FILE:hatp_cli>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Every test name must reach ctest intact (see the script for how it can fail silently).
 get_property(test_programs GLOBAL PROPERTY hatp_test_programs)
 string(REPLACE ";" "|" test_programs "${test_programs}")
@@ -42,4 +50,12 @@ if(NOT HATP_SANITIZE AND NOT BUILD_SHARED_LIBS)
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/shared-library-test
       -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DWERROR=${HATP_WERROR}
       -P ${PROJECT_SOURCE_DIR}/cmake/shared_library_test.cmake)
+endif()
+
+# The files in .clang-format-scope obey .clang-format (where clang-format is installed).
+find_program(HATP_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(HATP_CLANG_FORMAT)
+  add_test(NAME "format: files in .clang-format-scope obey .clang-format"
+    COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${HATP_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
 endif()

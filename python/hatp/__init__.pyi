@@ -132,6 +132,9 @@ class PolicyNode:
     def children(self) -> list[int]:
         """Indices into Policy.nodes."""
     @property
+    def methods(self) -> list[str]:
+        """An alternative of a choice: the methods that produced its first step, outermost first, as 'task.method'."""
+    @property
     def selected_child(self) -> Optional[int]:
         """At a robot choice: the position in `children` of the alternative the robot takes (the node is nodes[children[selected_child]]), else None."""
     @property
@@ -174,7 +177,7 @@ class Policy:
     @property
     def root(self) -> int: ...
     @property
-    def initial_divergences(self) -> list[str]: ...
+    def initial_divergences(self) -> list[Divergence]: ...
     @property
     def metrics(self) -> Optional[Metrics]: ...
     @property
@@ -187,12 +190,14 @@ class Policy:
     def non_rel_div(self) -> bool: ...
     def plans(self) -> list[str]:
         """One string per branch, as `hatp plan --format plans` prints them."""
-    def to_dict(self) -> dict[str, Any]:
-        """The structure `hatp plan --format json` prints."""
-    def to_json(self) -> str: ...
-    def to_dot(self) -> str: ...
-    def to_tree(self) -> str: ...
-    def to_svg(self) -> str:
+    def plans_truncated(self) -> bool:
+        """Whether plans() was capped (some branches left out)."""
+    def to_dict(self, stats: bool = True) -> dict[str, Any]:
+        """The structure `hatp plan --format json` prints (stats=False: as with --no-stats)."""
+    def to_json(self, stats: bool = True) -> str: ...
+    def to_dot(self, selected_only: bool = False, domain: str = "", problem: str = "", rules: str = "") -> str: ...
+    def to_tree(self, stats: bool = True) -> str: ...
+    def to_svg(self, **dot_options: Any) -> str:
         """Drawn by Graphviz's `dot` (RuntimeError without Graphviz)."""
     def _repr_svg_(self) -> Optional[str]: ...
 
@@ -214,6 +219,18 @@ class SweepOutcome:
     def metrics(self) -> Optional[Metrics]: ...
     @property
     def plans(self) -> list[str]: ...
+    @property
+    def cost(self) -> float: ...
+    @property
+    def communications(self) -> int:
+        """The communications in the printed policy (each shared node once)."""
+    @property
+    def human_wait_steps(self) -> int:
+        """The human WAIT steps in the printed policy (each shared node once)."""
+    @property
+    def failure(self) -> Optional[Failure]: ...
+    @property
+    def plans_truncated(self) -> bool: ...
 
 
 class SweepRow:
@@ -272,6 +289,8 @@ class StepperAlternative:
     """One alternative of the next turn."""
     @property
     def steps(self) -> list[Step]: ...
+    @property
+    def methods(self) -> list[str]: ...
     @property
     def ends_in_success(self) -> bool: ...
     @property
@@ -382,6 +401,8 @@ class Domain:
                         belief: Optional[Mapping[str, DomainValue]] = None,
                         agenda: Optional[Mapping[AgentWord, Sequence[str]]] = None,
                         first: Optional[AgentWord] = None) -> str: ...
+    def sweep_problem(self, sweep: str, n: int) -> dict[str, Any]:
+        """Problem n of a sweep as plan()'s arguments: {'problem', 'init', 'belief', 'first'}."""
     def plan(self, problem: str, *, beliefs: BeliefWord = "observed", semantics: SemanticsWord = "2022",
              delay: bool = False, max_nodes: int = 0, timeout: float = 0.0, communicate: bool = True,
              init: Optional[Mapping[str, DomainValue]] = None, belief: Optional[Mapping[str, DomainValue]] = None,

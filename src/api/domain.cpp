@@ -1,12 +1,15 @@
 // The public API's loading and planning entry points: text → parse → check → IR, wrapped in a
 // `hatp::Domain`.
 #include "api/domain_impl.hpp"
+#include "api/locate.hpp"
 #include "api/overrides.hpp"
 #include "api/pipeline.hpp"
+#include "common/diagnostic_codes.hpp"
 #include "common/errors.hpp"
 #include "parser/ast.hpp"
 #include "planner/planner.hpp"
 #include "semantics/check.hpp"
+#include "semantics/consequences.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -25,18 +28,6 @@ bool LoadResult::has_errors() const {
 
 namespace {
 
-// After a syntax error, declarations that failed to parse are missing from the module; checker
-// diagnostics that only say something is missing or unknown would then be consequences of the
-// syntax error, not new mistakes, so they are left out (one mistake, one message).
-bool is_consequence_of_missing_declarations(const Diagnostic& d) {
-    static const char* const codes[] = {"E0201", "E0202", "E0203", "E0204", "E0206", "E0207", "E0401",
-                                        "E0402", "E0403", "E0405", "E0411", "E0501"};
-    if (d.severity == Severity::warning) return true;
-    for (const char* c : codes)
-        if (d.code == c) return true;
-    return false;
-}
-
 sema::CompileResult parse_and_check_unguarded(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     syntax::Module module = syntax::parse(text, diagnostics);
     bool syntax_errors = std::any_of(diagnostics.begin(), diagnostics.end(),
@@ -45,9 +36,7 @@ sema::CompileResult parse_and_check_unguarded(std::string_view text, std::vector
     sema::CompileResult compiled = sema::compile(module, diagnostics);
     if (syntax_errors) {
         compiled.domain.reset();
-        diagnostics.erase(std::remove_if(diagnostics.begin() + static_cast<std::ptrdiff_t>(first_checker_diagnostic),
-                                         diagnostics.end(), is_consequence_of_missing_declarations),
-                          diagnostics.end());
+        sema::drop_consequences_of_skipped_text(module, text, diagnostics, first_checker_diagnostic);
     }
     sort_diagnostics(diagnostics);
     return compiled;
@@ -63,7 +52,7 @@ sema::CompileResult parse_and_check(std::string_view text, std::vector<Diagnosti
         // what was built is gone by now, so there is room to say it.
         sema::CompileResult failed;
         Diagnostic d;
-        d.code = "E0604";
+        d.code = std::string(diag::code::out_of_memory.text());
         d.message = out_of_memory_message("checking the file");
         diagnostics.push_back(std::move(d));
         sort_diagnostics(diagnostics);
@@ -261,11 +250,15 @@ Policy Domain::plan(std::string_view problem, const PlanOptions& options) const 
     int index = impl_->problem_index(problem);
     if (index < 0) return error_policy("no problem named `" + std::string(problem) + "`");
     const ir::Problem& base = impl_->ir->problems[static_cast<std::size_t>(index)];
-    if (options.overrides.empty()) return planner::plan(*impl_->ir, base, options, impl_->functions);
-    std::string error;
-    const auto changed = overrides::apply(*impl_->ir, base, options.overrides, error);
-    if (!changed) return error_policy(error);
-    return planner::plan(*impl_->ir, *changed, options, impl_->functions);
+    std::optional<ir::Problem> changed;
+    if (!options.overrides.empty()) {
+        std::string error;
+        changed = overrides::apply(*impl_->ir, base, options.overrides, error);
+        if (!changed) return error_policy(error);
+    }
+    Policy policy = planner::plan(*impl_->ir, changed ? *changed : base, options, impl_->functions);
+    locate::policy(policy, impl_->text);
+    return policy;
 }
 
 std::string Domain::dump_ir() const { return ir::dump(*impl_->ir); }

@@ -1,5 +1,5 @@
 // Textual views of a policy: `Step::text`, `Policy::plans`, the `tree` and `plans` renderings,
-// and the names of failure kinds and belief models (tools.md). Every walk over the policy uses an
+// and the names of failure kinds and belief models (docs/planning.md). Every walk over the policy uses an
 // explicit stack: a policy can be deep (long chains of choices) and must never exhaust the stack.
 #include "planner/render.hpp"
 
@@ -64,12 +64,12 @@ std::string Step::text() const {
 
 namespace {
 
-// Calls `emit(line)` for each branch of the `plans` rendering, in order (at most
-// render::max_branches, then one line saying more were omitted); only the current branch's
-// text is held.
+// Calls `emit(line)` for each branch of the `plans` rendering, in order, at most
+// render::max_branches of them; only the current branch's text is held. Returns whether some
+// branches were left out.
 template <class Emit>
-void each_plan(const Policy& policy, Emit&& emit) {
-    if (policy.nodes.empty()) return;
+bool each_plan(const Policy& policy, Emit&& emit) {
+    if (policy.nodes.empty()) return false;
     struct Item {
         std::uint32_t node;
         std::size_t prefix;
@@ -80,10 +80,7 @@ void each_plan(const Policy& policy, Emit&& emit) {
     while (!stack.empty()) {
         const Item item = stack.back();
         stack.pop_back();
-        if (emitted >= render::max_branches) {
-            emit(std::string("... (more branches omitted)"));
-            break;
-        }
+        if (emitted >= render::max_branches) return true;
         current.resize(item.prefix);
         const PolicyNode& node = policy.nodes[item.node];
         for (const auto& step : node.steps) {
@@ -107,23 +104,31 @@ void each_plan(const Policy& policy, Emit&& emit) {
         }
         for (std::size_t k = node.children.size(); k-- > 0;) stack.push_back(Item{node.children[k], current.size()});
     }
+    return false;
+}
+
+// The line that ends a `plans` rendering whose branches were capped.
+std::string truncation_line() {
+    return "... (more than " + std::to_string(render::max_branches) + " branches; the rest are left out)\n";
 }
 
 } // namespace
 
-std::vector<std::string> Policy::plans() const {
+std::vector<std::string> Policy::plans(bool* truncated) const {
     std::vector<std::string> out;
-    each_plan(*this, [&](const std::string& line) { out.push_back(line); });
+    const bool capped = each_plan(*this, [&](const std::string& line) { out.push_back(line); });
+    if (truncated) *truncated = capped;
     return out;
 }
 
 void render_policy_plans(const Policy& policy, const std::function<void(std::string_view)>& write) {
     std::string line;
-    each_plan(policy, [&](const std::string& branch) {
+    const bool capped = each_plan(policy, [&](const std::string& branch) {
         line.assign(branch);
         line += '\n';
         write(line);
     });
+    if (capped) write(truncation_line());
 }
 
 namespace render {
@@ -157,8 +162,6 @@ const char* status_name(PlanStatus status) {
     return "unsolved";
 }
 
-namespace {
-
 std::string divergence_text(const std::vector<Divergence>& divergences) {
     std::string out;
     for (std::size_t k = 0; k < divergences.size(); ++k) {
@@ -167,6 +170,16 @@ std::string divergence_text(const std::vector<Divergence>& divergences) {
     }
     return out;
 }
+
+std::string methods_text(const std::vector<std::string>& methods) {
+    std::string out;
+    for (std::size_t k = 0; k < methods.size(); ++k) out += (k ? " > " : "") + methods[k];
+    return out;
+}
+
+const char* selection_rule(const PolicyNode& choice) { return choice.metrics ? "metrics" : "value"; }
+
+namespace {
 
 std::string failure_text(const Failure& failure) {
     std::string out = std::string("FAIL:") + to_string(failure.kind);
@@ -177,10 +190,12 @@ std::string failure_text(const Failure& failure) {
 
 } // namespace
 
-std::string tree(const Policy& policy) {
+std::string tree(const Policy& policy, const RenderOptions& options) {
     std::string out = status_name(policy.status);
-    out += ", cost " + number(policy.cost) + " (" + std::to_string(policy.stats.nodes) + " nodes, " +
-           std::to_string(policy.stats.states) + " states)\n";
+    out += ", cost " + number(policy.cost);
+    if (options.stats)
+        out += " (" + std::to_string(policy.stats.nodes) + " nodes, " + std::to_string(policy.stats.states) + " states)";
+    out += "\n";
     if (policy.failure) out += "failure: " + failure_text(*policy.failure) + "\n";
     if (policy.metrics) {
         // The 2023 rules' figures (planning.md §9.5); absent under 2022, so those trees are unchanged.
@@ -193,7 +208,8 @@ std::string tree(const Policy& policy) {
     if (policy.initial_divergences.empty()) out += "none";
     for (std::size_t k = 0; k < policy.initial_divergences.size(); ++k) {
         if (k) out += "; ";
-        out += policy.initial_divergences[k];
+        const Divergence& d = policy.initial_divergences[k];
+        out += d.instance + ": " + d.believed + " (" + d.truth + ")";
     }
     out += "\n";
     if (policy.nodes.empty()) return out;
@@ -232,8 +248,13 @@ std::string tree(const Policy& policy) {
             continue;
         }
         // The node's value includes its own steps; the choice is worth what follows them.
+        // A robot choice says how it picks: the cheapest solved alternative (2022), or the best
+        // metrics (2023, planning.md §9.3).
+        const std::string rule = node.choice != ChoiceKind::robot ? std::string()
+                                 : node.metrics ? std::string(", picks by metrics")
+                                                : std::string(", picks the cheapest solved");
         out += body + (node.choice == ChoiceKind::robot ? "robot choice" : "human choice") + ", value " +
-               number(node.choice_value) + (node.metrics ? ", metrics " + metrics_tuple(*node.metrics) : "") +
+               number(node.choice_value) + (node.metrics ? ", metrics " + metrics_tuple(*node.metrics) : "") + rule +
                (node.solved ? "" : ", unsolved") + ":\n";
         ++lines;
         for (std::size_t k = node.children.size(); k-- > 0;) {
@@ -244,6 +265,7 @@ std::string tree(const Policy& policy) {
             if (shows_weights(policy, node)) heading += ", weight " + std::to_string(child.weight);
             // Under 2023 the metrics decide a robot choice (planning.md §9.3): show what each alternative had.
             if (child.metrics) heading += ", metrics " + metrics_tuple(*child.metrics);
+            if (!child.methods.empty()) heading += ", by " + methods_text(child.methods);
             heading += std::string(child.solved ? "" : ", unsolved") + ":";
             stack.push_back(Item{node.children[k], body_depth + 1, std::move(heading)});
         }
@@ -253,23 +275,26 @@ std::string tree(const Policy& policy) {
 
 std::string plans(const Policy& policy) {
     std::string out;
-    each_plan(policy, [&](const std::string& line) {
+    const bool capped = each_plan(policy, [&](const std::string& line) {
         out += line;
         out += '\n';
     });
+    if (capped) out += truncation_line();
     return out;
 }
 
 } // namespace render
 
-std::string render_policy(const Policy& policy, PolicyFormat format) {
+std::string render_policy(const Policy& policy, PolicyFormat format) { return render_policy(policy, format, RenderOptions{}); }
+
+std::string render_policy(const Policy& policy, PolicyFormat format, const RenderOptions& options) {
     switch (format) {
-    case PolicyFormat::tree: return render::tree(policy);
+    case PolicyFormat::tree: return render::tree(policy, options);
     case PolicyFormat::plans: return render::plans(policy);
-    case PolicyFormat::json: return render::json(policy);
-    case PolicyFormat::dot: return render::dot(policy);
+    case PolicyFormat::json: return render::json(policy, options);
+    case PolicyFormat::dot: return render::dot(policy, options);
     }
-    return render::tree(policy);
+    return render::tree(policy, options);
 }
 
 } // namespace hatp

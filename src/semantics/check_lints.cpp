@@ -27,7 +27,7 @@ void Checker::warnings() {
         if (sym.kind == SymbolKind::attribute && attributes_.count(sym.name) &&
             attributes_[sym.name].decl->observability == syntax::Observability::position)
             continue;
-        report(Severity::warning, "W0001", std::string(to_string(sym.kind)) + " `" + sym.name + "` is never used", sym.name_span);
+        report(Severity::warning, code::unused_declaration, std::string(to_string(sym.kind)) + " `" + sym.name + "` is never used", sym.name_span);
     }
 }
 
@@ -166,7 +166,7 @@ void Checker::warn_recursion() {
                     const ir::Task& t = tasks[static_cast<std::size_t>(task)];
                     auto it = tasks_.find({t.name, t.agent});
                     if (it != tasks_.end())
-                        report(Severity::warning, "W0003", "task `" + t.name + "` can expand into itself before any action is reached: refinement may not terminate",
+                        report(Severity::warning, code::recursion_without_action, "task `" + t.name + "` can expand into itself before any action is reached: refinement may not terminate",
                                it->second.decl->name.span);
                 }
                 continue;

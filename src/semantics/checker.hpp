@@ -17,6 +17,7 @@
 // is compatible with everything, so one mistake yields one diagnostic.
 #pragma once
 
+#include "common/diagnostic_codes.hpp"
 #include "semantics/check.hpp"
 #include "semantics/suggest.hpp"
 
@@ -24,6 +25,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -32,6 +34,7 @@
 
 namespace hatp::sema::detail {
 
+namespace code = diag::code;
 using syntax::BinaryOp;
 using syntax::UnaryOp;
 
@@ -130,26 +133,29 @@ private:
     int agent_role_of_const_[2] = {-1, -1};
     std::vector<std::pair<std::string, int>> agents_;  // name, role (0 robot, 1 human, -1 extra)
     bool have_agents_ = false;
+    std::set<std::string> owned_by_unknown_agent_;  // actions and tasks with an undeclared agent
 
     // ---- diagnostics -------------------------------------------------------------------
-    Diagnostic& report(Severity severity, std::string code, std::string message, Span span) {
+    Diagnostic& report(Severity severity, diag::Code code, std::string message, Span span) {
         if (severity == Severity::error) errors_ = true;
         Diagnostic d;
         d.severity = severity;
-        d.code = std::move(code);
+        d.code = std::string(code.text());
         d.message = std::move(message);
         d.span = span;
         diagnostics_.push_back(std::move(d));
         return diagnostics_.back();
     }
-    Diagnostic& error(std::string code, std::string message, Span span) {
-        return report(Severity::error, std::move(code), std::move(message), span);
+    Diagnostic& error(diag::Code code, std::string message, Span span) {
+        return report(Severity::error, code, std::move(message), span);
     }
     void suggest(Diagnostic& d, std::string_view name, const std::vector<std::string>& candidates) {
         if (auto best = closest_of(name, candidates, suggestion_budget_)) add_suggestion(d, best->name);
     }
+    // "did you mean": a help note whose replacement is the known name in place of the unknown
+    // one (every caller's diagnostic points at the unknown name).
     void add_suggestion(Diagnostic& d, const std::string& name) {
-        d.notes.push_back({"did you mean `" + name + "`?", std::nullopt});
+        d.notes.push_back({"did you mean `" + name + "`?", std::nullopt, NoteKind::help, Replacement{d.span, name}});
     }
     // The candidate sets looked up for every unknown name of the bodies, built once (after the
     // declarations are collected, so they no longer change) and indexed (suggest.hpp).
@@ -198,7 +204,7 @@ private:
         symbol_used_[static_cast<std::size_t>(symbol)] = true;
     }
     void duplicate(const syntax::Name& name, const char* what, std::int32_t first_symbol) {
-        auto& d = error("E0205", std::string("duplicate ") + what + " `" + name.text + "`", name.span);
+        auto& d = error(code::duplicate_declaration, std::string("duplicate ") + what + " `" + name.text + "`", name.span);
         if (first_symbol >= 0)
             d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(first_symbol)].name_span});
     }
@@ -231,6 +237,7 @@ private:
         return a.bases.empty() || b.bases.empty() || subset(a, b) || subset(b, a);
     }
     bool value_in_type(const ir::Type& t, const ir::Type& value_type, ir::Value v) const {
+        if (t.bases.empty()) return true;  // the error type (already reported) admits everything
         if (t.is_bool() || t.is_int()) return subset(value_type, t);
         if (value_type.is_bool() || value_type.is_int()) return false;
         if (v < 0 || static_cast<std::size_t>(v) >= ir_->constants.size()) return false;

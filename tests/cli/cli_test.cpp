@@ -131,7 +131,7 @@ TEST_CASE("usage errors exit 2 with a message on stderr and nothing on stdout") 
         {"plan", file, "--timeout", "-1"},           // negative timeout
         {"plan", file, "--max-nodes", "many"},       // not a number
         {"plan", file, "--max-nodes", "-1"},         // negative: not "no limit", not a huge limit
-        {"sweep", file, "--jobs", "0"},              // no workers
+        {"sweep", file, "--jobs", "1025"},           // more workers than allowed (0 is one per core)
         {"dump", "--stage", "cst", file},            // unknown stage
         {"plan", file, "--problem", "easy", "--no-such-option"},
     };
@@ -204,7 +204,7 @@ TEST_CASE("check: errors exit 1, reported as gnu lines on stderr when it is not 
     const std::string typo = dir.write("typo.hatp", syntax_error_domain);
     const auto syntax = run_hatp({"check", typo});
     CHECK(syntax.exit_code == 1);
-    CHECK(std::regex_search(syntax.err, std::regex(R"(typo\.hatp:2:15: error: .* \[E01\d\d\])")));
+    CHECK(std::regex_search(syntax.err, std::regex(R"(typo\.hatp:2:14: error: .* \[E01\d\d\])")));
 }
 
 TEST_CASE("check: warnings alone exit 0") {

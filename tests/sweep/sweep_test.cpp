@@ -53,9 +53,9 @@ std::shared_ptr<hatp::Domain> load_tiny() {
 }
 
 const hatp::ir::Sweep& sweep_named(const hatp::Domain& domain, const std::string& name) {
-    const int index = domain.impl().sweep_index(name);
+    const int index = hatp::impl_of(domain).sweep_index(name);
     REQUIRE(index >= 0);
-    return domain.impl().ir->sweeps[static_cast<std::size_t>(index)];
+    return hatp::impl_of(domain).ir->sweeps[static_cast<std::size_t>(index)];
 }
 
 hatp::ir::InstanceId instance_named(const hatp::ir::Domain& ir, const std::string& text) {
@@ -87,7 +87,7 @@ TEST_CASE("problem n of a sweep takes the first dimension as its most significan
 
 TEST_CASE("an instantiated problem applies truth, then belief, then first", "[sweep]") {
     const auto domain = load_tiny();
-    const hatp::ir::Domain& ir = *domain->impl().ir;
+    const hatp::ir::Domain& ir = *hatp::impl_of(*domain).ir;
     const hatp::ir::Sweep& sweep = sweep_named(*domain, "mixed");
     const hatp::ir::InstanceId at_r = instance_named(ir, "at(r)");
     const hatp::ir::InstanceId flag = instance_named(ir, "flag");
@@ -115,7 +115,7 @@ TEST_CASE("an instantiated problem applies truth, then belief, then first", "[sw
 
 TEST_CASE("a belief dimension replaces the base problem's override of the same instance", "[sweep]") {
     const auto domain = load_tiny();
-    const hatp::ir::Domain& ir = *domain->impl().ir;
+    const hatp::ir::Domain& ir = *hatp::impl_of(*domain).ir;
     const hatp::ir::Sweep& sweep = sweep_named(*domain, "override");
     const hatp::ir::InstanceId flag = instance_named(ir, "flag");
     for (std::uint64_t n = 0; n < 2; ++n) {
@@ -211,14 +211,19 @@ TEST_CASE("the table shows counts and percentages truncated to two decimals", "[
     CHECK(table.find("omniscient") < table.find("observed"));
 }
 
-TEST_CASE("the TSV has one column per dimension and four per belief model", "[sweep][render]") {
+TEST_CASE("the TSV has one column per dimension and eight per belief model", "[sweep][render]") {
     const std::string tsv = hatp::render_sweep(published_cooking_counts(), hatp::SweepFormat::tsv);
     const sweep_test::Table table = sweep_test::parse_tsv(tsv);
     CHECK(table.header == std::vector<std::string>{"n", "at(robot)", "first", "omniscient", "omniscient_com",
-                                                   "omniscient_human_wait", "omniscient_plans", "observed",
-                                                   "observed_com", "observed_human_wait", "observed_plans"});
+                                                   "omniscient_human_wait", "omniscient_cost",
+                                                   "omniscient_communications", "omniscient_human_waits",
+                                                   "omniscient_failure", "omniscient_plans", "observed",
+                                                   "observed_com", "observed_human_wait", "observed_cost",
+                                                   "observed_communications", "observed_human_waits",
+                                                   "observed_failure", "observed_plans"});
     REQUIRE(table.rows.size() == 512);
-    CHECK(table.rows[1] == std::vector<std::string>{"1", "room", "robot", "S", "0", "0", "R:add_salt()", "S", "1", "1",
+    CHECK(table.rows[1] == std::vector<std::string>{"1", "room", "robot", "S", "0", "0", "0", "0", "0", "-",
+                                                    "R:add_salt()", "S", "1", "1", "0", "0", "0", "-",
                                                     "R:add_salt() H:WAIT / R:COM(stove=off)"});
     CHECK(table.cell(400, "omniscient") == "NA");
     CHECK(table.cell(500, "observed_com") == "0");
@@ -427,7 +432,8 @@ sweep cans of base { vary can_full : true, false; vary watered : true, false; }
     // Beside NA and IDL in the omniscient column.
     CHECK(table.find("IDL          0/1    0.00 %  (of the failures)\n  GOAL") != std::string::npos);
     const std::string tsv = hatp::render_sweep(result, hatp::SweepFormat::tsv);
-    CHECK(tsv.find("3\tfalse\tfalse\tGOAL\t0\t0\tFAIL:GOAL\tGOAL\t0\t0\tFAIL:GOAL\n") != std::string::npos);
+    CHECK(tsv.find("3\tfalse\tfalse\tGOAL\t0\t0\t0\t0\t0\t-\tFAIL:GOAL\tGOAL\t0\t0\t0\t0\t0\t-\tFAIL:GOAL\n") !=
+          std::string::npos);
     const auto json = nlohmann::json::parse(hatp::render_sweep(result, hatp::SweepFormat::json));
     for (const char* model : {"omniscient", "observed"}) {
         CHECK(json["summary"][model]["GOAL"]["count"] == 1);

@@ -1,0 +1,74 @@
+// Which entries of the grammar's error table (grammar/hatp_errors.hpp) the files of
+// tests/diagnostics reach: an entry is reached when its message starts a diagnostic one of them
+// reports. An entry no file reaches is either dead or untested. The entries not reached yet are
+// listed, one rule a line, in tests/diagnostics/unreached_error_entries.txt; the test fails when
+// the list is wrong either way, so a new file that reaches an entry takes it off the list and a
+// new entry comes with a file that reaches it. The goal is an empty list.
+#include <catch2/catch.hpp>
+
+#include <hatp/hatp.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::string read(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// rule name → message, from the lines `error_info< RULE > = { code::NAME, "MESSAGE" };`.
+std::map<std::string, std::string> error_table() {
+    std::map<std::string, std::string> table;
+    std::istringstream lines(read(HATP_SOURCE_DIR "/grammar/hatp_errors.hpp"));
+    std::string line;
+    const std::string opening = "error_info< ";
+    while (std::getline(lines, line)) {
+        const auto at = line.find(opening);
+        const auto quote = line.find(", \"");
+        if (line.rfind("template<>", 0) != 0 || at == std::string::npos || quote == std::string::npos) continue;
+        const auto rule_end = line.find(" >", at);
+        const auto message_end = line.rfind("\" }");
+        if (rule_end == std::string::npos || message_end == std::string::npos || message_end < quote + 3) continue;
+        table[line.substr(at + opening.size(), rule_end - at - opening.size())] =
+            line.substr(quote + 3, message_end - quote - 3);
+    }
+    return table;
+}
+
+} // namespace
+
+TEST_CASE("every entry of the grammar's error table is reached by a file in tests/diagnostics",
+          "[diagnostics][coverage]") {
+    const auto table = error_table();
+    REQUIRE(table.size() > 100);
+    std::vector<std::string> messages;
+    for (const auto& entry : std::filesystem::directory_iterator(HATP_SOURCE_DIR "/tests/diagnostics")) {
+        if (entry.path().extension() != ".hatp") continue;
+        for (const auto& d : hatp::load_string(read(entry.path())).diagnostics) messages.push_back(d.message);
+    }
+    std::vector<std::string> unreached;
+    for (const auto& [rule, message] : table) {
+        const bool reached = std::any_of(messages.begin(), messages.end(),
+                                         [&](const std::string& m) { return m.rfind(message, 0) == 0; });
+        if (!reached) unreached.push_back(rule);
+    }
+    std::vector<std::string> listed;
+    std::istringstream list_file(read(HATP_SOURCE_DIR "/tests/diagnostics/unreached_error_entries.txt"));
+    for (std::string line; std::getline(list_file, line);)
+        if (!line.empty() && line[0] != '#') listed.push_back(line);
+    std::sort(listed.begin(), listed.end());
+    std::string text;
+    for (const auto& u : unreached) text += "  " + u + ": " + table.at(u) + "\n";
+    INFO(unreached.size() << " of " << table.size() << " entries are reached by no file:\n" << text);
+    CHECK(unreached == listed);
+    CHECK(table.size() - unreached.size() >= 39); // what the files reach today, never less
+}
