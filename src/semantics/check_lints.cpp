@@ -276,7 +276,9 @@ void Checker::warn_narration() {
                 writers.push_back(index);
         }
     }
-    const bool robot_moves = !robot_writers[static_cast<std::size_t>(ir_->position_attribute)].empty();
+    // A domain without a position attribute has no co-presence: the robot never moves away.
+    const bool robot_moves = ir_->position_attribute >= 0 &&
+                             !robot_writers[static_cast<std::size_t>(ir_->position_attribute)].empty();
     for (std::size_t index = 0; index < ir_->actions.size(); ++index) {
         const auto& action = ir_->actions[index];
         if (action.agent != ir::robot || action.pre == ir::no_expr) continue;
