@@ -276,9 +276,12 @@ void Checker::warn_narration() {
                 writers.push_back(index);
         }
     }
-    // A domain without a position attribute has no co-presence: the robot never moves away.
-    const bool robot_moves = ir_->position_attribute >= 0 &&
-                             !robot_writers[static_cast<std::size_t>(ir_->position_attribute)].empty();
+    // A domain without a position attribute (an error reported elsewhere, E0405) has no
+    // co-presence: the robot never moves away.
+    const auto position = static_cast<std::size_t>(ir_->position_attribute);
+    const bool robot_moves = ir_->position_attribute >= 0 && position < count &&
+                             ir_->attributes[position].observability == ir::Observability::position &&
+                             !robot_writers[position].empty();
     for (std::size_t index = 0; index < ir_->actions.size(); ++index) {
         const auto& action = ir_->actions[index];
         if (action.agent != ir::robot || action.pre == ir::no_expr) continue;
