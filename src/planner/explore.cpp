@@ -2,8 +2,8 @@
 //
 // The planner proper evaluates the whole joint tree from the problem's root in one depth-first
 // pass. The stepper instead stands at one state at a time: it needs that state's alternatives as
-// the planner generates them (`expand`), and what the policy does there (the chain `search_from`
-// leaves in `result_`). Both come from the same functions the planner uses, so what the stepper
+// the planner generates them (`Successors::expand`), and what the policy does there (the chain `search_from`
+// leaves in its StateInfo). Both come from the same functions the planner uses, so what the stepper
 // shows is the plan, not a re-implementation of it. Searching from a new state reuses every state
 // already evaluated as path-independent (`Status::shared`), so stepping costs little after the
 // first search.
@@ -19,14 +19,16 @@ using ir::Value;
 std::uint32_t Search::explore_root(std::optional<Failure>& error) {
     // The root state: the problem's truth and belief after the initial situation assessment.
     // `run` starts from it too.
-    std::vector<Value> truth = problem_.truth;
-    truth.resize(domain_.instances.size(), 0);
+    const ir::Problem& problem = ctx_.problem;
+    StateSpace& space = ctx_.space;
+    std::vector<Value> truth = problem.truth;
+    truth.resize(ctx_.domain.instances.size(), 0);
     std::vector<Value> belief = truth;
-    for (const auto& [instance, value] : problem_.human_belief) belief[static_cast<std::size_t>(instance)] = value;
+    for (const auto& [instance, value] : problem.human_belief) belief[static_cast<std::size_t>(instance)] = value;
     error.reset();
-    if (observed_) {
+    if (ctx_.observed) {
         try {
-            situation_assessment(truth, belief);
+            beliefs_.situation_assessment(truth, belief);
         } catch (const RuntimeError& e) {
             error = Failure{FailureKind::error, "", e.message};
         } catch (const LimitReached& e) {
@@ -35,39 +37,39 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
     }
     Key key{};
     for (int agent : {ir::robot, ir::human}) {
-        std::uint32_t list = empty_list_;
-        const auto& agenda = problem_.agenda[agent];
+        ListId list = space.empty_list();
+        const auto& agenda = problem.agenda[agent];
         for (std::size_t k = agenda.size(); k-- > 0;)
-            list = cons(intern_call(agenda[k].is_action, agenda[k].target, agenda[k].args.data(), agenda[k].args.size()),
-                        list);
+            list = space.cons(
+                space.intern_call(agenda[k].is_action, agenda[k].target, agenda[k].args.data(), agenda[k].args.size()), list);
         key.agenda[agent] = list;
     }
     // X2: every trigger starts armed and is checked once before the first step (after the
     // initial situation assessment).
-    std::vector<Value> armed(domain_.triggers.size(), 1);
-    if (!error && !domain_.triggers.empty()) {
+    std::vector<Value> armed(ctx_.domain.triggers.size(), 1);
+    if (!error && !ctx_.domain.triggers.empty()) {
         try {
-            check_triggers(truth, belief, armed, key.agenda);
+            successors_.check_triggers(truth, belief, armed, key.agenda);
         } catch (const RuntimeError& e) {
             error = Failure{FailureKind::error, "", "checking the triggers before the first step: " + e.message};
         } catch (const LimitReached& e) {
             error = Failure{FailureKind::limit, "", e.message};
         }
     }
-    key.armed = intern_vector(armed);
-    key.truth = intern_vector(truth);
-    key.belief = intern_vector(belief);
-    key.turn = problem_.first;
+    key.armed = space.intern_vector(armed);
+    key.truth = space.intern_vector(truth);
+    key.belief = space.intern_vector(belief);
+    key.turn = problem.first;
     root_key_2023_ = key;
-    return intern_state(key);
+    return intern_state(key).value;
 }
 
 std::uint32_t Search::explore_replace(std::uint32_t state, const std::vector<Value>& truth,
                                       std::vector<Value> belief, bool assess, std::optional<Failure>& error) {
     error.reset();
-    if (assess && observed_) {
+    if (assess && ctx_.observed) {
         try {
-            situation_assessment(truth, belief);
+            beliefs_.situation_assessment(truth, belief);
         } catch (const RuntimeError& e) {
             error = Failure{FailureKind::error, "", e.message};
             return state;
@@ -76,39 +78,40 @@ std::uint32_t Search::explore_replace(std::uint32_t state, const std::vector<Val
             return state;
         }
     }
-    Key key = decode(state);
-    key.truth = intern_vector(truth);
-    key.belief = intern_vector(belief);
-    return intern_state(key);
+    Key key = decode(StateId{state});
+    key.truth = ctx_.space.intern_vector(truth);
+    key.belief = ctx_.space.intern_vector(belief);
+    return intern_state(key).value;
 }
 
 std::uint32_t Search::explore_import(const Search& other, std::uint32_t state) {
-    const Key theirs = other.decode(state);
+    const StateSpace& their_space = other.ctx_.space;
+    StateSpace& space = ctx_.space;
+    const Key theirs = their_space.decode(StateId{state});
     Key key = theirs;
     std::vector<Value> values;
-    other.load_vector(theirs.truth, values);
-    key.truth = intern_vector(values);
-    other.load_vector(theirs.belief, values);
-    key.belief = intern_vector(values);
-    other.load_vector(theirs.armed, values);
-    key.armed = intern_vector(values);
+    their_space.load_vector(theirs.truth, values);
+    key.truth = space.intern_vector(values);
+    their_space.load_vector(theirs.belief, values);
+    key.belief = space.intern_vector(values);
+    their_space.load_vector(theirs.armed, values);
+    key.armed = space.intern_vector(values);
     for (int agent : {ir::robot, ir::human}) {
-        std::vector<std::uint32_t> calls;
-        for (std::uint32_t list = theirs.agenda[agent]; list != other.empty_list_; list = other.tail(list)) {
-            const auto call = other.calls_.get(other.head(list));
-            calls.push_back(calls_.intern(call.data(), call.size()));
-        }
-        std::uint32_t list = empty_list_;
-        for (std::size_t k = calls.size(); k-- > 0;) list = cons(calls[k], list);
+        std::vector<CallId> calls;
+        for (ListId list = theirs.agenda[agent]; list != their_space.empty_list(); list = their_space.tail(list))
+            calls.push_back(space.intern_call(their_space.call(their_space.head(list))));
+        ListId list = space.empty_list();
+        for (std::size_t k = calls.size(); k-- > 0;) list = space.cons(calls[k], list);
         key.agenda[agent] = list;
     }
-    return intern_state(key);
+    return intern_state(key).value;
 }
 
 std::vector<std::string> Search::explore_agenda(std::uint32_t state, int agent) const {
     std::vector<std::string> calls;
-    for (std::uint32_t list = decode(state).agenda[agent]; list != empty_list_; list = tail(list))
-        calls.push_back(call_text(head(list)));
+    const StateSpace& space = ctx_.space;
+    for (ListId list = decode(StateId{state}).agenda[agent]; list != space.empty_list(); list = space.tail(list))
+        calls.push_back(space.call_text(space.head(list)));
     return calls;
 }
 
@@ -116,65 +119,62 @@ Search::ExploreAlternative Search::explore_alternative(const Edge& edge, std::ve
                                                        std::uint32_t truth_before, std::uint32_t belief_before) const {
     ExploreAlternative alternative;
     alternative.steps = std::move(steps_before);
-    alternative.methods = trail_names(edge.methods);
+    alternative.methods = refiner_.trail_names(edge.methods);
     alternative.weight = edge.weight;
-    for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(edge.steps[s]));
+    for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(ctx_, edge.steps[s]));
     alternative.truth = edge.step_count ? edge.steps[edge.step_count - 1].truth : truth_before;
     alternative.belief = edge.step_count ? edge.steps[edge.step_count - 1].belief : belief_before;
     switch (edge.outcome) {
     case Outcome::child:
         alternative.end = ExploreAlternative::End::state;
-        alternative.state = edge.target;
+        alternative.state = edge.child.value;
         break;
     case Outcome::success: alternative.end = ExploreAlternative::End::success; break;
-    case Outcome::failure: {
+    case Outcome::failure:
         alternative.end = ExploreAlternative::End::failure;
-        const FailureRec& f = failures_[edge.target];
-        alternative.failure = Failure{f.kind, f.step, f.message};
+        alternative.failure = ctx_.failures[edge.failure];
         break;
-    }
     }
     return alternative;
 }
 
-bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying) {
-    if (options_.semantics == Semantics::v2023) return explore_turn_2023(state, out, error, delaying);
+bool Search::explore_turn(std::uint32_t state_value, ExploreTurn& out, std::string& error, bool delaying) {
+    const StateId state{state_value};
+    if (ctx_.options.semantics == Semantics::v2023) return explore_turn_2023(state, out, error, delaying);
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
     out.truth = key.truth;
     out.belief = key.belief;
     // Every limit counts from this request, not from the stepper's creation.
-    started_ = std::chrono::steady_clock::now();
-    nodes_ = 0;
-    work_ = 0;
-    eval_.reset_steps();
-    const std::size_t edges_before = edge_stack_.size();
+    ctx_.limits.restart();
+    ctx_.eval.reset_steps();
+    std::vector<Edge>& edge_stack = successors_.edges();
+    const std::size_t edges_before = edge_stack.size();
     try {
-        if (status_[state] != Status::shared) search_from(state);
+        grow_info();
+        if (info(state).status != Status::shared) search_from(state);
         Expansion expansion;
-        expand(state, expansion);
-        const std::vector<Edge> edges(edge_stack_.begin() + expansion.edges_begin,
-                                      edge_stack_.begin() + expansion.edges_end);
-        edge_stack_.resize(edges_before);
+        successors_.expand(key, expansion);
+        grow_info();
+        const std::vector<Edge> edges(edge_stack.begin() + expansion.edges_begin,
+                                      edge_stack.begin() + expansion.edges_end);
+        edge_stack.resize(edges_before);
 
-        std::uint32_t link = result_[state];
-        out.solved = links_[link].solved;
-        out.value = links_[link].value.to_double();
-        if (links_[link].first_failure >= 0) {
-            const FailureRec& f = failures_[static_cast<std::size_t>(links_[link].first_failure)];
-            out.first_failure = Failure{f.kind, f.step, f.message};
-        }
+        std::uint32_t link = info(state).result;
+        out.solved = results_.link(link).solved;
+        out.value = results_.link(link).value.to_double();
+        if (results_.link(link).first_failure >= 0)
+            out.first_failure = ctx_.failures[static_cast<std::size_t>(results_.link(link).first_failure)];
         if (expansion.pre_failure >= 0) {
-            const FailureRec& f = failures_[static_cast<std::size_t>(expansion.pre_failure)];
-            out.failure = Failure{f.kind, f.step, f.message};
+            out.failure = ctx_.failures[static_cast<std::size_t>(expansion.pre_failure)];
             return true;
         }
         if (expansion.has_pre_step) {
-            out.communication = make_step(expansion.pre_step);
+            out.communication = make_step(ctx_, expansion.pre_step);
             out.truth = expansion.pre_step.truth;
             out.belief = expansion.pre_step.belief;
-            link = links_[link].next;  // the chain starts with the communication
+            link = results_.link(link).next;  // the chain starts with the communication
         }
         if (edges.empty()) {
             out.failure = Failure{FailureKind::error, "", "no alternative to refine"};
@@ -184,9 +184,9 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
         std::vector<std::uint32_t> heads;
         if (edges.size() == 1) {
             heads.push_back(link);
-            out.selected = links_[link].solved ? 0 : -1;
+            out.selected = results_.link(link).solved ? 0 : -1;
         } else {
-            const ChoiceRec& choice = choices_[links_[link].ref];
+            const ChoiceRec& choice = results_.choice(results_.link(link).ref);
             heads = choice.heads;
             out.selected = choice.selected;
         }
@@ -194,8 +194,8 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
             const Edge& edge = edges[k];
             ExploreAlternative alternative = explore_alternative(edge, {}, out.truth, out.belief);
             if (k < heads.size()) {
-                alternative.solved = links_[heads[k]].solved;
-                alternative.value = links_[heads[k]].value.to_double();
+                alternative.solved = results_.link(heads[k]).solved;
+                alternative.value = results_.link(heads[k]).value.to_double();
             }
             out.alternatives.push_back(std::move(alternative));
         }
@@ -214,9 +214,9 @@ bool Search::explore_turn(std::uint32_t state, ExploreTurn& out, std::string& er
 
 void Search::abandon_turn(std::size_t edges_before) {
     // The states that were on the depth-first path are unevaluated again.
-    for (const Frame& frame : frames_) status_[frame.state] = Status::fresh;
+    for (const Frame& frame : frames_) info(frame.state).status = Status::fresh;
     frames_.clear();
-    edge_stack_.resize(edges_before);
+    successors_.edges().resize(edges_before);
     head_stack_.clear();
 }
 
@@ -234,27 +234,28 @@ Policy limit_policy(const std::string& message) {
 
 } // namespace
 
-Policy Search::explore_policy(std::uint32_t state, bool delaying) {
+Policy Search::explore_policy(std::uint32_t state_value, bool delaying) {
+    const StateId state{state_value};
     ExploreTurn turn;
     std::string error;
-    if (!explore_turn(state, turn, error, delaying)) return limit_policy(error);
+    if (!explore_turn(state.value, turn, error, delaying)) return limit_policy(error);
     Policy policy;
     try {
-        if (options_.semantics == Semantics::v2023) {
-            policy = build_policy(root_turn_2023_.link, state);
-            summarise_2023(policy);
+        if (ctx_.options.semantics == Semantics::v2023) {
+            policy = results_.build_policy(root_turn_2023_.link, decode(state));
+            PolicyBuilder::summarise_2023(policy);
         } else {
-            policy = build_policy(result_[state], state);
+            policy = results_.build_policy(info(state).result, decode(state));
         }
     } catch (const LimitReached& limit) {
         return limit_policy(limit.message);
     } catch (const std::bad_alloc&) {
         return limit_policy(out_of_memory_message("building the policy"));
     }
-    policy.stats.nodes = nodes_;
-    policy.stats.states = states_.size();
+    policy.stats.nodes = ctx_.limits.nodes();
+    policy.stats.states = ctx_.space.state_count();
     policy.stats.millis =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ctx_.limits.started()).count();
     return policy;
 }
 

@@ -40,12 +40,12 @@ public:
         const std::vector<std::uint8_t>* known;      // per method: fails, holds or dynamic
     };
 
-    // The methods of `call` (of task `task`) to try in stored vector `vector`, whose values are
-    // `state`; `evaluate(m)` evaluates method m's guard (it may throw). Not applicable (methods
+    // The methods of `call` (of task `task`) to try in stored vector `vector`; `evaluate(m)`
+    // evaluates method m's guard in that vector's values (it may throw). Not applicable (methods
     // null): the task has too few methods.
     template <class Evaluate>
-    Selection select(std::uint32_t call, std::int32_t task, std::uint32_t vector, const std::vector<ir::Value>& state,
-                     const VectorStore& vectors, Evaluate&& evaluate) {
+    Selection select(std::uint32_t call, std::int32_t task, std::uint32_t vector, const VectorStore& vectors,
+                     Evaluate&& evaluate) {
         const auto& methods = domain_.tasks[static_cast<std::size_t>(task)].methods;
         if (methods.size() < min_methods) return {nullptr, nullptr};
         const TaskReads& reads = reads_of(task);
@@ -86,7 +86,6 @@ public:
             throw;
         }
         entry.vector = vector;
-        (void)state;
         return {&entry.methods, &entry.known};
     }
 

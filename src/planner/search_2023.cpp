@@ -12,10 +12,10 @@
 // The cost is a tree as large as the number of branches, which the node, time and memory limits
 // bound as in 2022.
 //
-// The tree reuses the 2022 machinery: the human's turn (`human_turn`, §5, unchanged), taking an
-// alternative (`take_*_alternative`), the chains of links and `build_policy`. What is new: the
-// robot's turn (`robot_turn_2023`), the path of `Frame2023`s with each turn's communications and
-// DELAY alternatives, and the metrics kept per head and per terminal link (`terminal_extra_`).
+// The tree reuses the 2022 machinery: the human's turn (`Successors::human_turn`, §5,
+// unchanged), taking an alternative, the chains of links and `PolicyBuilder::build_policy`. What
+// is new: the robot's turn (`Successors::robot_turn_2023`), the path of `Frame2023`s with each turn's communications
+// and DELAY alternatives, and the metrics kept per head and per terminal link (TerminalExtra).
 #include "common/errors.hpp"
 #include "planner/planner.hpp"
 #include "planner/search.hpp"
@@ -30,8 +30,8 @@ using ir::Value;
 
 namespace {
 
-std::uint64_t path_key(std::uint32_t state, bool delaying) {
-    return (static_cast<std::uint64_t>(state) << 1) | (delaying ? 1U : 0U);
+std::uint64_t path_key(StateId state, bool delaying) {
+    return (static_cast<std::uint64_t>(state.value) << 1) | (delaying ? 1U : 0U);
 }
 
 // §9.3.3: `a` dominates `b` on (com, human_wait): no worse in both, better in one.
@@ -63,86 +63,31 @@ std::string invalid_options(const PlanOptions& options) {
     return {};
 }
 
-std::string Search::invalid_2023_options() const { return invalid_options(options_); }
-
 std::size_t Search::bytes_2023() const {
     return frames_2023_.capacity() * sizeof(Frame2023) + pre_stack_.capacity() * sizeof(StepRec) +
            heads_2023_.capacity() * sizeof(Head2023) + on_path_2023_.size() * 4 * sizeof(std::uint64_t) +
-           request_log_.capacity() * sizeof(std::uint32_t) + terminal_extra_.capacity() * sizeof(TerminalExtra);
+           request_log_.capacity() * sizeof(std::uint32_t) + results_.extra_bytes();
 }
 
 std::uint32_t Search::terminal_2023(Link::Kind kind, std::uint32_t ref, bool solved, const Metrics& metrics,
                                     bool diverges) {
-    const std::uint32_t link = terminal_link(kind, ref, solved);
-    if (terminal_extra_.size() <= link) terminal_extra_.resize(link + 1);
-    terminal_extra_[link] = TerminalExtra{true, diverges, metrics};
+    const std::uint32_t link = results_.terminal_link(kind, ref, solved);
+    results_.set_extra(link, PolicyBuilder::TerminalExtra{true, diverges, metrics});
     return link;
-}
-
-// §9.1: the robot refines in the truth; while the action of some alternative has effects that
-// differ in the human's belief, the first such alternative's smallest communication is made, as
-// a step shared by every alternative of the turn (the frame's communications). The truth, and
-// with it the robot's refinement, does not change with a communication, so "starting the turn
-// again" re-checks the same alternatives against the aligned belief.
-void Search::robot_turn_2023(const Key& key, Frame2023& frame) {
-    load_vector(key.truth, truth_);
-    load_vector(key.belief, belief_);
-    Key current = key;
-    frame.turn_key = key;
-    try {
-        refine(ir::robot, truth_, key.agenda[ir::robot], key.agenda[ir::human] == empty_list_, alts_believed_);
-        if (observed_ && options_.communicate) {
-            for (;;) {
-                std::int64_t differing = -1;
-                for (const Alt& alt : alts_believed_)
-                    if (alt.kind == AltKind::action && effects_differ(head(alt.list), truth_, belief_)) {
-                        differing = head(alt.list);
-                        break;
-                    }
-                if (differing < 0) break;
-                const auto call = static_cast<std::uint32_t>(differing);
-                const bool found = action_alignment(call, truth_, belief_, chosen_);
-                if (!found) {
-                    failures_.push_back(FailureRec{FailureKind::unresolved, step_text(ir::robot, call),
-                                                   "the effects of `" + call_text(call) +
-                                                       "` differ in the human's belief, and no communication can "
-                                                       "align them: " + unresolved_reason(truth_, belief_)});
-                    frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
-                    return;
-                }
-                pre_stack_.push_back(communication(chosen_, truth_, belief_));
-                current.belief = pre_stack_.back().belief;
-                current.inactive[ir::robot] = 0;  // a communication is a robot step that is neither WAIT nor IDLE
-            }
-        }
-    } catch (const RuntimeError& e) {
-        failures_.push_back(FailureRec{FailureKind::error, "R", e.message});
-        frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
-        return;
-    } catch (const ActionError& e) {
-        // X8.8: an error while comparing an action's effects is that action's (its step is named).
-        failures_.push_back(FailureRec{FailureKind::error, step_text(ir::robot, e.call), e.message});
-        frame.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
-        return;
-    }
-    frame.turn_key = current;
-    // No alternative's effects differ any more: taking one never communicates.
-    edge_stack_.resize(frame.edges_begin + alts_believed_.size());
-    for (std::size_t k = 0; k < alts_believed_.size(); ++k)
-        take_robot_alternative(current, alts_believed_[k], edge_stack_[frame.edges_begin + k]);
 }
 
 // Expands a turn and puts it on the path; false when it is a delaying robot turn with nothing
 // left for the human to do (D4: the DELAY alternative is abandoned), in which case nothing was
 // pushed.
-bool Search::push_2023(std::uint32_t state, bool delaying, const Counts& counts) {
+bool Search::push_2023(StateId state, bool delaying, const Counts& counts) {
     const Key key = decode(state);
     if (delaying) {
-        load_vector(key.truth, truth_);
-        if (copresent(truth_)) delaying = false;  // D4
+        ctx_.space.load_vector(key.truth, delaying_truth_);
+        if (beliefs_.copresent(delaying_truth_)) delaying = false;  // D4
     }
-    if (delaying && key.turn == ir::robot && key.agenda[ir::human] == empty_list_) return false;
-    count_node();
+    if (delaying && key.turn == ir::robot && key.agenda[ir::human] == ctx_.space.empty_list()) return false;
+    ctx_.limits.count_node();
+    std::vector<Edge>& edge_stack = successors_.edges();
 
     Frame2023 frame;
     frame.state = state;
@@ -150,7 +95,7 @@ bool Search::push_2023(std::uint32_t state, bool delaying, const Counts& counts)
     frame.key = key;
     frame.turn_key = key;
     frame.pre_begin = static_cast<std::uint32_t>(pre_stack_.size());
-    frame.edges_begin = static_cast<std::uint32_t>(edge_stack_.size());
+    frame.edges_begin = static_cast<std::uint32_t>(edge_stack.size());
     frame.heads_begin = static_cast<std::uint32_t>(heads_2023_.size());
     if (delaying && key.turn == ir::robot) {
         // D4: another DELAY, then the human's turn, still delaying.
@@ -158,7 +103,7 @@ bool Search::push_2023(std::uint32_t state, bool delaying, const Counts& counts)
         StepRec& step = edge.steps[0];
         step.agent = ir::robot;
         step.kind = StepKind::delay;
-        step.cost = domain_.delay_cost;
+        step.cost = ctx_.domain.delay_cost;
         step.truth = key.truth;
         step.belief = key.belief;
         edge.step_count = 1;
@@ -166,12 +111,12 @@ bool Search::push_2023(std::uint32_t state, bool delaying, const Counts& counts)
         next.turn = ir::human;
         next.inactive[ir::robot] = 0;  // a DELAY is neither WAIT nor IDLE (§9.4 D3)
         edge.outcome = Outcome::child;
-        edge.target = intern_state(next);
-        edge_stack_.push_back(edge);
+        edge.child = intern_state(next);
+        edge_stack.push_back(edge);
     } else if (key.turn == ir::human) {
         Expansion expansion;
         expansion.edges_begin = expansion.edges_end = frame.edges_begin;
-        human_turn(key, expansion);
+        successors_.human_turn(key, expansion);
         if (expansion.pre_failure >= 0) {
             frame.pre_failure = expansion.pre_failure;
         } else if (expansion.has_pre_step) {
@@ -180,16 +125,16 @@ bool Search::push_2023(std::uint32_t state, bool delaying, const Counts& counts)
             frame.turn_key.inactive[ir::robot] = 0;
         }
     } else {
-        robot_turn_2023(key, frame);
+        successors_.robot_turn_2023(key, pre_stack_, frame.turn_key, frame.pre_failure, frame.edges_begin);
     }
     frame.pre_end = static_cast<std::uint32_t>(pre_stack_.size());
-    frame.edges_end = static_cast<std::uint32_t>(edge_stack_.size());
+    frame.edges_end = static_cast<std::uint32_t>(edge_stack.size());
     frame.children_delaying = delaying && frame.edges_end - frame.edges_begin == 1;  // D5
     frame.after_pre = counts;
     for (auto p = frame.pre_begin; p < frame.pre_end; ++p) frame.after_pre.add(pre_stack_[p]);
     frames_2023_.push_back(std::move(frame));
     on_path_2023_.insert(path_key(state, delaying));
-    if (options_.delay) request_delay_2023();
+    if (ctx_.options.delay) request_delay_2023();
     return true;
 }
 
@@ -200,21 +145,22 @@ void Search::request_delay_2023() {
     if (turn.pre_end == turn.pre_begin) return;
     const StepRec& last = pre_stack_[turn.pre_end - 1];
     if (last.payload_end - last.payload_begin != 1) return;
-    const auto instance = static_cast<std::size_t>(payloads_[last.payload_begin].first);
-    const auto& attribute = domain_.attributes[static_cast<std::size_t>(domain_.instances[instance].attribute)];
+    const auto instance = static_cast<std::size_t>(ctx_.payloads[last.payload_begin].first);
+    const auto& attribute = ctx_.domain.attributes[static_cast<std::size_t>(ctx_.domain.instances[instance].attribute)];
     if (attribute.observability != ir::Observability::inferable) return;
     // The pair (B[i], W[i]) just before that communication.
     const bool first = turn.pre_end - 1 == turn.pre_begin;
     const std::uint32_t before_truth = first ? turn.key.truth : pre_stack_[turn.pre_end - 2].truth;
     const std::uint32_t before_belief = first ? turn.key.belief : pre_stack_[turn.pre_end - 2].belief;
-    const Value believed = vectors_.get(before_belief)[instance];
-    const Value true_value = vectors_.get(before_truth)[instance];
+    const VectorStore& vectors = ctx_.space.vectors();
+    const Value believed = vectors.get(before_belief)[instance];
+    const Value true_value = vectors.get(before_truth)[instance];
     if (believed == true_value) return;
-    if (vectors_.get(root_key_2023_.belief)[instance] == believed &&
-        vectors_.get(root_key_2023_.truth)[instance] == true_value)
+    if (vectors.get(root_key_2023_.belief)[instance] == believed &&
+        vectors.get(root_key_2023_.truth)[instance] == true_value)
         return;
     auto pair_holds = [&](std::uint32_t truth, std::uint32_t belief) {
-        return vectors_.get(belief)[instance] == believed && vectors_.get(truth)[instance] == true_value;
+        return vectors.get(belief)[instance] == believed && vectors.get(truth)[instance] == true_value;
     };
     // D2: walk back along the branch, turn by turn: each turn's communications, then the step of
     // the alternative it is following (none for the top turn, whose last communication we start
@@ -228,7 +174,7 @@ void Search::request_delay_2023() {
         const std::size_t own = frame.edges_end - frame.edges_begin;
         const Edge* edge = nullptr;
         if (f != top) {
-            edge = frame.next < own ? &edge_stack_[frame.edges_begin + frame.next] : &frame.delay_edges[frame.next - own];
+            edge = frame.next < own ? &successors_.edges()[frame.edges_begin + frame.next] : &frame.delay_edges[frame.next - own];
             for (std::size_t k = 0; k < edge->step_count; ++k) steps.push_back(&edge->steps[k]);
         }
         for (std::size_t k = steps.size(); k-- > 0;) {
@@ -247,9 +193,9 @@ void Search::request_delay_2023() {
                 return;  // D3: one DELAY alternative per alternative
             // D3: from the state before the action (after the turn's communications), the human's
             // agenda after it, the robot's agenda after it with the action put back in front.
-            const Key after = decode(edge->target);
+            const Key after = decode(edge->child);
             Key next = target.turn_key;
-            next.agenda[ir::robot] = cons(created.call, after.agenda[ir::robot]);
+            next.agenda[ir::robot] = ctx_.space.cons(created.call, after.agenda[ir::robot]);
             next.agenda[ir::human] = after.agenda[ir::human];
             next.turn = ir::human;
             next.inactive[ir::robot] = 0;
@@ -257,12 +203,12 @@ void Search::request_delay_2023() {
             StepRec& step = delay.steps[0];
             step.agent = ir::robot;
             step.kind = StepKind::delay;
-            step.cost = domain_.delay_cost;
+            step.cost = ctx_.domain.delay_cost;
             step.truth = target.turn_key.truth;
             step.belief = target.turn_key.belief;
             delay.step_count = 1;
             delay.outcome = Outcome::child;
-            delay.target = intern_state(next);
+            delay.child = intern_state(next);
             target.delay_edges.push_back(delay);
             target.delay_for.push_back(alternative);
             target.delay_abandoned.push_back(0);
@@ -288,19 +234,18 @@ void Search::abandon_delay_2023() {
         // The search started inside a delaying branch (the stepper's) and the DELAY alternative
         // that branch belongs to is above it: end this alternative in a failure that says so.
         Frame2023& top = frames_2023_.back();
-        failures_.push_back(FailureRec{FailureKind::error, "R:DELAY", "the DELAY alternative is abandoned here"});
-        const std::uint32_t leaf = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1),
-                                                 false, top.after_pre.metrics(), false);
+        const std::uint32_t failure = ctx_.add_failure(FailureKind::error, "R:DELAY", "the DELAY alternative is abandoned here");
+        const std::uint32_t leaf = terminal_2023(Link::Kind::failure, failure, false, top.after_pre.metrics(), false);
         const std::size_t own = top.edges_end - top.edges_begin;
-        const Edge& edge = top.next < own ? edge_stack_[top.edges_begin + top.next] : top.delay_edges[top.next - own];
-        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, top.after_pre.metrics(), edge.weight, edge.methods});
+        const Edge& edge = top.next < own ? successors_.edges()[top.edges_begin + top.next] : top.delay_edges[top.next - own];
+        heads_2023_.push_back(Head2023{results_.edge_chain(edge, leaf), true, top.after_pre.metrics(), edge.weight, edge.methods});
         ++top.next;
         return;
     }
     while (frames_2023_.size() > owner + 1) {
         const Frame2023& frame = frames_2023_.back();
         on_path_2023_.erase(path_key(frame.state, frame.delaying));
-        edge_stack_.resize(frame.edges_begin);
+        successors_.edges().resize(frame.edges_begin);
         pre_stack_.resize(frame.pre_begin);
         heads_2023_.resize(frame.heads_begin);
         frames_2023_.pop_back();
@@ -329,9 +274,8 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
         head_link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(frame.pre_failure), false, metrics,
                                   false);
     } else if (count == 0) {
-        failures_.push_back(FailureRec{FailureKind::error, "", "no alternative to refine"});
-        head_link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false,
-                                  metrics, false);
+        head_link = terminal_2023(Link::Kind::failure, ctx_.add_failure(FailureKind::error, "", "no alternative to refine"),
+                                  false, metrics, false);
     } else if (count == 1) {
         head_link = heads[0].link;
         metrics = heads[0].metrics;
@@ -354,13 +298,13 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
             std::int32_t best = -1, fallback = 0;
             for (std::size_t k = 0; k < count; ++k) {
                 if (k > 0 && dominates(heads[k].metrics, heads[fallback].metrics)) fallback = static_cast<std::int32_t>(k);
-                if (!links_[heads[k].link].solved) continue;
+                if (!results_.link(heads[k].link).solved) continue;
                 if (best < 0 || dominates(heads[k].metrics, heads[best].metrics)) best = static_cast<std::int32_t>(k);
             }
             choice.selected = best;
             const std::size_t pick = static_cast<std::size_t>(best >= 0 ? best : fallback);
             link.solved = best >= 0;
-            link.value = links_[heads[pick].link].value;
+            link.value = results_.link(heads[pick].link).value;
             metrics = heads[pick].metrics;
         } else {
             // §9.3.2: means in child order, in binary64. X5: at the human's turn, weighted by the
@@ -374,42 +318,38 @@ std::pair<std::uint32_t, Metrics> Search::finish_frame_2023(Frame2023& frame) {
             for (std::size_t k = 0; k < count; ++k) {
                 const std::int64_t w = weighted ? heads[k].weight : 1;
                 const auto wd = static_cast<double>(w);
-                value += links_[heads[k].link].value * w;
+                value += results_.link(heads[k].link).value * w;
                 if (__builtin_add_overflow(total, w, &total)) throw RationalOverflow{};
                 if (weighted) choice.weights.push_back(w);
                 sum.com += wd * heads[k].metrics.com;
                 sum.human_wait += wd * heads[k].metrics.human_wait;
                 sum.length += wd * heads[k].metrics.length;
                 sum.delay += wd * heads[k].metrics.delay;
-                link.solved = link.solved && links_[heads[k].link].solved;
+                link.solved = link.solved && results_.link(heads[k].link).solved;
             }
             const auto n = static_cast<double>(total);
             link.value = value.divided_by(total);
             metrics = Metrics{sum.com / n, sum.human_wait / n, sum.length / n, sum.delay / n};
         }
-        if (!link.solved) link.first_failure = choice_first_failure(heads, count);  // as in 2022
-        choices_.push_back(std::move(choice));
-        link.ref = static_cast<std::uint32_t>(choices_.size() - 1);
-        links_.push_back(link);
-        head_link = static_cast<std::uint32_t>(links_.size() - 1);
-        if (terminal_extra_.size() <= head_link) terminal_extra_.resize(head_link + 1);
-        terminal_extra_[head_link] = TerminalExtra{true, false, metrics};
+        if (!link.solved) link.first_failure = results_.choice_first_failure(heads, count);  // as in 2022
+        head_link = results_.choice_link(std::move(choice), link);
+        results_.set_extra(head_link, PolicyBuilder::TerminalExtra{true, false, metrics});
     }
-    for (auto p = frame.pre_end; p-- > frame.pre_begin;) head_link = step_link(pre_stack_[p], head_link);
+    for (auto p = frame.pre_end; p-- > frame.pre_begin;) head_link = results_.step_link(pre_stack_[p], head_link);
     return {head_link, metrics};
 }
 
-std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
-    const std::size_t edges_base = edge_stack_.size();
+std::uint32_t Search::search_2023(StateId root, bool delaying) {
+    std::vector<Edge>& edge_stack = successors_.edges();
+    const std::size_t edges_base = edge_stack.size();
     try {
         if (!push_2023(root, delaying, Counts{})) {
             // Only the stepper starts a search inside a delaying branch, and only inside a DELAY
             // alternative that was not abandoned; should it be, say so rather than plan nothing.
-            failures_.push_back(FailureRec{FailureKind::error, "R:DELAY", "the DELAY alternative is abandoned here"});
+            const std::uint32_t failure = ctx_.add_failure(FailureKind::error, "R:DELAY", "the DELAY alternative is abandoned here");
             root_turn_2023_ = RootTurn2023{};
-            root_turn_2023_.pre_failure = static_cast<std::int32_t>(failures_.size() - 1);
-            root_turn_2023_.link = terminal_2023(Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1),
-                                                 false, Metrics{}, false);
+            root_turn_2023_.pre_failure = static_cast<std::int32_t>(failure);
+            root_turn_2023_.link = terminal_2023(Link::Kind::failure, failure, false, Metrics{}, false);
             return root_turn_2023_.link;
         }
         std::uint32_t finished = 0;
@@ -421,20 +361,19 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                 const bool is_delay = frame.next >= own;
                 if (is_delay) frame.log_mark = request_log_.size();
                 // A copy: pushing the child may move the frames and the edge stack.
-                const Edge edge = is_delay ? frame.delay_edges[frame.next - own] : edge_stack_[frame.edges_begin + frame.next];
+                const Edge edge = is_delay ? frame.delay_edges[frame.next - own] : edge_stack[frame.edges_begin + frame.next];
                 Counts counts = frame.after_pre;
                 for (std::size_t k = 0; k < edge.step_count; ++k) counts.add(edge.steps[k]);
                 if (edge.outcome == Outcome::child) {
                     const bool child_delaying = is_delay || frame.children_delaying;
-                    if (on_path_2023_.count(path_key(edge.target, child_delaying)) != 0) {
-                        failures_.push_back(
-                            FailureRec{FailureKind::loop, edge.step_count ? make_step(edge.steps[edge.step_count - 1]).text() : "",
-                                       "the branch comes back to a state already on its path"});
-                        const std::uint32_t leaf = terminal_2023(
-                            Link::Kind::failure, static_cast<std::uint32_t>(failures_.size() - 1), false, counts.metrics(), false);
-                        heads_2023_.push_back(Head2023{edge_chain(edge, leaf), true, counts.metrics(), edge.weight, edge.methods});
+                    if (on_path_2023_.count(path_key(edge.child, child_delaying)) != 0) {
+                        const std::uint32_t failure = ctx_.add_failure(
+                            FailureKind::loop, edge.step_count ? make_step(ctx_, edge.steps[edge.step_count - 1]).text() : "",
+                            "the branch comes back to a state already on its path");
+                        const std::uint32_t leaf = terminal_2023(Link::Kind::failure, failure, false, counts.metrics(), false);
+                        heads_2023_.push_back(Head2023{results_.edge_chain(edge, leaf), true, counts.metrics(), edge.weight, edge.methods});
                         ++frame.next;
-                    } else if (!push_2023(edge.target, child_delaying, counts)) {
+                    } else if (!push_2023(edge.child, child_delaying, counts)) {
                         abandon_delay_2023();
                     }
                     continue;
@@ -442,8 +381,8 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                 const bool success = edge.outcome == Outcome::success;
                 const bool diverges = success && frame.turn_key.truth != frame.turn_key.belief;
                 const std::uint32_t leaf = success ? terminal_2023(Link::Kind::success, 0, true, counts.metrics(), diverges)
-                                                   : terminal_2023(Link::Kind::failure, edge.target, false, counts.metrics(), false);
-                heads_2023_.push_back(Head2023{edge_chain(edge, leaf), !success, counts.metrics(), edge.weight, edge.methods});
+                                                   : terminal_2023(Link::Kind::failure, edge.failure, false, counts.metrics(), false);
+                heads_2023_.push_back(Head2023{results_.edge_chain(edge, leaf), !success, counts.metrics(), edge.weight, edge.methods});
                 ++frame.next;
                 continue;
             }
@@ -455,14 +394,14 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
                 root_turn_2023_.pre_failure = frame.pre_failure;
                 root_turn_2023_.own = frame.edges_end - frame.edges_begin;
                 root_turn_2023_.children_delaying = frame.children_delaying;
-                root_turn_2023_.edges.assign(edge_stack_.begin() + frame.edges_begin, edge_stack_.begin() + frame.edges_end);
+                root_turn_2023_.edges.assign(edge_stack.begin() + frame.edges_begin, edge_stack.begin() + frame.edges_end);
                 for (std::size_t k = 0; k < frame.delay_edges.size(); ++k)
                     if (!frame.delay_abandoned[k]) root_turn_2023_.edges.push_back(frame.delay_edges[k]);
                 root_turn_2023_.heads.assign(heads_2023_.begin() + frame.heads_begin, heads_2023_.end());
                 root_turn_2023_.link = result;
             }
             on_path_2023_.erase(path_key(frame.state, frame.delaying));
-            edge_stack_.resize(frame.edges_begin);
+            edge_stack.resize(frame.edges_begin);
             pre_stack_.resize(frame.pre_begin);
             heads_2023_.resize(frame.heads_begin);
             frames_2023_.pop_back();
@@ -470,9 +409,9 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
             if (!frames_2023_.empty()) {
                 Frame2023& parent = frames_2023_.back();
                 const std::size_t parent_own = parent.edges_end - parent.edges_begin;
-                const Edge& edge = parent.next < parent_own ? edge_stack_[parent.edges_begin + parent.next]
+                const Edge& edge = parent.next < parent_own ? edge_stack[parent.edges_begin + parent.next]
                                                             : parent.delay_edges[parent.next - parent_own];
-                heads_2023_.push_back(Head2023{edge_chain(edge, result), false, metrics, edge.weight, edge.methods});
+                heads_2023_.push_back(Head2023{results_.edge_chain(edge, result), false, metrics, edge.weight, edge.methods});
                 ++parent.next;
             }
         }
@@ -485,7 +424,7 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
         heads_2023_.clear();
         on_path_2023_.clear();
         request_log_.clear();
-        edge_stack_.resize(edges_base);
+        edge_stack.resize(edges_base);
         throw;
     }
 }
@@ -497,20 +436,19 @@ std::uint32_t Search::search_2023(std::uint32_t root, bool delaying) {
 // `state` is inside a delaying branch (ExploreAlternative::delaying). DELAY requests from below
 // that would walk back above `state` are not made: they would add DELAY alternatives to earlier
 // turns only, never to this one or below it.
-bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying) {
+bool Search::explore_turn_2023(StateId state, ExploreTurn& out, std::string& error, bool delaying) {
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
     out.truth = key.truth;
     out.belief = key.belief;
-    started_ = std::chrono::steady_clock::now();
-    nodes_ = 0;
-    if (const std::string invalid = invalid_2023_options(); !invalid.empty()) {
+    ctx_.limits.restart(true);
+    if (const std::string invalid = invalid_options(ctx_.options); !invalid.empty()) {
         out.failure = Failure{FailureKind::error, "", invalid};
         return true;
     }
     try {
-        search_2023(state, delaying && options_.delay);
+        search_2023(state, delaying && ctx_.options.delay);
     } catch (const LimitReached& limit) {
         // search_2023 left nothing half-built.
         error = limit.message;
@@ -520,26 +458,22 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
         return false;
     }
     const RootTurn2023& root = root_turn_2023_;
-    const Link& link = links_[root.link];
+    const Link& link = results_.link(root.link);
     out.solved = link.solved;
     out.value = link.value.to_double();
-    if (link.first_failure >= 0) {
-        const FailureRec& f = failures_[static_cast<std::size_t>(link.first_failure)];
-        out.first_failure = Failure{f.kind, f.step, f.message};
-    }
+    if (link.first_failure >= 0) out.first_failure = ctx_.failures[static_cast<std::size_t>(link.first_failure)];
     std::vector<Step> shared;  // the robot's communications, shown in front of each alternative
     for (const StepRec& step : root.communications) {
         if (key.turn == ir::human) {
-            out.communication = make_step(step);
+            out.communication = make_step(ctx_, step);
         } else {
-            shared.push_back(make_step(step));
+            shared.push_back(make_step(ctx_, step));
         }
         out.truth = step.truth;
         out.belief = step.belief;
     }
     if (root.pre_failure >= 0) {
-        const FailureRec& f = failures_[static_cast<std::size_t>(root.pre_failure)];
-        out.failure = Failure{f.kind, f.step, f.message};
+        out.failure = ctx_.failures[static_cast<std::size_t>(root.pre_failure)];
         return true;
     }
     if (root.edges.empty()) {
@@ -548,34 +482,25 @@ bool Search::explore_turn_2023(std::uint32_t state, ExploreTurn& out, std::strin
     }
     // The chain after the communications ends in the root's choice, or is its only alternative's.
     std::uint32_t after = root.link;
-    for (std::size_t k = 0; k < root.communications.size(); ++k) after = links_[after].next;
+    for (std::size_t k = 0; k < root.communications.size(); ++k) after = results_.link(after).next;
     if (root.heads.size() == 1) {
-        out.selected = links_[root.heads[0].link].solved ? 0 : -1;
+        out.selected = results_.link(root.heads[0].link).solved ? 0 : -1;
     } else {
-        out.selected = choices_[links_[after].ref].selected;
-        out.choice = choices_[links_[after].ref].kind;
+        out.selected = results_.choice(results_.link(after).ref).selected;
+        out.choice = results_.choice(results_.link(after).ref).kind;
     }
     for (std::size_t k = 0; k < root.edges.size(); ++k) {
         const Edge& edge = root.edges[k];
         ExploreAlternative alternative = explore_alternative(edge, shared, out.truth, out.belief);
         if (k < root.heads.size()) {
-            alternative.solved = links_[root.heads[k].link].solved;
-            alternative.value = links_[root.heads[k].link].value.to_double();
+            alternative.solved = results_.link(root.heads[k].link).solved;
+            alternative.value = results_.link(root.heads[k].link).value.to_double();
             alternative.metrics = root.heads[k].metrics;
         }
-        alternative.delaying = options_.delay && (k >= root.own || root.children_delaying);
+        alternative.delaying = ctx_.options.delay && (k >= root.own || root.children_delaying);
         out.alternatives.push_back(std::move(alternative));
     }
     return true;
-}
-
-void Search::summarise_2023(Policy& policy) const {
-    if (policy.nodes.empty()) return;
-    policy.metrics = policy.nodes[policy.root].metrics;
-    if (!policy.metrics) return;
-    policy.communicates = policy.metrics->com > 0;
-    policy.human_waits = policy.metrics->human_wait > 0;
-    policy.delayed = policy.metrics->delay > 0;
 }
 
 } // namespace hatp::planner

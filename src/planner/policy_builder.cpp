@@ -1,0 +1,150 @@
+#include "planner/policy_builder.hpp"
+
+#include "common/errors.hpp"
+
+#include <optional>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace hatp::planner {
+
+namespace {
+
+// Steps, divergences and payload entries the returned policy may hold (each one costs about a
+// hundred bytes of strings): beyond this the policy is not materialised and the result is LIMIT.
+constexpr std::size_t policy_budget = 8'000'000;
+// Policy nodes built between two checks of the time and memory limits.
+constexpr std::size_t policy_nodes_per_check = 1024;
+
+} // namespace
+
+std::uint32_t PolicyBuilder::step_link(const StepRec& step, std::uint32_t next) {
+    steps_.push_back(step);
+    Link link;
+    link.kind = Link::Kind::step;
+    link.next = next;
+    link.ref = static_cast<std::uint32_t>(steps_.size() - 1);
+    link.value = Rational(step.cost) + links_[next].value;
+    link.solved = links_[next].solved;
+    link.first_failure = links_[next].first_failure;
+    links_.push_back(link);
+    return static_cast<std::uint32_t>(links_.size() - 1);
+}
+
+std::uint32_t PolicyBuilder::terminal_link(Link::Kind kind, std::uint32_t ref, bool solved) {
+    Link link;
+    link.kind = kind;
+    link.ref = ref;
+    link.solved = solved;
+    if (kind == Link::Kind::failure) link.first_failure = static_cast<std::int32_t>(ref);
+    links_.push_back(link);
+    return static_cast<std::uint32_t>(links_.size() - 1);
+}
+
+std::uint32_t PolicyBuilder::choice_link(ChoiceRec choice, Link link) {
+    choices_.push_back(std::move(choice));
+    link.kind = Link::Kind::choice;
+    link.ref = static_cast<std::uint32_t>(choices_.size() - 1);
+    links_.push_back(link);
+    return static_cast<std::uint32_t>(links_.size() - 1);
+}
+
+std::uint32_t PolicyBuilder::edge_chain(const Edge& edge, std::uint32_t rest) {
+    for (std::size_t k = edge.step_count; k-- > 0;) rest = step_link(edge.steps[k], rest);
+    return rest;
+}
+
+void PolicyBuilder::set_extra(std::uint32_t link, const TerminalExtra& extra) {
+    if (terminal_extra_.size() <= link) terminal_extra_.resize(link + 1);
+    terminal_extra_[link] = extra;
+}
+
+Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root_key) {
+    const ir::Domain& domain = ctx_.domain;
+    Policy policy;
+    std::unordered_map<std::uint32_t, std::uint32_t> node_of_link;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pending;  // (chain head, node)
+    auto node_for = [&](std::uint32_t head_link) {
+        const auto found = node_of_link.find(head_link);
+        if (found != node_of_link.end()) return found->second;
+        const auto index = static_cast<std::uint32_t>(policy.nodes.size());
+        policy.nodes.emplace_back();
+        node_of_link.emplace(head_link, index);
+        pending.emplace_back(head_link, index);
+        return index;
+    };
+    policy.root = node_for(root_link);
+    std::size_t materialised = 0;
+    std::size_t built = 0;
+    while (!pending.empty()) {
+        if (++built % policy_nodes_per_check == 0) ctx_.limits.check();
+        const auto [head_link, index] = pending.back();
+        pending.pop_back();
+        std::uint32_t l = head_link;
+        std::vector<Step> steps;
+        while (links_[l].kind == Link::Kind::step) {
+            steps.push_back(make_step(ctx_, steps_[links_[l].ref]));
+            materialised += 1 + steps.back().divergences.size() + steps.back().payload.size();
+            if (materialised > policy_budget)
+                throw LimitReached{"the policy is too large to return (more than " + std::to_string(policy_budget) +
+                                   " steps, divergences and payload entries)"};
+            l = links_[l].next;
+        }
+        const Link terminal = links_[l];
+        std::vector<std::uint32_t> children;
+        std::optional<std::uint32_t> selected;
+        std::optional<Failure> failure;
+        ChoiceKind kind = ChoiceKind::none;
+        if (terminal.kind == Link::Kind::failure) {
+            failure = ctx_.failures[terminal.ref];
+        } else if (terminal.kind == Link::Kind::choice) {
+            const ChoiceRec& choice = choices_[terminal.ref];
+            kind = choice.kind;
+            for (std::size_t k = 0; k < choice.heads.size(); ++k) {
+                const std::uint32_t child = node_for(choice.heads[k]);
+                children.push_back(child);
+                if (k < choice.weights.size()) policy.nodes[child].weight = static_cast<std::uint64_t>(choice.weights[k]);
+                if (k < choice.methods.size() && choice.methods[k] != 0)
+                    policy.nodes[child].methods = refiner_.trail_names(choice.methods[k]);
+            }
+            if (choice.selected >= 0) selected = static_cast<std::uint32_t>(choice.selected);
+        }
+        PolicyNode& node = policy.nodes[index];
+        node.steps = std::move(steps);
+        node.choice = kind;
+        node.children = std::move(children);
+        node.selected_child = selected;
+        node.failure = std::move(failure);
+        node.solved = links_[head_link].solved;
+        node.value = links_[head_link].value.to_double();
+        if (kind != ChoiceKind::none) node.choice_value = terminal.value.to_double();
+        if (l < terminal_extra_.size() && terminal_extra_[l].set) {  // the 2023 rules (search_2023.cpp)
+            node.metrics = terminal_extra_[l].metrics;
+            if (terminal.kind == Link::Kind::success && terminal_extra_[l].diverges) policy.non_rel_div = true;
+        }
+    }
+    const Link& root = links_[root_link];
+    policy.cost = root.value.to_double();
+    policy.status = root.solved ? PlanStatus::solved : PlanStatus::unsolved;
+    if (!root.solved && root.first_failure >= 0) policy.failure = ctx_.failures[static_cast<std::size_t>(root.first_failure)];
+    const auto truth = ctx_.space.vectors().get(root_key.truth);
+    const auto belief = ctx_.space.vectors().get(root_key.belief);
+    for (std::size_t i = 0; i < truth.size(); ++i)
+        if (truth[i] != belief[i])
+            policy.initial_divergences.push_back(Divergence{domain.instances[i].text,
+                                                            domain.value_text(static_cast<ir::InstanceId>(i), belief[i]),
+                                                            domain.value_text(static_cast<ir::InstanceId>(i), truth[i])});
+    return policy;
+}
+
+void PolicyBuilder::summarise_2023(Policy& policy) {
+    if (policy.nodes.empty()) return;
+    policy.metrics = policy.nodes[policy.root].metrics;
+    if (!policy.metrics) return;
+    policy.communicates = policy.metrics->com > 0;
+    policy.human_waits = policy.metrics->human_wait > 0;
+    policy.delayed = policy.metrics->delay > 0;
+}
+
+} // namespace hatp::planner

@@ -1,0 +1,94 @@
+// Refinement (planning.md §3): from an agent's agenda and a state to the alternatives the agent
+// may take, each ending in an action, an empty agenda, a task without an applicable method, or
+// a run-time error.
+//
+// Refining walks the agenda depth first, first method first: a task is replaced by the body of
+// each method whose guard holds, a done action or task is skipped. Methods are found through the
+// DomainIndex (a guard testing a parameter against a constant) or, for a task with many methods,
+// the GuardCache (only the guards that read what changed are judged again). Each alternative
+// carries the methods applied to reach it (a *method trail*, interned here) and the product of
+// their weights (X5). The explanations of why an agent is inactive (IDL) live here too: they
+// refine again.
+#pragma once
+
+#include "planner/guard_cache.hpp"
+#include "planner/interner.hpp"
+#include "planner/search_context.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hatp::planner {
+
+enum class AltKind : std::uint8_t { empty, both_empty, action, no_method, error };
+struct Alt {
+    AltKind kind = AltKind::empty;
+    ListId list{};            // the agenda as refined (for `action`: the action in front)
+    std::int32_t error = -1;  // Refiner::message(error) for `error`
+    // The part of the agenda no expansion produced (a suffix of `list`): what follows the
+    // expansion the first action came from (X8.3).
+    ListId base{};
+    std::int64_t weight = 1;    // X5: the product of the weights of the methods applied
+    std::uint32_t methods = 0;  // the methods taken to reach it: a method trail (Refiner::trail_names)
+};
+
+class Refiner {
+public:
+    explicit Refiner(SearchContext& context);
+
+    // The alternatives of `agent` refining `agenda` in `state` (`other_empty`: the other agent's
+    // agenda is empty, so an empty one is BOTH_EMPTY). `state_id`: the stored vector whose values
+    // `state` holds, or -1 (then no GuardCache).
+    void refine(int agent, const std::vector<ir::Value>& state, ListId agenda, bool other_empty, std::vector<Alt>& out,
+                std::int64_t state_id = -1);
+    // Prepends the body's calls, arguments evaluated in `state` with the current slots, to `rest`.
+    ListId push_subtasks(const std::vector<ir::Subtask>& body, const std::vector<ir::Value>& state, ir::ConstId self,
+                         ListId rest);
+    // An `error` alternative's message.
+    const std::string& message(std::int32_t error) const { return messages_[static_cast<std::size_t>(error)]; }
+
+    // Method trails (Alt::methods): the `task.method` names of a trail, outermost first.
+    std::vector<std::string> trail_names(std::uint32_t trail) const;
+    // Why `agent` is inactive in this state (an IDL explanation): what it waits for.
+    std::string inactivity_reason(int agent, const StateKey& key, const std::vector<ir::Value>& truth,
+                                  const std::vector<ir::Value>& belief);
+
+    std::size_t bytes() const { return guards_.bytes(); }
+
+private:
+    struct RefineFrame {
+        ListId list{};
+        std::int32_t ancestry = -1;  // innermost task expansion still in progress, or -1
+        std::uint32_t expansions = 0;
+        std::int32_t error = -1;     // a pending error alternative (a method whose guard failed to evaluate)
+        ListId base{};               // see Alt::base
+        std::int64_t weight = 1;     // see Alt::weight
+        std::uint32_t methods = 0;   // see Alt::methods
+    };
+    struct Ancestor {
+        CallId call{};
+        std::uint32_t region_end = 0;  // the expansion is in progress while the list is longer than this
+        std::int32_t parent = -1;
+    };
+    // `trail` followed by method `method` of task `task`.
+    std::uint32_t extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method);
+
+    SearchContext& ctx_;
+    const ir::Domain& domain_;
+    Evaluator& eval_;
+    StateSpace& space_;
+    std::vector<ir::Value>& slots_;
+    GuardCache guards_;
+    SequenceInterner method_trails_;  // (task, method) pairs, outermost first; id 0 is the empty trail
+    std::vector<std::string> messages_;
+
+    // Scratch, reused across refinements.
+    std::vector<std::int64_t> trail_scratch_;
+    std::vector<RefineFrame> refine_stack_, method_frames_;
+    std::vector<Ancestor> ancestors_;
+    std::vector<CallId> subtask_calls_;
+    std::vector<std::uint32_t> method_order_;
+};
+
+} // namespace hatp::planner

@@ -1,0 +1,100 @@
+#include "planner/search_context.hpp"
+
+#include "common/errors.hpp"
+
+#include <algorithm>
+
+namespace hatp::planner {
+
+namespace {
+
+// Memory the search may use before it stops with LIMIT instead of being killed.
+constexpr std::size_t memory_budget = std::size_t{1} << 30;
+// The node limit bounds the search's work, and evaluating, refining and looking for a
+// communication are work too: this many steps (expression nodes evaluated, effects collected,
+// refinement steps, communication sets tried) count as one more node, so no single huge
+// evaluation, refinement or communication search can run past --max-nodes. Ordinary domains take
+// far fewer per node (each example problem, fewer than this for its whole plan).
+constexpr std::uint64_t steps_per_node = 100'000;
+
+std::size_t slot_count(const ir::Domain& domain) {
+    std::size_t slots = 1;
+    for (const auto& a : domain.actions) slots = std::max({slots, a.params.size(), static_cast<std::size_t>(a.slot_count)});
+    for (const auto& t : domain.tasks) slots = std::max({slots, t.params.size(), static_cast<std::size_t>(t.slot_count)});
+    for (const auto& t : domain.triggers) slots = std::max(slots, static_cast<std::size_t>(t.slot_count));
+    for (const auto& a : domain.attributes) slots = std::max(slots, a.params.size());
+    return slots + 1;
+}
+
+} // namespace
+
+void Limits::count_node() {
+    if (options_.max_nodes > 0 && nodes_ >= options_.max_nodes)
+        throw LimitReached{"node limit of " + std::to_string(options_.max_nodes) + " reached"};
+    ++nodes_;
+    if ((nodes_ & 1023) == 0) check();
+}
+
+void Limits::check() const {
+    if (options_.max_nodes > 0 && nodes_ + (eval_.steps() + work_) / steps_per_node > options_.max_nodes)
+        throw LimitReached{"node limit of " + std::to_string(options_.max_nodes) + " reached (" +
+                           std::to_string(steps_per_node) + " steps of evaluation or refinement count as one node)"};
+    if (options_.timeout_seconds > 0) {
+        const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
+        if (elapsed.count() > options_.timeout_seconds)
+            throw LimitReached{"timeout of " + std::to_string(options_.timeout_seconds) + " s reached"};
+    }
+    if (bytes_ && bytes_() > memory_budget) throw LimitReached{"memory budget of the search exhausted"};
+}
+
+void Limits::restart(bool keep_work) {
+    started_ = std::chrono::steady_clock::now();
+    nodes_ = 0;
+    if (!keep_work) work_ = 0;
+}
+
+SearchContext::SearchContext(const ir::Domain& domain_, const ir::Problem& problem_, const PlanOptions& options_,
+                             const std::vector<HostFunction>& functions, const DomainIndex* given_index)
+    : domain(domain_),
+      problem(problem_),
+      options(options_),
+      eval(domain_, functions),
+      own_index(given_index ? nullptr : std::make_unique<DomainIndex>(domain_)),
+      index(given_index ? *given_index : *own_index),
+      observed(options_.beliefs == BeliefModel::observed),
+      limits(options, eval),
+      space(domain_),
+      slots(slot_count(domain_), 0) {
+    eval.set_step_check([this] { limits.check(); });
+}
+
+Step make_step(const SearchContext& context, const StepRec& rec) {
+    const ir::Domain& domain = context.domain;
+    Step step;
+    step.agent = rec.agent == ir::robot ? AgentRole::robot : AgentRole::human;
+    step.kind = rec.kind;
+    step.cost = rec.cost;
+    if (rec.kind == StepKind::action) {
+        const auto seq = context.space.call(rec.call);
+        const auto& action = domain.actions[static_cast<std::size_t>(seq[0] >> 1)];
+        step.name = action.name;
+        for (std::size_t k = 1; k < seq.size(); ++k)
+            step.args.push_back(k - 1 < action.params.size() ? domain.value_text(action.params[k - 1].type, seq[k])
+                                                             : std::to_string(seq[k]));
+    }
+    for (auto p = rec.payload_begin; p < rec.payload_end; ++p)
+        step.payload.push_back(InstanceValue{domain.instances[static_cast<std::size_t>(context.payloads[p].first)].text,
+                                             domain.value_text(context.payloads[p].first, context.payloads[p].second)});
+    if (rec.truth != rec.belief) {  // equal ids: equal vectors, no divergence
+        const auto truth = context.space.vectors().get(rec.truth);
+        const auto belief = context.space.vectors().get(rec.belief);
+        for (std::size_t i = 0; i < truth.size(); ++i)
+            if (truth[i] != belief[i])
+                step.divergences.push_back(Divergence{domain.instances[i].text,
+                                                      domain.value_text(static_cast<ir::InstanceId>(i), belief[i]),
+                                                      domain.value_text(static_cast<ir::InstanceId>(i), truth[i])});
+    }
+    return step;
+}
+
+} // namespace hatp::planner

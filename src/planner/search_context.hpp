@@ -1,0 +1,112 @@
+// What every part of one search shares: the problem and its options, the evaluator and its slot
+// buffer, the domain index, the state registry (StateSpace), the limits, and the tables steps
+// and edges point into (failures, communication payloads).
+//
+// The search is split the way Fast Downward splits its own: the state registry (state_space.hpp),
+// refinement (refinement.hpp), the human's beliefs (beliefs.hpp: divergences, situation
+// assessment, the minimal-communication search), successor generation (successors.hpp), the
+// results and the public policy built from them (results.hpp), and `Search` (search.hpp), which
+// owns them all and runs the depth-first search. They talk through this context and through
+// each other's small interfaces; none of them is usable on its own outside a Search.
+#pragma once
+
+#include "planner/domain_index.hpp"
+#include "planner/evaluator.hpp"
+#include "planner/state_space.hpp"
+#include "semantics/ir.hpp"
+
+#include <hatp/hatp.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hatp::planner {
+
+// One step of a branch as the search stores it (the public `Step` is made from it only when the
+// policy is built).
+struct StepRec {
+    std::uint8_t agent = 0;
+    StepKind kind = StepKind::action;
+    CallId call{};  // action steps: the call
+    std::uint32_t payload_begin = 0, payload_end = 0;  // communication: its range of SearchContext::payloads
+    std::int64_t cost = 0;
+    std::uint32_t truth = 0, belief = 0;  // after the step
+};
+
+// One alternative of a turn: its steps (a robot action may follow its communication) and where
+// they lead.
+enum class Outcome : std::uint8_t { child, success, failure };
+struct Edge {
+    StepRec steps[2];
+    std::uint8_t step_count = 0;
+    Outcome outcome = Outcome::success;
+    StateId child{};            // Outcome::child: the state it leads to
+    std::uint32_t failure = 0;  // Outcome::failure: index into SearchContext::failures
+    std::int64_t weight = 1;    // X5: the alternative's weight (Alt::weight)
+    std::uint32_t methods = 0;  // the alternative's Alt::methods
+};
+
+// The node, time and memory limits of one search (or of one stepper request).
+class Limits {
+public:
+    Limits(const PlanOptions& options, const Evaluator& eval) : options_(options), eval_(eval) {}
+    // `bytes`: the memory the search holds now (checked against the memory budget).
+    void set_memory_use(std::function<std::size_t()> bytes) { bytes_ = std::move(bytes); }
+    // One more step of work (evaluation, refinement, communication trial); checks now and then.
+    void tick() {
+        if ((++work_ & 1023) == 0) check();
+    }
+    // One more search node, within --max-nodes (and the other limits now and then).
+    void count_node();
+    void check() const;
+    // Every limit counts from now (a stepper request).
+    void restart(bool keep_work = false);
+    std::uint64_t nodes() const { return nodes_; }
+    std::chrono::steady_clock::time_point started() const { return started_; }
+
+private:
+    const PlanOptions& options_;
+    const Evaluator& eval_;
+    std::function<std::size_t()> bytes_;
+    std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+    std::uint64_t nodes_ = 0;
+    std::uint64_t work_ = 0;
+};
+
+struct SearchContext {
+    SearchContext(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
+                  const std::vector<HostFunction>& functions, const DomainIndex* given_index);
+
+    const ir::Domain& domain;
+    const ir::Problem& problem;
+    const PlanOptions options;
+    Evaluator eval;
+    std::unique_ptr<DomainIndex> own_index;  // when no index was given
+    const DomainIndex& index;
+    const bool observed;
+    Limits limits;
+    StateSpace space;
+    // The evaluator's parameter slots: a call's arguments are loaded here before its guards,
+    // preconditions and effects are evaluated (never held across a nested use).
+    std::vector<ir::Value> slots;
+    // Every failure a branch ended in (edges and results point into it).
+    std::vector<Failure> failures;
+    // Communications' (instance, value) pairs (StepRec::payload_begin/end).
+    std::vector<std::pair<ir::InstanceId, ir::Value>> payloads;
+
+    std::pair<bool, std::int32_t> load_call(CallId call) { return space.load_call(call, slots); }
+    std::uint32_t add_failure(FailureKind kind, std::string step, std::string message = {}) {
+        failures.push_back(Failure{kind, std::move(step), std::move(message)});
+        return static_cast<std::uint32_t>(failures.size() - 1);
+    }
+};
+
+// The public step of a stored one: names, argument texts, payload and the divergences after it.
+Step make_step(const SearchContext& context, const StepRec& step);
+
+} // namespace hatp::planner
