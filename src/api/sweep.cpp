@@ -7,6 +7,7 @@
 #include "api/locate.hpp"
 #include "common/errors.hpp"
 #include "planner/domain_index.hpp"
+#include "planner/workspace.hpp"
 #include "planner/planner.hpp"
 #include "planner/render.hpp"
 
@@ -153,7 +154,7 @@ namespace {
 
 // Plans problem n of the sweep in every requested model.
 SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint64_t n,
-                     const SweepOptions& options, const planner::DomainIndex& index) {
+                     const SweepOptions& options, const planner::DomainIndex& index, planner::WorkspacePool& workspaces) {
     SweepRow row;
     row.index = n;
     const std::vector<std::size_t> chosen = sweeps::digits(sweep, n);
@@ -162,6 +163,7 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
         row.dimension_values.push_back(chosen[d] < texts.size() ? texts[chosen[d]] : std::string());
     }
     const ir::Problem problem = sweeps::instantiate(*impl.ir, sweep, n);
+    std::unique_ptr<planner::SearchWorkspace> workspace = workspaces.acquire();
     for (BeliefModel model : options.models) {
         PlanOptions plan_options;
         plan_options.beliefs = model;
@@ -172,10 +174,11 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
         }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
-        Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions, &index);
+        Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions, &index, workspace.get());
         locate::policy(policy, impl.text);
         row.outcomes.push_back(sweeps::summarise(policy));
     }
+    workspaces.release(std::move(workspace));
     return row;
 }
 
@@ -375,8 +378,10 @@ SweepResult Domain::sweep(std::string_view name, const SweepOptions& options) co
     if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
     // What the planner derives from the domain alone, built once for every problem (and job).
     const planner::DomainIndex index(*impl_->ir);
+    // ... and the searches' memory, passed from one problem to the next of each job.
+    planner::WorkspacePool workspaces;
     auto produce = [&](std::uint64_t k) {
-        return run_problem(*impl_, sweep, options.shard_index + k * options.shard_count, options, index);
+        return run_problem(*impl_, sweep, options.shard_index + k * options.shard_count, options, index, workspaces);
     };
     std::uint64_t delivered = 0;
     auto deliver = [&](SweepRow&& row) {

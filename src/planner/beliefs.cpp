@@ -8,22 +8,7 @@ namespace hatp::planner {
 using ir::Value;
 
 Beliefs::Beliefs(SearchContext& context)
-    : ctx_(context), domain_(context.domain), eval_(context.eval), space_(context.space), slots_(context.slots) {
-    const ir::Domain& domain = domain_;
-    role_of_constant_.assign(domain.constants.size(), -1);
-    role_of_constant_[static_cast<std::size_t>(domain.agent_constant[ir::robot])] = ir::robot;
-    role_of_constant_[static_cast<std::size_t>(domain.agent_constant[ir::human])] = ir::human;
-    for (std::size_t i = 0; i < domain.instances.size(); ++i) {
-        const auto& attribute = domain.attributes[static_cast<std::size_t>(domain.instances[i].attribute)];
-        if (attribute.observability == ir::Observability::position ||
-            (attribute.observability == ir::Observability::observable && domain.instances[i].location != ir::no_expr)) {
-            observable_.push_back(static_cast<ir::InstanceId>(i));
-            refutable_.push_back(attribute.refutable ? 1 : 0);
-            any_refutable_ = any_refutable_ || attribute.refutable;
-        }
-        hidden_instance_.push_back(attribute.observability == ir::Observability::hidden ? 1 : 0);
-    }
-}
+    : ctx_(context), domain_(context.domain), eval_(context.eval), space_(context.space), slots_(context.slots) {}
 
 // ---------------------------------------------------------------------------------------------
 // Divergence (planning.md §5)
@@ -183,18 +168,17 @@ void Beliefs::situation_assessment(const std::vector<Value>& truth, std::vector<
             for (std::size_t k = 0; k < instance.args.size(); ++k) slots_[k] = instance.args[k];
             location = eval_.eval(instance.location, state.data(), slots_.data(), domain_.agent_constant[ir::robot]);
         }
-        if (location >= 0 && location < static_cast<Value>(role_of_constant_.size()) &&
-            role_of_constant_[static_cast<std::size_t>(location)] >= 0)
-            location = state[static_cast<std::size_t>(
-                domain_.position_instance[role_of_constant_[static_cast<std::size_t>(location)]])];
+        if (const int role = index.role_of(location); role >= 0)
+            location = state[static_cast<std::size_t>(domain_.position_instance[role])];
         return location;
     };
-    if (any_refutable_) {
+    if (index.any_refutable()) {
         // X4: both rules read the same belief, the one before this assessment.
+        const std::vector<ir::InstanceId>& observable = index.observable();
         belief_before_ = belief;
-        for (std::size_t k = 0; k < observable_.size(); ++k) {
-            const auto i = observable_[k];
-            if (location_in(truth, i) == here || (refutable_[k] && location_in(belief_before_, i) == here))
+        for (std::size_t k = 0; k < observable.size(); ++k) {
+            const auto i = observable[k];
+            if (location_in(truth, i) == here || (index.refutable()[k] && location_in(belief_before_, i) == here))
                 belief[static_cast<std::size_t>(i)] = truth[static_cast<std::size_t>(i)];
         }
         return;

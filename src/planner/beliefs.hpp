@@ -73,7 +73,7 @@ public:
     const std::vector<std::uint32_t>* assessment_candidates(const StateKey& key);
     bool copresent(const std::vector<ir::Value>& truth) const;
     // X1: watching never reveals a hidden instance.
-    bool hidden(ir::InstanceId instance) const { return hidden_instance_[static_cast<std::size_t>(instance)] != 0; }
+    bool hidden(ir::InstanceId instance) const { return ctx_.index.hidden(instance); }
 
 private:
     bool effects_differ_unchecked(CallId call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
@@ -86,12 +86,6 @@ private:
     Evaluator& eval_;
     StateSpace& space_;
     std::vector<ir::Value>& slots_;
-
-    std::vector<ir::InstanceId> observable_;     // instances situation assessment may update
-    std::vector<std::uint8_t> refutable_;        // per instance of observable_: X4 refutable
-    bool any_refutable_ = false;
-    std::vector<std::uint8_t> hidden_instance_;  // per instance: X1, not learned by watching
-    std::vector<int> role_of_constant_;          // ConstId -> 0/1/-1
 
     // Scratch, reused across calls (never held across a nested use).
     std::vector<ir::Value> belief_before_, aligned_;

@@ -56,6 +56,23 @@ DomainIndex::DomainIndex(const ir::Domain& domain) {
         fixed_location_[i] = role >= 0 ? agent_location(role) : location.value;
     }
 
+    // ---- observation rules and triggers
+    role_of_constant_.assign(domain.constants.size(), -1);
+    role_of_constant_[static_cast<std::size_t>(domain.agent_constant[ir::robot])] = ir::robot;
+    role_of_constant_[static_cast<std::size_t>(domain.agent_constant[ir::human])] = ir::human;
+    for (std::size_t i = 0; i < domain.instances.size(); ++i) {
+        const auto& attribute = domain.attributes[static_cast<std::size_t>(domain.instances[i].attribute)];
+        if (attribute.observability == ir::Observability::position ||
+            (attribute.observability == ir::Observability::observable && domain.instances[i].location != ir::no_expr)) {
+            observable_.push_back(static_cast<ir::InstanceId>(i));
+            refutable_.push_back(attribute.refutable ? 1 : 0);
+            any_refutable_ = any_refutable_ || attribute.refutable;
+        }
+        hidden_.push_back(attribute.observability == ir::Observability::hidden ? 1 : 0);
+    }
+    for (std::size_t t = 0; t < domain.triggers.size(); ++t)
+        triggers_of_[static_cast<std::size_t>(domain.triggers[t].agent)].push_back(static_cast<std::int32_t>(t));
+
     // ---- method selection
     selection_.resize(domain.tasks.size());
     for (std::size_t t = 0; t < domain.tasks.size(); ++t) {

@@ -7,6 +7,8 @@
 // - Method selection: a task's methods whose guard starts with `p == c` (a parameter compared
 //   with a constant), indexed by c, so that refining `prepare(box7)` tries the methods for box7
 //   and those without such a test, in declaration order, and not the other N.
+// - The observation rules' tables (which instances situation assessment may update, which are
+//   refutable or hidden, which constants are agents) and each agent's triggers in order.
 // - Readable instances: the instances any task or action of the domain can read (guards, `done`,
 //   subtask arguments, preconditions, effects, cost expressions). A minimal communication never contains another
 //   one (aligning it changes nothing the comparison reads, so a set without it is smaller), so the
@@ -42,6 +44,23 @@ public:
     static constexpr ir::Value agent_location(int role) { return -2 - role; }
     ir::Value fixed_location(ir::InstanceId instance) const { return fixed_location_[static_cast<std::size_t>(instance)]; }
 
+    // The instances situation assessment may update (observable with a location, or the position
+    // attribute), in order; per entry of that list, whether it is X4 refutable.
+    const std::vector<ir::InstanceId>& observable() const { return observable_; }
+    const std::vector<std::uint8_t>& refutable() const { return refutable_; }
+    bool any_refutable() const { return any_refutable_; }
+    // X1: not learned by watching.
+    bool hidden(ir::InstanceId instance) const { return hidden_[static_cast<std::size_t>(instance)] != 0; }
+    // The agent role a constant names (ir::robot, ir::human), or -1.
+    int role_of(ir::Value constant) const {
+        return constant >= 0 && constant < static_cast<ir::Value>(role_of_constant_.size())
+                   ? role_of_constant_[static_cast<std::size_t>(constant)]
+                   : -1;
+    }
+
+    // ---- triggers (X2): each agent's, in declaration order
+    const std::vector<std::int32_t>& triggers_of(int agent) const { return triggers_of_[static_cast<std::size_t>(agent)]; }
+
     // ---- method selection
     // The methods of `task` worth trying for the call with these arguments, in declaration
     // order, into `out`; false when the task has no index (try them all).
@@ -56,6 +75,12 @@ private:
     std::vector<std::vector<ir::InstanceId>> with_agent_;
     std::vector<ir::InstanceId> elsewhere_;
     std::vector<ir::Value> fixed_location_;
+    std::vector<ir::InstanceId> observable_;
+    std::vector<std::uint8_t> refutable_;
+    bool any_refutable_ = false;
+    std::vector<std::uint8_t> hidden_;       // per instance
+    std::vector<int> role_of_constant_;      // ConstId -> ir::robot, ir::human or -1
+    std::vector<std::int32_t> triggers_of_[2];
 
     struct MethodSelection {
         std::int32_t param = -1;  // -1: no index

@@ -8,16 +8,40 @@
 // of allocation.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace hatp::planner {
 
+// An interner's memory, handed from one search to the next (SearchWorkspace) so that a sweep's
+// searches do not grow their tables from empty again and again.
+struct InternerStorage {
+    std::vector<std::int64_t> pool;
+    std::vector<std::size_t> offsets;
+    std::vector<std::uint64_t> hashes;
+    std::vector<std::uint64_t> table;
+};
+
 class SequenceInterner {
 public:
     SequenceInterner() : table_(64, 0) { offsets_.push_back(0); }
+    // Empty, in `storage`'s memory: its contents are dropped, its capacity is kept (an empty
+    // table keeps its size, so it need not grow again to it).
+    explicit SequenceInterner(InternerStorage&& storage)
+        : pool_(std::move(storage.pool)), offsets_(std::move(storage.offsets)), hashes_(std::move(storage.hashes)),
+          table_(std::move(storage.table)) {
+        pool_.clear();
+        offsets_.assign(1, 0);
+        hashes_.clear();
+        if (table_.size() < 64) table_.assign(64, 0);
+        else std::fill(table_.begin(), table_.end(), 0);
+    }
+    // Hands the memory over (the interner is empty afterwards and must not be used again).
+    InternerStorage release() { return InternerStorage{std::move(pool_), std::move(offsets_), std::move(hashes_), std::move(table_)}; }
 
     // The id of the sequence `[data, data + size)`, adding it if new.
     std::uint32_t intern(const std::int64_t* data, std::size_t size) {

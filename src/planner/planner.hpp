@@ -19,9 +19,13 @@ namespace hatp::planner {
 // then ends the branch with failure ERROR).
 // `index`: the domain's DomainIndex (planner/domain_index.hpp), when the caller plans many
 // problems of one domain (a sweep) and builds it once; null: the plan builds its own.
+// `workspace`: memory an earlier plan on this thread left (planner/workspace.hpp), taken and
+// given back; null: the plan allocates its own.
 class DomainIndex;
+struct SearchWorkspace;
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-            const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr);
+            const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr,
+            SearchWorkspace* workspace = nullptr);
 
 // Why `options` cannot be planned with, or empty: delay needs the 2023 rules, and the 2023 rules
 // the observed model (planning.md §9). `plan` then returns an unsolved policy whose failure is

@@ -3,6 +3,7 @@
 #include "common/errors.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hatp::planner {
@@ -25,7 +26,8 @@ Refiner::Refiner(SearchContext& context)
       eval_(context.eval),
       space_(context.space),
       slots_(context.slots),
-      guards_(context.domain) {
+      guards_(context.domain),
+      method_trails_(context.workspace ? std::move(context.workspace->trails) : InternerStorage{}) {
     method_trails_.intern(nullptr, 0);  // id 0: no method
 }
 

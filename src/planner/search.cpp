@@ -12,13 +12,19 @@ namespace hatp::planner {
 using ir::Value;
 
 Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-               const std::vector<HostFunction>& functions, const DomainIndex* index)
-    : ctx_(domain, problem, options, functions, index),
+               const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace)
+    : ctx_(domain, problem, options, functions, index, workspace),
       refiner_(ctx_),
       beliefs_(ctx_),
       successors_(ctx_, refiner_, beliefs_),
       results_(ctx_, refiner_) {
     ctx_.limits.set_memory_use([this] { return bytes_in_use(); });
+}
+
+Search::~Search() {
+    if (!ctx_.workspace) return;
+    ctx_.space.release_to(*ctx_.workspace);
+    refiner_.release_to(*ctx_.workspace);
 }
 
 std::size_t Search::bytes_in_use() const {
@@ -230,9 +236,9 @@ Policy Search::run() {
 }
 
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-            const std::vector<HostFunction>& functions, const DomainIndex* index) {
+            const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
     try {
-        Search search(domain, problem, options, functions, index);
+        Search search(domain, problem, options, functions, index, workspace);
         return search.run();
     } catch (const std::bad_alloc&) {
         // The search is gone with its memory, so there is room to say what happened.

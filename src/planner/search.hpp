@@ -36,7 +36,12 @@ public:
     // `index`: the domain's DomainIndex when the caller keeps one for many problems (a sweep),
     // else null (the search makes its own).
     Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-           const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr);
+           const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr,
+           SearchWorkspace* workspace = nullptr);
+    // Gives its memory back to the workspace it was given.
+    ~Search();
+    Search(const Search&) = delete;
+    Search& operator=(const Search&) = delete;
     Policy run();
 
     // ==== exploration interface, used by the stepper (src/api/stepper.cpp) ====================

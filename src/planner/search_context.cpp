@@ -54,7 +54,8 @@ void Limits::restart(bool keep_work) {
 }
 
 SearchContext::SearchContext(const ir::Domain& domain_, const ir::Problem& problem_, const PlanOptions& options_,
-                             const std::vector<HostFunction>& functions, const DomainIndex* given_index)
+                             const std::vector<HostFunction>& functions, const DomainIndex* given_index,
+                             SearchWorkspace* workspace_)
     : domain(domain_),
       problem(problem_),
       options(options_),
@@ -62,8 +63,9 @@ SearchContext::SearchContext(const ir::Domain& domain_, const ir::Problem& probl
       own_index(given_index ? nullptr : std::make_unique<DomainIndex>(domain_)),
       index(given_index ? *given_index : *own_index),
       observed(options_.beliefs == BeliefModel::observed),
+      workspace(workspace_),
       limits(options, eval),
-      space(domain_),
+      space(domain_, workspace_),
       slots(slot_count(domain_), 0) {
     eval.set_step_check([this] { limits.check(); });
 }

@@ -80,7 +80,7 @@ private:
 
 struct SearchContext {
     SearchContext(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-                  const std::vector<HostFunction>& functions, const DomainIndex* given_index);
+                  const std::vector<HostFunction>& functions, const DomainIndex* given_index, SearchWorkspace* workspace);
 
     const ir::Domain& domain;
     const ir::Problem& problem;
@@ -89,6 +89,7 @@ struct SearchContext {
     std::unique_ptr<DomainIndex> own_index;  // when no index was given
     const DomainIndex& index;
     const bool observed;
+    SearchWorkspace* const workspace;  // memory to take and give back (a sweep's), or null
     Limits limits;
     StateSpace space;
     // The evaluator's parameter slots: a call's arguments are loaded here before its guards,

@@ -1,15 +1,38 @@
 #include "planner/state_space.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace hatp::planner {
 
 using ir::Value;
 
-StateSpace::StateSpace(const ir::Domain& domain) : domain_(domain) {
+namespace {
+
+InternerStorage take(SearchWorkspace* workspace, InternerStorage SearchWorkspace::*slot) {
+    return workspace ? std::move(workspace->*slot) : InternerStorage{};
+}
+
+} // namespace
+
+StateSpace::StateSpace(const ir::Domain& domain, SearchWorkspace* workspace)
+    : domain_(domain),
+      vectors_(take(workspace, &SearchWorkspace::chunks), take(workspace, &SearchWorkspace::vectors)),
+      calls_(take(workspace, &SearchWorkspace::calls)),
+      lists_(take(workspace, &SearchWorkspace::lists)),
+      states_(take(workspace, &SearchWorkspace::states)) {
     const std::int64_t sentinel[2] = {-1, -1};
     empty_list_ = ListId{lists_.intern(sentinel, 2)};
     list_length_.push_back(0);
+}
+
+void StateSpace::release_to(SearchWorkspace& workspace) {
+    auto [chunks, vectors] = vectors_.release();
+    SearchWorkspace::keep(workspace.chunks, std::move(chunks));
+    SearchWorkspace::keep(workspace.vectors, std::move(vectors));
+    SearchWorkspace::keep(workspace.calls, calls_.release());
+    SearchWorkspace::keep(workspace.lists, lists_.release());
+    SearchWorkspace::keep(workspace.states, states_.release());
 }
 
 StateKey StateSpace::decode(StateId state) const {

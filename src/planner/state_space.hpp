@@ -11,6 +11,7 @@
 
 #include "planner/interner.hpp"
 #include "planner/vector_store.hpp"
+#include "planner/workspace.hpp"
 #include "semantics/ir.hpp"
 
 #include <cstddef>
@@ -44,7 +45,10 @@ struct StateKey {
 
 class StateSpace {
 public:
-    explicit StateSpace(const ir::Domain& domain);
+    // `workspace`: memory left by an earlier search (SearchWorkspace), or null.
+    StateSpace(const ir::Domain& domain, SearchWorkspace* workspace);
+    // Gives the interners' memory to `workspace` (the space must not be used again).
+    void release_to(SearchWorkspace& workspace);
 
     // ---- states
     StateKey decode(StateId state) const;

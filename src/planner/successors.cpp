@@ -15,16 +15,12 @@ Successors::Successors(SearchContext& context, Refiner& refiner, Beliefs& belief
       space_(context.space),
       slots_(context.slots),
       refiner_(refiner),
-      beliefs_(beliefs) {
-    triggers_of_.resize(2);
-    for (std::size_t t = 0; t < domain_.triggers.size(); ++t)
-        triggers_of_[static_cast<std::size_t>(domain_.triggers[t].agent)].push_back(static_cast<std::int32_t>(t));
-}
+      beliefs_(beliefs) {}
 
 void Successors::check_triggers(const std::vector<Value>& truth, const std::vector<Value>& belief,
                                 std::vector<Value>& armed, ListId agenda[2]) {
     for (int agent : {ir::robot, ir::human}) {
-        const auto& triggers = triggers_of_[static_cast<std::size_t>(agent)];
+        const auto& triggers = ctx_.index.triggers_of(agent);
         if (triggers.empty()) continue;
         const std::vector<Value>& view = agent == ir::robot ? truth : belief;
         const ir::ConstId self = domain_.agent_constant[agent];

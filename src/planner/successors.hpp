@@ -74,7 +74,6 @@ private:
     std::vector<ir::Value>& slots_;
     Refiner& refiner_;
     Beliefs& beliefs_;
-    std::vector<std::vector<std::int32_t>> triggers_of_;  // per agent, trigger indices in order
     std::vector<Edge> edge_stack_;
 
     // Scratch, reused across steps (never held across a nested use).

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace hatp::planner {
@@ -22,6 +23,12 @@ namespace hatp::planner {
 class VectorStore {
 public:
     static constexpr std::size_t chunk_size = 64;
+
+    VectorStore() = default;
+    // Empty, in the memory of two interners (SearchWorkspace).
+    VectorStore(InternerStorage&& chunks, InternerStorage&& vectors) : chunks_(std::move(chunks)), vectors_(std::move(vectors)) {}
+    // Hands the interners' memory over (the store must not be used again).
+    std::pair<InternerStorage, InternerStorage> release() { return {chunks_.release(), vectors_.release()}; }
 
     // A read-only view of one stored vector (valid until the next `intern`).
     class View {

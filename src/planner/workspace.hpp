@@ -1,0 +1,62 @@
+// Memory one search hands to the next, so that a sweep's many small searches do not each grow
+// their tables from empty and free them again.
+//
+// A sweep plans hundreds of problems of one domain, each in a fresh Search; most of a small
+// search's allocations were its interners' tables and pools growing from nothing (about half of
+// the allocations of a cooking plan). A SearchWorkspace keeps that memory between the searches of
+// one thread: a Search given one takes its storage (emptied, capacity kept) and gives it back
+// when it ends. Only what a search's memory budget would hardly notice is kept (`max_kept_bytes`
+// per buffer), so a sweep never holds on to one large problem's memory. Nothing but capacity
+// passes from one search to the next: every table starts empty, so the answers are the same.
+#pragma once
+
+#include "planner/interner.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+namespace hatp::planner {
+
+struct SearchWorkspace {
+    // Buffers larger than this are freed rather than kept.
+    static constexpr std::size_t max_kept_bytes = std::size_t{1} << 20;
+    // A kept table is cleared for every search: this many entries at most.
+    static constexpr std::size_t max_kept_table = std::size_t{1} << 14;
+
+    InternerStorage calls, lists, states, chunks, vectors, trails;
+
+    // Stores `storage` in `slot` when it is small enough (else lets it go).
+    static void keep(InternerStorage& slot, InternerStorage&& storage) {
+        const bool small = storage.pool.capacity() * sizeof(std::int64_t) <= max_kept_bytes &&
+                           storage.offsets.capacity() * sizeof(std::size_t) <= max_kept_bytes &&
+                           storage.hashes.capacity() * sizeof(std::uint64_t) <= max_kept_bytes &&
+                           storage.table.size() <= max_kept_table;
+        slot = small ? std::move(storage) : InternerStorage{};
+    }
+};
+
+// Workspaces for the threads of one sweep: each problem takes one and puts it back.
+class WorkspacePool {
+public:
+    std::unique_ptr<SearchWorkspace> acquire() {
+        std::lock_guard lock(mutex_);
+        if (free_.empty()) return std::make_unique<SearchWorkspace>();
+        std::unique_ptr<SearchWorkspace> workspace = std::move(free_.back());
+        free_.pop_back();
+        return workspace;
+    }
+    void release(std::unique_ptr<SearchWorkspace> workspace) {
+        std::lock_guard lock(mutex_);
+        free_.push_back(std::move(workspace));
+    }
+
+private:
+    std::mutex mutex_;
+    std::vector<std::unique_ptr<SearchWorkspace>> free_;
+};
+
+} // namespace hatp::planner
