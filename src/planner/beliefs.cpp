@@ -15,12 +15,30 @@ Beliefs::Beliefs(SearchContext& context)
 
 // X8.8: a run-time error while comparing an action's effects (a value outside an attribute's
 // type) is that action's error: the branch's failure names the action's step.
-bool Beliefs::effects_differ(CallId call, const std::vector<Value>& truth, const std::vector<Value>& belief) {
+bool Beliefs::effects_differ(CallId call, const std::vector<Value>& truth, const std::vector<Value>& belief, bool same) {
     try {
-        return effects_differ_unchecked(call, truth, belief);
+        return same ? effects_differ_same(call, truth, belief) : effects_differ_unchecked(call, truth, belief);
     } catch (const RuntimeError& e) {
         throw ActionError{call, e.message};
     }
+}
+
+// Equal truth and belief: each evaluation effects_differ_unchecked makes in the belief gives what
+// it gives in the truth, so the effects are equal and its first run-time error is the belief's.
+// The same evaluations are made once, in the same order, and the same writes are left.
+bool Beliefs::effects_differ_same(CallId call, const std::vector<Value>& truth, const std::vector<Value>& belief) {
+    writes.ready = false;
+    const auto [is_action, target] = ctx_.load_call(call);
+    const auto& action = domain_.actions[static_cast<std::size_t>(target)];
+    const ir::ConstId self = domain_.agent_constant[action.agent];
+    if (!eval_.holds(action.pre, belief.data(), slots_.data(), self)) return false;
+    if (action.cost_expr != ir::no_expr) action_cost(call, belief);
+    ctx_.load_call(call);
+    eval_.collect_writes(action, belief.data(), slots_.data(), self, writes.belief);
+    writes.truth = writes.belief;
+    writes.ready = true;
+    for (const Write& w : writes.belief) eval_.result_of(w, truth[static_cast<std::size_t>(w.instance)]);
+    return false;
 }
 
 bool Beliefs::effects_differ_unchecked(CallId call, const std::vector<Value>& truth, const std::vector<Value>& belief) {
@@ -94,12 +112,12 @@ bool Beliefs::refined_lists_differ(const Alt& a, const Alt& b) const {
 }
 
 bool Beliefs::refinements_differ(const std::vector<Alt>& believed, const std::vector<Alt>& truthful,
-                                 const std::vector<Value>& truth, const std::vector<Value>& belief) {
+                                 const std::vector<Value>& truth, const std::vector<Value>& belief, bool same) {
     if (believed.size() != truthful.size()) return true;
     for (std::size_t k = 0; k < believed.size(); ++k)
         if (believed[k].kind != truthful[k].kind || refined_lists_differ(believed[k], truthful[k])) return true;
     for (const auto& alt : believed)
-        if (alt.kind == AltKind::action && effects_differ(space_.head(alt.list), truth, belief)) return true;
+        if (alt.kind == AltKind::action && effects_differ(space_.head(alt.list), truth, belief, same)) return true;
     return false;
 }
 

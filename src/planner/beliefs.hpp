@@ -39,11 +39,14 @@ public:
     ActionWrites writes;
 
     // Whether `call`'s effects (its applicability, cost and writes) differ between the truth and
-    // the belief; throws ActionError on a run-time error.
-    bool effects_differ(CallId call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
-    // Whether the human's refinements in belief and truth differ (§5, "Human turn").
+    // the belief; throws ActionError on a run-time error. `same`: the two hold equal values (then
+    // they cannot differ, and only the belief's evaluations are made, for their errors and writes).
+    bool effects_differ(CallId call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief,
+                        bool same = false);
+    // Whether the human's refinements in belief and truth differ (§5, "Human turn"); `same` as
+    // for effects_differ.
     bool refinements_differ(const std::vector<Alt>& believed, const std::vector<Alt>& truthful,
-                            const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
+                            const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief, bool same = false);
     // The smallest set of communicable divergences (increasing size, then lexicographic) whose
     // alignment makes `still_differs` false; false when there is none.
     template <class StillDiffers>
@@ -77,6 +80,7 @@ public:
 
 private:
     bool effects_differ_unchecked(CallId call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
+    bool effects_differ_same(CallId call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
     bool refined_lists_differ(const Alt& a, const Alt& b) const;
 
     static constexpr std::uint64_t max_alignment_trials = 4'000'000;

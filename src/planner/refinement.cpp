@@ -2,6 +2,7 @@
 
 #include "common/errors.hpp"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -180,20 +181,19 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
 }
 
 std::uint32_t Refiner::extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method) {
-    const auto existing = method_trails_.get(trail);
-    trail_scratch_.assign(existing.begin(), existing.end());
-    trail_scratch_.push_back(task);
-    trail_scratch_.push_back(static_cast<std::int64_t>(method));
-    return method_trails_.intern(trail_scratch_.data(), trail_scratch_.size());
+    const std::int64_t cell[3] = {trail, task, static_cast<std::int64_t>(method)};
+    return method_trails_.intern(cell, 3);
 }
 
 std::vector<std::string> Refiner::trail_names(std::uint32_t trail) const {
     std::vector<std::string> names;
-    const auto pairs = method_trails_.get(trail);
-    for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
-        const auto& task = domain_.tasks[static_cast<std::size_t>(pairs[k])];
-        names.push_back(task.name + "." + task.methods[static_cast<std::size_t>(pairs[k + 1])].name);
+    for (std::uint32_t t = trail; t != 0;) {
+        const auto cell = method_trails_.get(t);
+        const auto& task = domain_.tasks[static_cast<std::size_t>(cell[1])];
+        names.push_back(task.name + "." + task.methods[static_cast<std::size_t>(cell[2])].name);
+        t = static_cast<std::uint32_t>(cell[0]);
     }
+    std::reverse(names.begin(), names.end());  // outermost first
     return names;
 }
 

@@ -82,11 +82,12 @@ private:
     StateSpace& space_;
     std::vector<ir::Value>& slots_;
     GuardCache guards_;
-    SequenceInterner method_trails_;  // (task, method) pairs, outermost first; id 0 is the empty trail
+    // A trail is a linked list of (trail before it, task, method) cells, innermost method first;
+    // id 0 is the empty trail.
+    SequenceInterner method_trails_;
     std::vector<std::string> messages_;
 
     // Scratch, reused across refinements.
-    std::vector<std::int64_t> trail_scratch_;
     std::vector<RefineFrame> refine_stack_, method_frames_;
     std::vector<Ancestor> ancestors_;
     std::vector<CallId> subtask_calls_;

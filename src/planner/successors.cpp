@@ -64,8 +64,11 @@ void Successors::human_turn(const StateKey& key, Expansion& out) {
     try {
         refiner_.refine(ir::human, turn_belief_, key.agenda[ir::human], other_empty, alts_believed_, key.belief);
         if (ctx_.observed && ctx_.options.communicate) {  // PlanOptions::communicate: the stepper's counterfactuals
-            refiner_.refine(ir::human, turn_truth_, key.agenda[ir::human], other_empty, alts_truthful_, key.truth);
-            if (beliefs_.refinements_differ(alts_believed_, alts_truthful_, turn_truth_, turn_belief_)) {
+            // Equal ids are equal vectors: refining in the truth gives the belief's alternatives.
+            const bool same = key.truth == key.belief;
+            if (same) alts_truthful_ = alts_believed_;
+            else refiner_.refine(ir::human, turn_truth_, key.agenda[ir::human], other_empty, alts_truthful_, key.truth);
+            if (beliefs_.refinements_differ(alts_believed_, alts_truthful_, turn_truth_, turn_belief_, same)) {
                 const bool found = beliefs_.minimal_alignment(
                     turn_truth_, turn_belief_,
                     [&](const std::vector<Value>& aligned) {
@@ -206,7 +209,7 @@ void Successors::take_robot_alternative(const StateKey& key, const Alt& alt, Edg
         // writes in the truth and in the belief are already collected.
         bool differs = false, compared_equal = false;
         if (ctx_.observed && ctx_.options.communicate) {
-            differs = beliefs_.effects_differ(call, next_truth_, next_belief_);
+            differs = beliefs_.effects_differ(call, next_truth_, next_belief_, key.truth == key.belief);
             compared_equal = !differs && beliefs_.writes.ready;
         }
         if (differs) {
