@@ -23,6 +23,7 @@
 // time and of time per node (least squares over log N, from the sizes that planned).
 //
 //   bench_scale [--family NAME]... [--sizes N,N,...] [--timeout SECONDS] [--large]
+//   bench_scale --emit FAMILY N      (prints the generated text, to plan or profile with `hatp plan`)
 //
 // --large adds the large sizes (8,192 boxes, 16,384 balls, 100,000 branches). Figures are
 // wall time on a shared machine: compare ratios within one run.
@@ -237,8 +238,18 @@ int main(int argc, char** argv) {
             }
         } else if (!std::strcmp(argv[a], "--timeout") && a + 1 < argc) timeout = std::atof(argv[++a]);
         else if (!std::strcmp(argv[a], "--large")) large = true;
-        else {
-            std::fprintf(stderr, "usage: bench_scale [--family NAME]... [--sizes N,N,...] [--timeout S] [--large]\n");
+        else if (!std::strcmp(argv[a], "--emit") && a + 2 < argc) {
+            // The generated text of one size, to plan or profile it with `hatp plan`.
+            for (const Family& family : families)
+                if (family.name == std::string(argv[a + 1])) {
+                    std::fputs(family.generate(std::strtol(argv[a + 2], nullptr, 10)).c_str(), stdout);
+                    return 0;
+                }
+            std::fprintf(stderr, "unknown family `%s`\n", argv[a + 1]);
+            return 2;
+        } else {
+            std::fprintf(stderr, "usage: bench_scale [--family NAME]... [--sizes N,N,...] [--timeout S] [--large]\n"
+                                 "       bench_scale --emit FAMILY N\n");
             return 2;
         }
     }
