@@ -1,7 +1,8 @@
 // How the planner scales with the size of a domain, on generated families (docs/performance.md).
 //
 // Each family is a `.hatp` text generated for a size N and planned in a child process of its own
-// (so that its peak memory is its own), in the observed belief model with the 2022 rules:
+// (so that its peak memory is its own), in the observed belief model with the 2022 rules (but
+// boxes-2023):
 //
 //   boxes-chain   Preparing Box with N boxes; the shared task `work` has one method per box whose
 //                 guard reads two instances (`sent(b{i-1}) and not sent(bi)`), and the robot's
@@ -16,6 +17,7 @@
 //                 task reads: the robot must tell it that one.
 //   joint         the human must be told N values at once (a guard reads all of them), among N+4
 //                 divergences.
+//   boxes-2023    boxes-chain under the 2023 rules.
 //
 // Prints per size: nodes, states, ms, nodes per second, µs per node, bytes per state (the growth
 // of the child's peak resident memory over its state before planning, per interned state), the
@@ -44,27 +46,49 @@
 
 namespace {
 
+std::string number(long i) { return std::to_string(i); }
+
+// `object p1, p2, …, pn : type;`
 std::string objects(const char* prefix, long n, const char* type) {
     std::string text = "object ";
-    for (long i = 1; i <= n; ++i) text += (i > 1 ? ", " : "") + std::string(prefix) + std::to_string(i);
+    for (long i = 1; i <= n; ++i) text += (i > 1 ? ", " : "") + std::string(prefix) + number(i);
     return text + " : " + type + ";\n";
 }
 
+// `term(first) and … and term(last)` (empty when first > last).
+template <class Term>
+std::string conjunction(long first, long last, Term term) {
+    std::string text;
+    for (long i = first; i <= last; ++i) text += (i > first ? " and " : "") + term(i);
+    return text;
+}
+
+// What every family shares: the two agents at place1 (and place2), their positions observable.
 std::string head(const char* name) {
     return std::string("domain ") + name +
            ";\nplace place1, place2;\nagent robot controllable;\nagent human uncontrollable;\n"
            "attribute at(a: agent) : place observable position;\n";
 }
 
+// The robot's channel and the one problem `base`, both agents at place1; `init`, `belief`
+// (the human's) and `agendas` are the rest of the problem's body.
+std::string tail(const std::string& init, const std::string& belief, const std::string& agendas, const char* first) {
+    std::string text = "communicate robot -> human;\nproblem base {\n  init { at(robot) = place1; at(human) = place1;" +
+                       init + " }\n";
+    if (!belief.empty()) text += "  belief human {" + belief + " }\n";
+    return text + agendas + "  first " + first + ";\n}\n";
+}
+
 // Preparing Box with `n` boxes; `nested`: box i's method of `work` requires all earlier boxes sent.
 std::string boxes(long n, bool nested, long capacity) {
+    const auto sent = [](long j) { return "sent(b" + number(j) + ")"; };
     std::string t = head("boxes");
     t += "type box;\n" + objects("b", n, "box");
     t += "attribute bucket : int observable at place1;\n"
          "attribute balls(b: box) : int inferable at place1 = 0;\n"
          "attribute sticker(b: box) : bool observable at place1 = false;\n"
          "attribute sent(b: box) : bool observable at place1 = false;\n"
-         "attribute capacity : int observable at place1 = " + std::to_string(capacity) + ";\n"
+         "attribute capacity : int observable at place1 = " + number(capacity) + ";\n"
          "action add_ball(b: box) by robot, human {\n"
          "  pre bucket > 0 and balls(b) < capacity;\n"
          "  effect { bucket -= 1; balls(b) = balls(b) + 1; }\n}\n"
@@ -72,22 +96,11 @@ std::string boxes(long n, bool nested, long capacity) {
          "action send(b: box) by human { pre balls(b) >= capacity and sticker(b); effect sent(b) = true; }\n";
     t += "task work() by robot, human {\n";
     for (long i = 1; i <= n; ++i) {
-        std::string guard;
-        if (nested) {
-            for (long j = 1; j < i; ++j) guard += "sent(b" + std::to_string(j) + ") and ";
-        } else if (i > 1) {
-            guard = "sent(b" + std::to_string(i - 1) + ") and ";
-        }
-        guard += "not sent(b" + std::to_string(i) + ")";
-        t += "  method w" + std::to_string(i) + " when " + guard + " { prepare(b" + std::to_string(i) + "); }\n";
+        const std::string earlier = nested ? conjunction(1, i - 1, sent) : i > 1 ? sent(i - 1) : "";
+        const std::string guard = (earlier.empty() ? "" : earlier + " and ") + "not " + sent(i);
+        t += "  method w" + number(i) + " when " + guard + " { prepare(b" + number(i) + "); }\n";
     }
-    std::string all;
-    if (nested) {
-        for (long j = 1; j <= n; ++j) all += (j > 1 ? " and " : "") + std::string("sent(b") + std::to_string(j) + ")";
-    } else {
-        all = "sent(b" + std::to_string(n) + ")";
-    }
-    t += "  method all_sent when " + all + " { }\n}\n";
+    t += "  method all_sent when " + (nested ? conjunction(1, n, sent) : sent(n)) + " { }\n}\n";
     t += "task prepare(b: box) by human {\n"
          "  method fill when balls(b) < capacity and bucket > 0 { add_ball(b); work(); }\n"
          "  method ship when balls(b) >= capacity and sticker(b) { send(b); work(); }\n}\n"
@@ -95,16 +108,13 @@ std::string boxes(long n, bool nested, long capacity) {
          "  method fill when balls(b) < capacity and bucket > 0 { add_ball(b); work(); }\n"
          "  method stick when not sticker(b) and balls(b) >= capacity { add_sticker(b); work(); }\n";
     for (long i = 1; i <= n; ++i) {
-        t += "  method next" + std::to_string(i) + " when b == b" + std::to_string(i) +
-             " and sticker(b) and balls(b) >= capacity { ";
-        if (i < n) t += "prepare(b" + std::to_string(i + 1) + "); ";
+        t += "  method next" + number(i) + " when b == b" + number(i) + " and sticker(b) and balls(b) >= capacity { ";
+        if (i < n) t += "prepare(b" + number(i + 1) + "); ";
         t += "}\n";
     }
-    t += "}\ncommunicate robot -> human;\n";
-    t += "problem base {\n  init { at(robot) = place1; at(human) = place1; bucket = " +
-         std::to_string(capacity * n + 1) +
-         "; }\n  agenda robot { work(); }\n  agenda human { work(); }\n  first robot;\n}\n";
-    return t;
+    t += "}\n";
+    return t + tail(" bucket = " + number(capacity * n + 1) + ";", "",
+                    "  agenda robot { work(); }\n  agenda human { work(); }\n", "robot");
 }
 
 std::string branching(long n) {
@@ -116,12 +126,9 @@ std::string branching(long n) {
          "action pick(x: item) by human { pre not chosen; effect { picked = x; chosen = true; } }\n"
          "action serve(x: item) by robot { pre chosen and not served; effect served = true; }\n"
          "task choose() by human {\n";
-    for (long i = 1; i <= n; ++i) t += "  method m" + std::to_string(i) + " { pick(i" + std::to_string(i) + "); }\n";
-    t += "}\ntask react() by robot { method go when chosen { serve(picked); } }\n"
-         "communicate robot -> human;\n"
-         "problem base {\n  init { at(robot) = place1; at(human) = place1; picked = i1; }\n"
-         "  agenda robot { react(); }\n  agenda human { choose(); }\n  first human;\n}\n";
-    return t;
+    for (long i = 1; i <= n; ++i) t += "  method m" + number(i) + " { pick(i" + number(i) + "); }\n";
+    t += "}\ntask react() by robot { method go when chosen { serve(picked); } }\n";
+    return t + tail(" picked = i1;", "", "  agenda robot { react(); }\n  agenda human { choose(); }\n", "human");
 }
 
 // `noise` divergences nobody reads and `relevant` ones that the human's only method reads together.
@@ -133,20 +140,19 @@ std::string divergences(long noise, long relevant) {
          "attribute ok(x: key) : bool inferable at place1 = true;\n"
          "attribute finished : bool observable at place1 = false;\n"
          "action finish() by human { pre not finished; effect finished = true; }\n"
-         "task go() by human {\n  method now when ";
-    for (long k = 1; k <= relevant; ++k) t += (k > 1 ? " and " : "") + std::string("ok(k") + std::to_string(k) + ")";
-    t += " { finish(); }\n}\ncommunicate robot -> human;\n"
-         "problem base {\n  init { at(robot) = place1; at(human) = place1; }\n  belief human {";
-    for (long i = 1; i <= noise; ++i) t += " noise(n" + std::to_string(i) + ") = 1;";
-    for (long k = 1; k <= relevant; ++k) t += " ok(k" + std::to_string(k) + ") = false;";
-    t += " }\n  agenda human { go(); }\n  first human;\n}\n";
-    return t;
+         "task go() by human {\n  method now when " +
+         conjunction(1, relevant, [](long k) { return "ok(k" + number(k) + ")"; }) + " { finish(); }\n}\n";
+    std::string belief;
+    for (long i = 1; i <= noise; ++i) belief += " noise(n" + number(i) + ") = 1;";
+    for (long k = 1; k <= relevant; ++k) belief += " ok(k" + number(k) + ") = false;";
+    return t + tail("", belief, "  agenda human { go(); }\n", "human");
 }
 
 struct Family {
     const char* name;
     std::vector<long> sizes, large;
     std::string (*generate)(long);
+    hatp::Semantics semantics = hatp::Semantics::v2022;
 };
 
 const Family families[] = {
@@ -156,6 +162,8 @@ const Family families[] = {
     {"branching", {1000, 4000, 16000}, {100000}, [](long n) { return branching(n); }},
     {"irrelevant", {1000, 4000, 16000}, {64000}, [](long n) { return divergences(n, 1); }},
     {"joint", {2, 4, 6, 8, 10}, {12}, [](long n) { return divergences(4, n); }},
+    // The chain-guard boxes under the 2023 rules (a tree search: no result is shared).
+    {"boxes-2023", {128, 256, 512, 1024}, {2048}, [](long n) { return boxes(n, false, 2); }, hatp::Semantics::v2023},
 };
 
 struct Figures {
@@ -187,6 +195,7 @@ bool measure(const Family& family, long n, double timeout, Figures& out) {
         } else {
             hatp::PlanOptions options;
             options.timeout_seconds = timeout;
+            options.semantics = family.semantics;
             f.base_kb = peak_kb();
             const auto start = std::chrono::steady_clock::now();
             const hatp::Policy policy = loaded.domain->plan("base", options);
