@@ -346,7 +346,10 @@ void Successors::robot_turn_2023(const StateKey& key, std::vector<StepRec>& comm
     StateKey current = key;
     turn_key = key;
     try {
-        refiner_.refine(ir::robot, truth, key.agenda[ir::robot], key.agenda[ir::human] == space_.empty_list(), alts_believed_);
+        // The truth is stored vector key.truth (communications change the belief only): the
+        // guard cache applies.
+        refiner_.refine(ir::robot, truth, key.agenda[ir::robot], key.agenda[ir::human] == space_.empty_list(), alts_believed_,
+                        key.truth);
         if (ctx_.observed && ctx_.options.communicate) {
             for (;;) {
                 const Alt* differing = nullptr;
