@@ -44,7 +44,10 @@ public:
         Metrics metrics;
     };
 
-    PolicyBuilder(SearchContext& context, const Refiner& refiner) : ctx_(context), refiner_(refiner) {}
+    PolicyBuilder(SearchContext& context, const Refiner& refiner)
+        : ctx_(context), refiner_(refiner), steps_(SearchWorkspace::take(context.workspace, &SearchWorkspace::steps)) {}
+    // Gives its buffers' memory to `workspace` (the builder must not be used again).
+    void release_to(SearchWorkspace& workspace) { SearchWorkspace::keep(workspace.steps, std::move(steps_)); }
 
     const Link& link(std::uint32_t id) const { return links_[id]; }
     const ChoiceRec& choice(std::uint32_t id) const { return choices_[id]; }

@@ -25,6 +25,8 @@ Search::~Search() {
     if (!ctx_.workspace) return;
     ctx_.space.release_to(*ctx_.workspace);
     refiner_.release_to(*ctx_.workspace);
+    successors_.release_to(*ctx_.workspace);
+    results_.release_to(*ctx_.workspace);
 }
 
 std::size_t Search::bytes_in_use() const {

@@ -20,7 +20,8 @@ StateSpace::StateSpace(const ir::Domain& domain, SearchWorkspace* workspace)
       vectors_(take(workspace, &SearchWorkspace::chunks), take(workspace, &SearchWorkspace::vectors)),
       calls_(take(workspace, &SearchWorkspace::calls)),
       lists_(take(workspace, &SearchWorkspace::lists)),
-      states_(take(workspace, &SearchWorkspace::states)) {
+      states_(take(workspace, &SearchWorkspace::states)),
+      list_length_(SearchWorkspace::take(workspace, &SearchWorkspace::list_lengths)) {
     const std::int64_t sentinel[2] = {-1, -1};
     empty_list_ = ListId{lists_.intern(sentinel, 2)};
     list_length_.push_back(0);
@@ -33,6 +34,7 @@ void StateSpace::release_to(SearchWorkspace& workspace) {
     SearchWorkspace::keep(workspace.calls, calls_.release());
     SearchWorkspace::keep(workspace.lists, lists_.release());
     SearchWorkspace::keep(workspace.states, states_.release());
+    SearchWorkspace::keep(workspace.list_lengths, std::move(list_length_));
 }
 
 StateKey StateSpace::decode(StateId state) const {

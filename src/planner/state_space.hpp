@@ -9,6 +9,7 @@
 // an agenda is meant. Equal things get equal ids, so comparing ids compares contents.
 #pragma once
 
+#include "planner/ids.hpp"
 #include "planner/interner.hpp"
 #include "planner/vector_store.hpp"
 #include "planner/workspace.hpp"
@@ -22,17 +23,6 @@
 #include <vector>
 
 namespace hatp::planner {
-
-// A strong typedef over a dense 32-bit id: compared and hashed by value, converted explicitly.
-template <class Tag>
-struct Id {
-    std::uint32_t value = 0;
-    friend bool operator==(Id a, Id b) { return a.value == b.value; }
-    friend bool operator!=(Id a, Id b) { return a.value != b.value; }
-};
-using StateId = Id<struct StateTag>;  // an interned search state
-using ListId = Id<struct ListTag>;    // an interned agenda list cell (or the empty list)
-using CallId = Id<struct CallTag>;    // an interned call: an action or a task with its arguments
 
 // A search state's contents (truth, belief and armed are VectorStore ids).
 struct StateKey {

@@ -15,7 +15,22 @@ Successors::Successors(SearchContext& context, Refiner& refiner, Beliefs& belief
       space_(context.space),
       slots_(context.slots),
       refiner_(refiner),
-      beliefs_(beliefs) {}
+      beliefs_(beliefs),
+      edge_stack_(SearchWorkspace::take(context.workspace, &SearchWorkspace::edges)) {
+    if (SearchWorkspace* workspace = context.workspace) {
+        std::vector<Value>* buffers[4] = {&next_truth_, &next_belief_, &turn_truth_, &turn_belief_};
+        for (std::size_t k = 0; k < 4; ++k) {
+            *buffers[k] = std::move(workspace->values[k]);
+            buffers[k]->clear();  // held by no stored vector: the first load copies everything
+        }
+    }
+}
+
+void Successors::release_to(SearchWorkspace& workspace) {
+    SearchWorkspace::keep(workspace.edges, std::move(edge_stack_));
+    std::vector<Value>* buffers[4] = {&next_truth_, &next_belief_, &turn_truth_, &turn_belief_};
+    for (std::size_t k = 0; k < 4; ++k) SearchWorkspace::keep(workspace.values[k], std::move(*buffers[k]));
+}
 
 void Successors::check_triggers(const std::vector<Value>& truth, const std::vector<Value>& belief,
                                 std::vector<Value>& armed, ListId agenda[2]) {

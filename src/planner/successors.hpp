@@ -36,6 +36,8 @@ public:
     // The stack every turn's edges are pushed on (the depth-first search pops them).
     std::vector<Edge>& edges() { return edge_stack_; }
     const std::vector<Edge>& edges() const { return edge_stack_; }
+    // Gives its buffers' memory to `workspace` (the successors must not be used again).
+    void release_to(SearchWorkspace& workspace);
 
     // `state`'s turn (2022 rules); its edges are pushed on edges().
     void expand(const StateKey& key, Expansion& out);

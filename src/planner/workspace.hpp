@@ -11,6 +11,7 @@
 #pragma once
 
 #include "planner/interner.hpp"
+#include "planner/steps.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +29,24 @@ struct SearchWorkspace {
     static constexpr std::size_t max_kept_table = std::size_t{1} << 14;
 
     InternerStorage calls, lists, states, chunks, vectors, trails;
+    std::vector<std::uint32_t> list_lengths;
+    std::vector<Edge> edges;
+    std::vector<StepRec> steps;
+    std::vector<std::int64_t> values[4];  // the successors' truth and belief buffers
+
+    // `workspace->*slot`, emptied (capacity kept), or an empty vector without a workspace.
+    template <class T>
+    static std::vector<T> take(SearchWorkspace* workspace, std::vector<T> SearchWorkspace::*slot) {
+        if (!workspace) return {};
+        std::vector<T> taken = std::move(workspace->*slot);
+        taken.clear();
+        return taken;
+    }
+    // Stores `buffer` in `slot` when it is small enough (else lets it go).
+    template <class T>
+    static void keep(std::vector<T>& slot, std::vector<T>&& buffer) {
+        slot = buffer.capacity() * sizeof(T) <= max_kept_bytes ? std::move(buffer) : std::vector<T>{};
+    }
 
     // Stores `storage` in `slot` when it is small enough (else lets it go).
     static void keep(InternerStorage& slot, InternerStorage&& storage) {
