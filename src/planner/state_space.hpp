@@ -67,8 +67,10 @@ public:
 
     // ---- truth, belief and armed vectors
     // `like`: a stored vector `v` was computed from, so that only the chunks that changed are hashed.
-    std::uint32_t intern_vector(const std::vector<ir::Value>& v, std::int64_t like = -1) {
-        return vectors_.intern(v.data(), v.size(), like);
+    // `changed`: see VectorStore::intern.
+    std::uint32_t intern_vector(const std::vector<ir::Value>& v, std::int64_t like = -1,
+                                const std::vector<std::uint32_t>* changed = nullptr) {
+        return vectors_.intern(v.data(), v.size(), like, changed);
     }
     void load_vector(std::uint32_t id, std::vector<ir::Value>& out) const { vectors_.load(id, out); }
     // Loads stored vector `id` into `buffer`, which holds stored vector `*held` (or -1: unknown):

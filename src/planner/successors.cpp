@@ -144,12 +144,12 @@ bool Successors::take_non_action(int agent, const StateKey& key, const Alt& alt,
     case AltKind::empty:
         step.kind = StepKind::idle;
         step.cost = domain_.idle_cost[agent];
-        finish_step(key, agent, step, true, next_truth_, next_belief_, alt.list, false, edge);
+        finish_step(key, agent, step, true, next_truth_, next_belief_, alt.list, false, edge, Known::unchanged);
         return true;
     case AltKind::no_method:
         step.kind = StepKind::wait;
         step.cost = domain_.wait_cost[agent];
-        finish_step(key, agent, step, true, next_truth_, next_belief_, alt.list, false, edge);
+        finish_step(key, agent, step, true, next_truth_, next_belief_, alt.list, false, edge, Known::unchanged);
         return true;
     case AltKind::action: break;
     }
@@ -168,29 +168,40 @@ void Successors::take_human_alternative(const StateKey& key, const Alt& alt, Edg
         if (!eval_.holds(action.pre, next_belief_.data(), slots_.data(), self)) {
             step.kind = StepKind::wait;
             step.cost = domain_.wait_cost[ir::human];
-            finish_step(key, ir::human, step, true, next_truth_, next_belief_, alt.list, false, edge);
+            finish_step(key, ir::human, step, true, next_truth_, next_belief_, alt.list, false, edge, Known::unchanged);
             return;
         }
-        ctx_.load_call(call);
-        if (!eval_.holds(action.pre, next_truth_.data(), slots_.data(), self)) {
-            fail_edge(edge, FailureKind::na, space_.step_text(ir::human, call),
-                      "`" + space_.call_text(call) + "` is not applicable in the true state");
-            return;
+        // Equal ids are equal vectors: what holds in the belief holds in the truth, and the
+        // action writes the same in both (the same first run-time error too).
+        const bool same = key.truth == key.belief;
+        if (!same) {
+            ctx_.load_call(call);
+            if (!eval_.holds(action.pre, next_truth_.data(), slots_.data(), self)) {
+                fail_edge(edge, FailureKind::na, space_.step_text(ir::human, call),
+                          "`" + space_.call_text(call) + "` is not applicable in the true state");
+                return;
+            }
         }
         const std::int64_t cost = beliefs_.action_cost(call, next_belief_);  // X6: in the actor's own state
         std::vector<Write>& writes_truth = beliefs_.writes.truth;
         std::vector<Write>& writes_belief = beliefs_.writes.belief;
         ctx_.load_call(call);
         eval_.collect_writes(action, next_belief_.data(), slots_.data(), self, writes_belief);
-        ctx_.load_call(call);
-        eval_.collect_writes(action, next_truth_.data(), slots_.data(), self, writes_truth);
+        if (same) {
+            writes_truth = writes_belief;
+        } else {
+            ctx_.load_call(call);
+            eval_.collect_writes(action, next_truth_.data(), slots_.data(), self, writes_truth);
+        }
         eval_.perform(writes_belief, next_belief_);
         eval_.perform(writes_truth, next_truth_);
         if (ctx_.observed) beliefs_.situation_assessment(next_truth_, next_belief_, beliefs_.assessment_candidates(key));
         step.kind = StepKind::action;
         step.call = call;
         step.cost = cost;
-        finish_step(key, ir::human, step, false, next_truth_, next_belief_, space_.tail(alt.list), false, edge);
+        // Equal vectors with the same writes, then the human sees the truth where it is: equal still.
+        finish_step(key, ir::human, step, false, next_truth_, next_belief_, space_.tail(alt.list), false, edge,
+                    same ? Known::belief_is_truth : Known::truth_written);
     } catch (const RuntimeError& e) {
         fail_edge(edge, FailureKind::error, space_.step_text(ir::human, call), e.message);
     }
@@ -250,7 +261,8 @@ void Successors::take_robot_alternative(const StateKey& key, const Alt& alt, Edg
             if (!eval_.holds(action.pre, next_truth_.data(), slots_.data(), self)) {
                 step.kind = StepKind::wait;
                 step.cost = domain_.wait_cost[ir::robot];
-                finish_step(key, ir::robot, step, true, next_truth_, next_belief_, alt.list, communicated, edge);
+                finish_step(key, ir::robot, step, true, next_truth_, next_belief_, alt.list, communicated, edge,
+                            communicated ? Known::nothing : Known::unchanged);
                 return;
             }
             ctx_.load_call(call);
@@ -269,20 +281,26 @@ void Successors::take_robot_alternative(const StateKey& key, const Alt& alt, Edg
             eval_.collect_writes(action, next_belief_.data(), slots_.data(), self, writes_belief);
         }
         eval_.perform(writes_truth, next_truth_);
+        bool belief_follows = false;  // the belief received every write the truth did
         // Co-presence is judged after the action: the human never sees the robot leave.
         if (!ctx_.observed || beliefs_.copresent(next_truth_)) {
+            const std::size_t collected = writes_belief.size();
             // X1: watching never reveals a hidden instance.
             if (ctx_.observed)
                 writes_belief.erase(std::remove_if(writes_belief.begin(), writes_belief.end(),
                                                    [&](const Write& w) { return beliefs_.hidden(w.instance); }),
                                     writes_belief.end());
+            belief_follows = writes_belief.size() == collected;
             eval_.perform(writes_belief, next_belief_);
         }
         if (ctx_.observed) beliefs_.situation_assessment(next_truth_, next_belief_, beliefs_.assessment_candidates(key));
         step.kind = StepKind::action;
         step.call = call;
         step.cost = cost;
-        finish_step(key, ir::robot, step, false, next_truth_, next_belief_, space_.tail(alt.list), communicated, edge);
+        // Equal vectors (then nothing was communicated) given the same writes stay equal.
+        const bool equal = key.truth == key.belief && belief_follows;
+        finish_step(key, ir::robot, step, false, next_truth_, next_belief_, space_.tail(alt.list), communicated, edge,
+                    equal ? Known::belief_is_truth : Known::truth_written);
     } catch (const RuntimeError& e) {
         edge.step_count = 0;
         fail_edge(edge, FailureKind::error, space_.step_text(ir::robot, call), e.message);
@@ -293,11 +311,24 @@ void Successors::take_robot_alternative(const StateKey& key, const Alt& alt, Edg
 }
 
 void Successors::finish_step(const StateKey& key, int actor, StepRec step, bool inactive, std::vector<Value>& truth,
-                             std::vector<Value>& belief, ListId actor_agenda, bool robot_communicated, Edge& edge) {
+                             std::vector<Value>& belief, ListId actor_agenda, bool robot_communicated, Edge& edge,
+                             Known known) {
     StateKey next = key;
     next.agenda[actor] = actor_agenda;
-    step.truth = space_.intern_vector(truth, key.truth);
-    step.belief = space_.intern_vector(belief, key.belief);
+    if (known == Known::truth_written || known == Known::belief_is_truth) {
+        // The truth holds key.truth's values but where the action wrote: only those chunks change.
+        written_chunks_.clear();
+        for (const Write& w : beliefs_.writes.truth)
+            written_chunks_.push_back(static_cast<std::uint32_t>(w.instance) / static_cast<std::uint32_t>(VectorStore::chunk_size));
+        std::sort(written_chunks_.begin(), written_chunks_.end());
+        written_chunks_.erase(std::unique(written_chunks_.begin(), written_chunks_.end()), written_chunks_.end());
+    }
+    step.truth = known == Known::unchanged ? key.truth
+                 : known == Known::nothing ? space_.intern_vector(truth, key.truth)
+                                           : space_.intern_vector(truth, key.truth, &written_chunks_);
+    step.belief = known == Known::unchanged ? key.belief
+                  : known == Known::belief_is_truth ? step.truth
+                                                    : space_.intern_vector(belief, key.belief);
     if (&truth == &next_truth_) next_truth_held_ = step.truth;
     if (&belief == &next_belief_) next_belief_held_ = step.belief;
     edge.steps[edge.step_count++] = step;

@@ -62,9 +62,15 @@ private:
     bool take_non_action(int agent, const StateKey& key, const Alt& alt, Edge& edge);
     void take_human_alternative(const StateKey& key, const Alt& alt, Edge& edge);
     void take_robot_alternative(const StateKey& key, const Alt& alt, Edge& edge);
+    // What the step's buffers are known to hold, so that they need not be compared or interned
+    // again: nothing known, `key`'s own vectors (the step changed neither), the truth changed
+    // only where the action wrote (Beliefs::writes.truth), or besides, in the belief, the same
+    // values as in the truth.
+    enum class Known : std::uint8_t { nothing, unchanged, truth_written, belief_is_truth };
     // Records the step, runs triggers and the deadlock check, and sets the edge's outcome.
     void finish_step(const StateKey& key, int actor, StepRec step, bool inactive, std::vector<ir::Value>& truth,
-                     std::vector<ir::Value>& belief, ListId actor_agenda, bool robot_communicated, Edge& edge);
+                     std::vector<ir::Value>& belief, ListId actor_agenda, bool robot_communicated, Edge& edge,
+                     Known known = Known::nothing);
     void fail_edge(Edge& edge, FailureKind kind, std::string step, std::string message = {});
     // X3: a BOTH_EMPTY alternative: success when the goal holds in the truth, GOAL otherwise.
     void finish_both_empty(const StateKey& key, int actor, Edge& edge);
@@ -81,6 +87,7 @@ private:
     // Scratch, reused across steps (never held across a nested use).
     std::vector<Alt> alts_believed_, alts_truthful_, alts_trial_;
     std::vector<ir::InstanceId> chosen_;
+    std::vector<std::uint32_t> written_chunks_;
     std::vector<ir::Value> armed_scratch_, goal_state_, truth_2023_, belief_2023_;
     // The buffers an alternative's step is computed in, and the stored vectors they hold
     // (finish_step interns them), or -1.

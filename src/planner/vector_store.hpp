@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -49,11 +50,26 @@ public:
 
     // The id of the vector `[data, data + size)`; `like` (optional) is a stored vector of the same
     // size to compare chunks with, so that unchanged chunks are not hashed again.
-    std::uint32_t intern(const std::int64_t* data, std::size_t size, std::int64_t like = -1) {
+    // `changed` (optional, with `like`): the sorted chunk indices outside which the vector is
+    // known to hold `like`'s values; the other chunks are taken from `like` without comparing.
+    std::uint32_t intern(const std::int64_t* data, std::size_t size, std::int64_t like = -1,
+                         const std::vector<std::uint32_t>* changed = nullptr) {
         const std::size_t chunks = (size + chunk_size - 1) / chunk_size;
         ids_.resize(chunks + 1);
         ids_[0] = static_cast<std::int64_t>(size);  // vectors of different sizes never share an id
         const bool hinted = like >= 0 && vectors_.at(static_cast<std::uint32_t>(like), 0) == static_cast<std::int64_t>(size);
+        if (hinted && changed) {
+            const auto previous = vectors_.get(static_cast<std::uint32_t>(like));
+            std::copy(previous.begin() + 1, previous.end(), ids_.begin() + 1);
+            for (const std::uint32_t c : *changed) {
+                const std::int64_t* begin = data + c * chunk_size;
+                const std::size_t length = std::min(chunk_size, size - c * chunk_size);
+                const auto stored = chunks_.get(static_cast<std::uint32_t>(ids_[c + 1]));
+                if (std::memcmp(stored.data(), begin, length * sizeof(std::int64_t)) != 0)
+                    ids_[c + 1] = chunks_.intern(begin, length);
+            }
+            return vectors_.intern(ids_.data(), ids_.size());
+        }
         for (std::size_t c = 0; c < chunks; ++c) {
             const std::int64_t* begin = data + c * chunk_size;
             const std::size_t length = std::min(chunk_size, size - c * chunk_size);
