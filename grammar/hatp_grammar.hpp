@@ -11,9 +11,10 @@
 //  - Recovery happens only at declaration and statement boundaries: `recover< R, Sync >` tries
 //    `must< R >` inside `try_catch` and, on a syntax error, skips ahead with a sync rule that
 //    always consumes at least one character (see `declaration_sync` and `statement_sync`).
-//  - Two error productions accept the most common slip and let the parse continue:
-//    `misused_assign_in_condition` (a single `=` where `==` was meant) and
-//    `misused_compare_in_assignment` (`==` where `=` was meant). The parser reports them.
+//  - Error productions accept the most common slips and let the parse continue:
+//    `misused_assign_in_condition` (a single `=` where `==` was meant),
+//    `misused_compare_in_assignment` (`==` where `=` was meant) and `refutable_after_inferable`
+//    / `refutable_after_hidden`. The parser reports them.
 //  - Recursion (parentheses, `not`/`-`, nested `if`/`forall` effects) goes through the
 //    `nesting_guarded` rules, whose depth the parser's control class bounds, so hostile input
 //    cannot make PEGTL recurse deeply.
@@ -176,6 +177,9 @@ inline const char* sync(const char* begin, const char* p, const char* end, sync_
                     const char* q = skip_separators(p, end);
                     return q < end && *q == ';' ? q + 1 : p;
                 }
+                // `if C { … } else …` is one statement: skip its `else` branch too
+                const char* q = skip_separators(p, end);
+                if (std::string_view(q, static_cast<std::size_t>(token_end(q, end) - q)) == "else") continue;
                 return p;
             }
         }
@@ -492,8 +496,12 @@ struct position_word : kw_position {};
 struct observable_target : pegtl::sor< position_word, location_clause > {};
 struct refutable_word : kw_refutable {};
 struct observable_clause : pegtl::if_must< kw_observable, p< observable_target >, pegtl::opt< p< refutable_word > > > {};
-struct inferable_clause : pegtl::seq< kw_inferable, pegtl::opt< p< location_clause > > > {};
-struct hidden_clause : kw_hidden {};
+// Error productions: `refutable` after `inferable` or `hidden` (it belongs to observable
+// attributes only); reported, then ignored.
+struct refutable_after_inferable : kw_refutable {};
+struct refutable_after_hidden : kw_refutable {};
+struct inferable_clause : pegtl::seq< kw_inferable, pegtl::opt< p< location_clause > >, pegtl::opt< p< refutable_after_inferable > > > {};
+struct hidden_clause : pegtl::seq< kw_hidden, pegtl::opt< p< refutable_after_hidden > > > {};
 struct observability : pegtl::sor< observable_clause, inferable_clause, hidden_clause > {};
 struct default_value : expr {};
 struct default_clause : pegtl::if_must< assign_sign, p< default_value > > {};

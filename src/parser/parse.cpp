@@ -290,6 +290,23 @@ struct record_node {
                 if (Diagnostic* d = st.report(diag::code::compare_in_assignment, "use `=` to assign, `==` compares" + st.context_suffix(), begin, end))
                     d->notes.push_back({"write `=` to assign", std::nullopt, NoteKind::help, Replacement{{begin, end}, "="}});
         }
+        if constexpr (std::is_same_v<Rule, g::refutable_after_inferable> || std::is_same_v<Rule, g::refutable_after_hidden>) {
+            constexpr const char* kind = std::is_same_v<Rule, g::refutable_after_inferable> ? "an `inferable`" : "a `hidden`";
+            if (Diagnostic* d = st.report(diag::code::expected_observability,
+                                          fmt::format("`refutable` applies only to an observable attribute, not to "
+                                                      "{} one{}", kind, st.context_suffix()),
+                                          begin, end)) {
+                // the word and the blank before it
+                const std::uint32_t from = st.offset(std::find_if_not(std::make_reverse_iterator(in.begin()),
+                                                                      std::make_reverse_iterator(st.text.data()),
+                                                                      [](char c) { return c == ' ' || c == '\t'; })
+                                                         .base());
+                d->notes.push_back({"a belief is refuted by not seeing the value where it should be, so only "
+                                    "`observable at EXPR refutable` and `observable position refutable` exist: "
+                                    "remove `refutable`, or make the attribute observable",
+                                    std::nullopt, NoteKind::help, Replacement{{from, end}, ""}});
+            }
+        }
         if constexpr (std::is_same_v<Rule, g::unterminated_block_comment>) {
             // the comment's `/*` is just before the rest of the text that this rule swallowed
             st.report(diag::code::unterminated_comment, "unterminated block comment: `/*` without `*/`", begin - 2, begin);
@@ -311,6 +328,8 @@ struct record_node {
 template <typename Rule>
 struct action : std::conditional_t<node_kind<Rule>() != NodeKind::none || std::is_base_of_v<g::declared_name, Rule> ||
                                        std::is_same_v<Rule, g::misused_assign_in_condition> ||
+                                       std::is_same_v<Rule, g::refutable_after_inferable> ||
+                                       std::is_same_v<Rule, g::refutable_after_hidden> ||
                                        std::is_same_v<Rule, g::declaration_sync> || std::is_same_v<Rule, g::statement_sync> ||
                                        std::is_same_v<Rule, g::unterminated_block_comment>,
                                    record_node<Rule>, pegtl::nothing<Rule>> {};
@@ -333,6 +352,18 @@ void add_hints(std::string_view token, const char* at, const char* end, std::uin
     else if (!token.empty() && static_cast<unsigned char>(token[0]) >= 0x80)
         notes.push_back({"names are ASCII: letters, digits and `_`, starting with a letter or `_`", std::nullopt,
                          NoteKind::help});
+}
+
+// How a message names the token met: in backticks when it can be shown as it is; a control
+// character or a byte that is not UTF-8 by its code, so messages stay printable, valid UTF-8.
+std::string describe_token(std::string_view token) {
+    const auto lead = static_cast<unsigned char>(token.empty() ? 0 : token[0]);
+    if (lead < 0x20 || lead == 0x7F) return fmt::format("the control character U+{:04X}", static_cast<unsigned>(lead));
+    if (lead >= 0x80) {
+        const std::size_t length = (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+        if (length == 0 || token.size() != length) return fmt::format("the byte 0x{:02X}, which is not UTF-8", static_cast<unsigned>(lead));
+    }
+    return fmt::format("`{}`", token);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -389,12 +420,8 @@ struct control : pegtl::normal<Rule> {
                     if (pair == op) token_end = at + 2;
             }
             std::string message = entry.message;
-            if constexpr (std::is_base_of_v<g::name, Target>) {
-                std::string_view word(at, static_cast<std::size_t>(token_end - at));
-                if (at < in.end() && g::scan::is_word_start(*at) && g::scan::contains(g::reserved_words, word))
-                    message += ", found the reserved word `" + std::string(word) + "`";
-            }
             const std::string_view found(at, static_cast<std::size_t>(token_end - at));
+            const bool reserved = at < in.end() && g::scan::is_word_start(*at) && g::scan::contains(g::reserved_words, found);
             std::uint32_t begin = st.offset(at), end = st.offset(token_end);
             std::vector<Note> notes;
             if constexpr (ends_construct<Target>) {
@@ -402,7 +429,6 @@ struct control : pegtl::normal<Rule> {
                 // the `{` or `(` that is still open.
                 const std::uint32_t from = st.contexts.empty() ? 0 : st.contexts.back().begin;
                 const auto scanned = st.scan(std::min(from, begin), begin);
-                message += at < in.end() ? fmt::format(", found `{}`", found) : std::string(", found the end of the file");
                 begin = end = scanned.last_token_end;
                 const auto& open = std::is_base_of_v<g::close_paren, Target> ? scanned.open_parens : scanned.open_braces;
                 if (!std::is_base_of_v<g::semicolon, Target> && !open.empty())
@@ -410,6 +436,11 @@ struct control : pegtl::normal<Rule> {
                                                  std::is_base_of_v<g::close_paren, Target> ? '(' : '{'),
                                      Span{open.back(), open.back() + 1}});
             }
+            // Every message says what was met instead. Where a name or an operand was expected, a
+            // reserved word is named as such (`stove == of`): it looks like a name but is not one.
+            if (at >= in.end()) message += ", found the end of the file";
+            else if (reserved && !ends_construct<Target>) message += fmt::format(", found the reserved word `{}`", found);
+            else message += ", found " + describe_token(found);
             add_hints(found, at, in.end(), st.offset(at), notes);
             message += st.context_suffix();
             if (Diagnostic* d = st.report_at(entry.code, std::move(message), begin, end, st.offset(at)))

@@ -1,9 +1,7 @@
-// Which entries of the grammar's error table (grammar/hatp_errors.hpp) the files of
-// tests/diagnostics reach: an entry is reached when its message starts a diagnostic one of them
-// reports. An entry no file reaches is either dead or untested. The entries not reached yet are
-// listed, one rule a line, in tests/diagnostics/unreached_error_entries.txt; the test fails when
-// the list is wrong either way, so a new file that reaches an entry takes it off the list and a
-// new entry comes with a file that reaches it. The goal is an empty list.
+// Every entry of the grammar's error table (grammar/hatp_errors.hpp) is reached by a file of
+// tests/diagnostics: an entry is reached when its message starts a diagnostic one of them
+// reports. An entry no file reaches is either dead (remove it, with the rule's `must`) or
+// untested (add a file, with its messages pinned), so a new entry comes with a file that reaches it.
 #include <catch2/catch.hpp>
 
 #include <hatp/hatp.hpp>
@@ -61,14 +59,8 @@ TEST_CASE("every entry of the grammar's error table is reached by a file in test
                                          [&](const std::string& m) { return m.rfind(message, 0) == 0; });
         if (!reached) unreached.push_back(rule);
     }
-    std::vector<std::string> listed;
-    std::istringstream list_file(read(HATP_SOURCE_DIR "/tests/diagnostics/unreached_error_entries.txt"));
-    for (std::string line; std::getline(list_file, line);)
-        if (!line.empty() && line[0] != '#') listed.push_back(line);
-    std::sort(listed.begin(), listed.end());
     std::string text;
     for (const auto& u : unreached) text += "  " + u + ": " + table.at(u) + "\n";
     INFO(unreached.size() << " of " << table.size() << " entries are reached by no file:\n" << text);
-    CHECK(unreached == listed);
-    CHECK(table.size() - unreached.size() >= 39); // what the files reach today, never less
+    CHECK(unreached.empty());
 }

@@ -94,7 +94,7 @@ TEST_CASE("messages give the enclosing construct", "[errors]") {
         const Parsed p = parse_text("action (p: place) by r { }\n");
         REQUIRE(p.diagnostics.size() == 1);
         CHECK(p.diagnostics[0].code == "E0101");
-        CHECK(p.diagnostics[0].message == "expected the action's name after `action`");
+        CHECK(p.diagnostics[0].message == "expected the action's name after `action`, found `(`");
     }
     SECTION("a keyword where a name was expected is called out") {
         const Parsed p = parse_text("place kitchen, type;\n");
@@ -105,7 +105,7 @@ TEST_CASE("messages give the enclosing construct", "[errors]") {
         const Parsed p = parse_text("communicate robot human;\n");
         REQUIRE(p.diagnostics.size() == 1);
         CHECK(p.diagnostics[0].code == "E0117");
-        CHECK(p.diagnostics[0].message == "expected `->` and the agent being told, in a `communicate` declaration");
+        CHECK(p.diagnostics[0].message == "expected `->` and the agent being told, found `human`, in a `communicate` declaration");
     }
     SECTION("top-level cost") {
         const Parsed p = parse_text("cost 3;\n");
