@@ -67,7 +67,7 @@ enum class Stage : std::uint8_t { syntax, names, types, agents, problems, limits
     X(E0401, not_one_controllable_agent, "not exactly one controllable agent", agents, true) \
     X(E0402, not_one_uncontrollable_agent, "not exactly one uncontrollable agent", agents, true) \
     X(E0403, subtask_of_other_agent, "a subtask the agent does not have", agents, true) \
-    X(E0404, task_without_method, "task without a method", agents, false) \
+    X(E0404, task_without_method, "task without a method", agents, true) \
     X(E0405, no_position_attribute, "no position attribute", agents, true) \
     X(E0406, second_position_attribute, "a second position attribute", agents, false) \
     X(E0407, position_signature, "wrong position signature", agents, false) \
@@ -83,7 +83,7 @@ enum class Stage : std::uint8_t { syntax, names, types, agents, problems, limits
     X(E0505, controllable_belief, "belief of the controllable agent", problems, false) \
     X(E0506, sweep_value_outside_type, "sweep value outside the type", problems, false) \
     X(E0507, sweep_dimension_twice, "the same dimension twice in a sweep", problems, false) \
-    X(E0511, sweep_size, "a sweep with no dimension, or too many problems", problems, false) \
+    X(E0511, sweep_size, "a sweep with no dimension, or too many problems", problems, true) \
     X(E0601, too_many_instances, "too many attribute instances in all", limits, false) \
     X(E0602, quantifiers_too_deep, "quantifiers nested too deep", limits, false) \
     X(E0603, quantifiers_too_large, "nested quantifiers over too many combinations", limits, false) \

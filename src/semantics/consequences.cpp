@@ -47,6 +47,19 @@ bool is_consequence(const Diagnostic& d, const syntax::Module& module, std::stri
         }
         return false;
     }
+    if (c == code::task_without_method || c == code::sweep_size) {
+        // a broken method (or `vary`) was skipped inside the task (or the sweep) that has none;
+        // a sweep with dimensions is too large whatever was skipped
+        for (const auto& decl : module.decls) {
+            if (!inside(d.span, decl.span)) continue;
+            const auto* sweep = std::get_if<syntax::SweepDecl>(&decl.body);
+            const bool empty = c == code::task_without_method ? std::holds_alternative<syntax::TaskDecl>(decl.body)
+                                                              : sweep != nullptr && sweep->dimensions.empty();
+            if (empty && any([&](const syntax::SkippedText& s) { return !s.declaration && inside(s.span, decl.span); }))
+                return true;
+        }
+        return false;
+    }
     // an unknown name of some kind: could a skipped declaration have declared it?
     return any([&](const syntax::SkippedText& s) { return s.declaration && has_word(s, named); });
 }

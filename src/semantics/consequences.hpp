@@ -13,6 +13,8 @@
 //   - the agent count (E0401/E0402), the position attribute (E0405), the `domain` (E0411): a
 //     skipped declaration starts with `agent`, `attribute` or `domain`;
 //   - instances left without a value (E0501): text was skipped inside a problem;
+//   - a task without a method (E0404), a sweep without a dimension (E0511): text was skipped
+//     inside the task or the sweep (a broken method or `vary`);
 //   - the other warnings, which weigh the whole domain: any text was skipped.
 #pragma once
 
