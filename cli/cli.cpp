@@ -2,6 +2,8 @@
 // reporting a file's diagnostics and choosing a problem or a sweep.
 #include "cli.hpp"
 
+#include <hatp/suggest.hpp>
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -118,6 +120,10 @@ std::string rules_error(const RulesOptions& options, bool observed) {
     return {};
 }
 
+std::string plural(std::size_t count, std::string_view word) {
+    return fmt::format("{} {}{}", count, word, count == 1 ? "" : "s");
+}
+
 std::string quoted_list(const std::vector<std::string>& names) {
     std::string list;
     for (const std::string& name : names) {
@@ -133,6 +139,9 @@ std::optional<std::string> choose(std::string_view kind, std::string_view option
         if (std::find(available.begin(), available.end(), requested) != available.end()) return requested;
         if (available.empty())
             print_error(fmt::format("no {} `{}` in `{}`, which declares no {}", kind, requested, file, kind));
+        else if (const auto closest = closest_name(requested, available))
+            print_error(fmt::format("no {} `{}` in `{}`; did you mean `{}`? ({}s: {})", kind, requested, file,
+                                    *closest, kind, quoted_list(available)));
         else
             print_error(fmt::format("no {} `{}` in `{}`; choose one of {}", kind, requested, file,
                                     quoted_list(available)));

@@ -100,5 +100,7 @@ std::string rules_error(const RulesOptions& options, bool observed);
 
 // `a, b, c`, each name in backticks.
 std::string quoted_list(const std::vector<std::string>& names);
+// "1 file", "2 files".
+std::string plural(std::size_t count, std::string_view word);
 
 } // namespace hatp::cli

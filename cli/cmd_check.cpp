@@ -27,9 +27,6 @@ DiagnosticStyle style_named(const std::string& format) {
     return default_diagnostic_style();
 }
 
-std::string plural(std::size_t count, std::string_view word) {
-    return fmt::format("{} {}{}", count, word, count == 1 ? "" : "s");
-}
 
 int run_check(const CheckOptions& options) {
     const DiagnosticStyle style = style_named(options.format);

@@ -447,7 +447,7 @@ std::string Session::cmd_reload() {
     stepper_ = std::move(stepper);
     const std::string kept = replayed == moves.size()
                                  ? std::string("position kept")
-                                 : fmt::format("{} of {} moves replayed (then: {})", replayed, moves.size(), stopped);
+                                 : fmt::format("{} of {} replayed (then: {})", replayed, plural(moves.size(), "move"), stopped);
     return fmt::format("reloaded {}: {}; ", path_, kept) + position();
 }
 

@@ -11,6 +11,10 @@
 #include "semantics/check.hpp"
 #include "semantics/consequences.hpp"
 
+#include <hatp/suggest.hpp>
+
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +117,25 @@ int Domain::Impl::sweep_index(std::string_view name) const {
     for (std::size_t i = 0; i < ir->sweeps.size(); ++i)
         if (ir->sweeps[i].name == name) return static_cast<int>(i);
     return -1;
+}
+
+namespace {
+std::string suggestion_text(std::string_view name, const std::vector<std::string>& known) {
+    const auto closest = closest_name(name, known);
+    return closest ? fmt::format("; did you mean `{}`?", *closest) : std::string();
+}
+} // namespace
+
+std::string Domain::Impl::problem_suggestion(std::string_view name) const {
+    std::vector<std::string> known;
+    for (const auto& problem : ir->problems) known.push_back(problem.name);
+    return suggestion_text(name, known);
+}
+
+std::string Domain::Impl::sweep_suggestion(std::string_view name) const {
+    std::vector<std::string> known;
+    for (const auto& sweep : ir->sweeps) known.push_back(sweep.name);
+    return suggestion_text(name, known);
 }
 
 const std::string& Domain::name() const { return impl_->ir->name; }
@@ -234,7 +257,7 @@ std::vector<FunctionSignature> Domain::extern_functions() const {
 
 std::string Domain::check_overrides(std::string_view problem, const ProblemOverrides& overrides) const {
     const int index = impl_->problem_index(problem);
-    if (index < 0) return "no problem named `" + std::string(problem) + "`";
+    if (index < 0) return fmt::format("no problem named `{}`{}", problem, impl_->problem_suggestion(problem));
     std::string error;
     overrides::apply(*impl_->ir, impl_->ir->problems[static_cast<std::size_t>(index)], overrides, error);
     return error;
@@ -248,7 +271,8 @@ Policy Domain::plan(std::string_view problem, const PlanOptions& options) const 
         return policy;
     };
     int index = impl_->problem_index(problem);
-    if (index < 0) return error_policy("no problem named `" + std::string(problem) + "`");
+    if (index < 0)
+        return error_policy(fmt::format("no problem named `{}`{}", problem, impl_->problem_suggestion(problem)));
     const ir::Problem& base = impl_->ir->problems[static_cast<std::size_t>(index)];
     std::optional<ir::Problem> changed;
     if (!options.overrides.empty()) {

@@ -20,6 +20,9 @@ struct Domain::Impl {
     // The index of a problem / sweep by name, or -1.
     int problem_index(std::string_view name) const;
     int sweep_index(std::string_view name) const;
+    // "; did you mean `base`?" for an unknown problem / sweep name close to a known one, else "".
+    std::string problem_suggestion(std::string_view name) const;
+    std::string sweep_suggestion(std::string_view name) const;
 };
 
 // The way into a `Domain`'s internals, for the library's own modules and its tests: the public

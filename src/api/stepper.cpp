@@ -202,7 +202,7 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
     }
     const int index = impl_of(*domain).problem_index(problem);
     if (index < 0) {
-        error = "there is no problem `" + std::string(problem) + "`";
+        error = "there is no problem `" + std::string(problem) + "`" + impl_of(*domain).problem_suggestion(problem);
         return nullptr;
     }
     if (const std::string invalid = planner::invalid_options(options); !invalid.empty()) {

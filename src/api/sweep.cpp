@@ -6,6 +6,7 @@
 #include "api/domain_impl.hpp"
 #include "api/locate.hpp"
 #include "common/errors.hpp"
+#include "common/plural.hpp"
 #include "planner/domain_index.hpp"
 #include "planner/planner.hpp"
 #include "planner/render.hpp"
@@ -333,14 +334,14 @@ Domain::SweepProblem Domain::sweep_problem(std::string_view name, std::uint64_t 
     SweepProblem out;
     const int index = impl_->sweep_index(name);
     if (index < 0) {
-        out.error = fmt::format("no sweep `{}`", name);
+        out.error = fmt::format("no sweep `{}`{}", name, impl_->sweep_suggestion(name));
         return out;
     }
     const ir::Domain& domain = *impl_->ir;
     const ir::Sweep& sweep = domain.sweeps[static_cast<std::size_t>(index)];
     if (n >= sweep.problem_count()) {
-        out.error = fmt::format("sweep `{}` has {} problems, numbered 0 to {}; there is no row {}", sweep.name,
-                                sweep.problem_count(), sweep.problem_count() - 1, n);
+        out.error = fmt::format("sweep `{}` has {}, numbered 0 to {}; there is no row {}", sweep.name,
+                                counted(sweep.problem_count(), "problem"), sweep.problem_count() - 1, n);
         return out;
     }
     out.problem = domain.problems.at(static_cast<std::size_t>(sweep.base_problem)).name;
@@ -390,7 +391,7 @@ SweepResult Domain::sweep(std::string_view name, const SweepOptions& options) co
         OrderedRun(count, jobs, produce, deliver, options.progress).run();
     } catch (const std::bad_alloc&) {
         // The rows kept (without on_row) can outgrow memory; the planner reports its own.
-        result.error = out_of_memory_message(fmt::format("sweeping ({} of {} problems done)", delivered, count));
+        result.error = out_of_memory_message(fmt::format("sweeping ({} of {} done)", delivered, counted(count, "problem")));
     }
     result.millis = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
     return result;
@@ -588,8 +589,8 @@ std::string render_breakdown(const SweepTotals& result) {
     const unsigned decimals = result.options.decimals;
     std::string out = fmt::format("\nby {}\n", result.dimension_headers[static_cast<std::size_t>(result.by)]);
     for (const SweepTotals::ByValue& value : result.by_values) {
-        out += fmt::format("  {} = {} ({} problems)\n", result.dimension_headers[static_cast<std::size_t>(result.by)],
-                           value.value, value.rows);
+        out += fmt::format("  {} = {} ({})\n", result.dimension_headers[static_cast<std::size_t>(result.by)],
+                           value.value, counted(value.rows, "problem"));
         for (std::size_t m = 0; m < result.models.size(); ++m) {
             const ModelSummary summary = summarise_model(result.models[m], result.rules_2023[m], value.counts[m], value.rows);
             std::string line;
@@ -603,7 +604,7 @@ std::string render_breakdown(const SweepTotals& result) {
 
 std::string render_table(const SweepTotals& result) {
     const unsigned decimals = result.options.decimals;
-    std::string out = fmt::format("sweep {}: {} problems\n", result.name, result.rows);
+    std::string out = fmt::format("sweep {}: {}\n", result.name, counted(result.rows, "problem"));
     for (std::size_t m = 0; m < result.models.size(); ++m) {
         const ModelSummary summary = result.summary(m);
         const std::vector<Line> lines = table_lines(summary);

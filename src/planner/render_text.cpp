@@ -3,6 +3,8 @@
 // explicit stack: a policy can be deep (long chains of choices) and must never exhaust the stack.
 #include "planner/render.hpp"
 
+#include "common/plural.hpp"
+
 #include <hatp/hatp.hpp>
 
 #include <fmt/format.h>
@@ -194,7 +196,7 @@ std::string tree(const Policy& policy, const RenderOptions& options) {
     std::string out = status_name(policy.status);
     out += ", cost " + number(policy.cost);
     if (options.stats)
-        out += " (" + std::to_string(policy.stats.nodes) + " nodes, " + std::to_string(policy.stats.states) + " states)";
+        out += " (" + counted(policy.stats.nodes, "node") + ", " + counted(policy.stats.states, "state") + ")";
     out += "\n";
     if (policy.failure) out += "failure: " + failure_text(*policy.failure) + "\n";
     if (policy.metrics) {

@@ -1,6 +1,8 @@
 // IR helpers used by printers, and the readable IR dump (`hatp dump --stage ir`).
 #include "semantics/ir.hpp"
 
+#include "common/plural.hpp"
+
 #include <algorithm>
 #include <sstream>
 
@@ -278,7 +280,7 @@ std::string dump(const Domain& d) {
         out << "\n";
     }
     for (const Sweep& s : d.sweeps) {
-        out << "sweep " << s.name << " of " << d.problems[static_cast<std::size_t>(s.base_problem)].name << " (" << s.problem_count() << " problems)\n";
+        out << "sweep " << s.name << " of " << d.problems[static_cast<std::size_t>(s.base_problem)].name << " (" << counted(s.problem_count(), "problem") << ")\n";
         for (const Dimension& dim : s.dimensions) {
             out << "    " << dim.header << ":";
             for (auto& t : dim.value_texts) out << " " << t;

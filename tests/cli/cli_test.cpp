@@ -395,6 +395,41 @@ TEST_CASE("plan: an unknown problem exits 2 listing the problems") {
     CHECK(contains(r.err, "stuck"));
 }
 
+TEST_CASE("plan, sweep and repl: a misspelt problem or sweep name gets a \"did you mean\"") {
+    TempDir dir;
+    const std::string file = dir.write("tiny.hatp", tiny_domain);
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"plan", file, "esay"}, {"plan", file, "--problem", "esay"}, {"repl", file, "--problem", "esay"}}) {
+        const auto r = run_hatp(args);
+        INFO(args.front() << ": " << r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lines_of(r.err).size() == 1);
+        CHECK(contains(r.err, "no problem `esay`"));
+        CHECK(contains(r.err, "did you mean `easy`?"));
+        CHECK(contains(r.err, "`stuck`"));  // the choices are still listed
+    }
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"sweep", file, "--sweep", "plcaes"},
+                                                 {"plan", file, "--sweep", "plcaes", "--row", "0"}}) {
+        const auto r = run_hatp(args);
+        INFO(args.front() << ": " << r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(contains(r.err, "did you mean `places`?"));
+    }
+    // nothing close: the choices alone
+    const auto far = run_hatp({"plan", file, "--problem", "hard"});
+    CHECK_FALSE(contains(far.err, "did you mean"));
+}
+
+TEST_CASE("plan --format tree: counts of one are singular (1 node, 1 state)") {
+    TempDir dir;
+    const auto r = run_hatp({"plan", dir.write("one.hatp", single_problem_domain()), "--format", "tree"});
+    REQUIRE(r.exit_code == 0);
+    const std::string first = lines_of(r.out).at(0);
+    INFO(first);
+    CHECK_FALSE(contains(first, "1 nodes"));
+    CHECK_FALSE(contains(first, "1 states"));
+}
+
 TEST_CASE("plan: an unsolved problem exits 3 and names the failure") {
     TempDir dir;
     const std::string file = dir.write("tiny.hatp", tiny_domain);

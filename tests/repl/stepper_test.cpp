@@ -146,6 +146,8 @@ TEST_CASE("moves replay onto a fresh stepper") {
     std::string error;
     CHECK(!hatp::Stepper::create(domain, "nope", {}, error));
     CHECK(error == "there is no problem `nope`");
+    CHECK(!hatp::Stepper::create(domain, "pcik", {}, error));
+    CHECK(error == "there is no problem `pcik`; did you mean `pick`?");
 }
 
 TEST_CASE("why after a DELAY replans from where the robot began delaying, with delay off") {

@@ -1,0 +1,15 @@
+// The public "did you mean" helper (hatp/suggest.hpp), over the checker's suggestion index.
+#include <hatp/suggest.hpp>
+
+#include "semantics/suggest.hpp"
+
+namespace hatp {
+
+std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates) {
+    sema::SuggestionBudget budget;
+    const auto suggestion = sema::closest_of(name, candidates, budget);
+    if (!suggestion || suggestion->name == name) return std::nullopt;
+    return suggestion->name;
+}
+
+} // namespace hatp
