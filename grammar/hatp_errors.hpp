@@ -49,8 +49,8 @@ template<> inline constexpr error_entry error_info< problem_name > = { code::exp
 template<> inline constexpr error_entry error_info< sweep_name > = { code::expected_name, "expected the sweep's name after `sweep`" };
 template<> inline constexpr error_entry error_info< agent_ref > = { code::expected_name, "expected an agent name" };
 template<> inline constexpr error_entry error_info< attribute_ref > = { code::expected_name, "expected an attribute name" };
-template<> inline constexpr error_entry error_info< problem_ref > = { code::expected_name, "expected the name of the base problem" };
-template<> inline constexpr error_entry error_info< bound_variable > = { code::expected_name, "expected a variable name" };
+template<> inline constexpr error_entry error_info< problem_ref > = { code::expected_name, "expected the name of the base problem after `of`" };
+template<> inline constexpr error_entry error_info< bound_variable > = { code::expected_name, "expected the variable's name after `exists` or `forall`" };
 template<> inline constexpr error_entry error_info< param > = { code::expected_name, "expected a parameter `NAME : TYPE`" };
 template<> inline constexpr error_entry error_info< agent_list > = { code::expected_name, "expected the agents' names after `by`" };
 template<> inline constexpr error_entry error_info< lvalue > = { code::expected_name, "expected an attribute instance (`name` or `name(args)`)" };
@@ -105,7 +105,7 @@ template<> inline constexpr error_entry error_info< argument_list_end > = { code
 template<> inline constexpr error_entry error_info< parenthesis_end > = { code::expected_parenthesis, "expected `)` to close the parenthesis" };
 template<> inline constexpr error_entry error_info< quantifier_open > = { code::expected_parenthesis, "expected `(` and the quantified condition" };
 template<> inline constexpr error_entry error_info< subtask_open > = { code::expected_parenthesis, "expected `(` after the subtask's name (write `name()` when there are no arguments)" };
-template<> inline constexpr error_entry error_info< cost_open > = { code::expected_parenthesis, "expected `(` and the agent" };
+template<> inline constexpr error_entry error_info< cost_open > = { code::expected_parenthesis, "expected `(` and the agent whose cost this is" };
 template<> inline constexpr error_entry error_info< cost_close > = { code::expected_parenthesis, "expected `)` after the agent" };
 
 // E0105: an expression is missing
@@ -124,13 +124,13 @@ template<> inline constexpr error_entry error_info< effect_value > = { code::exp
 template<> inline constexpr error_entry error_info< assignment_value > = { code::expected_expression, "expected the value to assign" };
 template<> inline constexpr error_entry error_info< default_value > = { code::expected_expression, "expected the default value after `=`" };
 template<> inline constexpr error_entry error_info< location > = { code::expected_expression, "expected the attribute's location after `at`" };
-template<> inline constexpr error_entry error_info< vary_value > = { code::expected_expression, "expected a value" };
+template<> inline constexpr error_entry error_info< vary_value > = { code::expected_expression, "expected a value to vary over" };
 template<> inline constexpr error_entry error_info< goal_condition > = { code::expected_expression, "expected a condition after `goal`" };
 
 // E0106: a type is missing
 template<> inline constexpr error_entry error_info< type_name > = { code::expected_type, "expected a type (`bool`, `int`, `place`, `agent`, a user type or an enumeration)" };
 template<> inline constexpr error_entry error_info< type_ref > = { code::expected_type, "expected a type (`bool`, `int`, `place`, `agent`, a user type, an enumeration, or a union `A | B`)" };
-template<> inline constexpr error_entry error_info< object_type > = { code::expected_type, "expected the objects' type" };
+template<> inline constexpr error_entry error_info< object_type > = { code::expected_type, "expected the objects' type after `:`" };
 template<> inline constexpr error_entry error_info< forall_type > = { code::expected_type, "expected the type to range over" };
 
 // E0113: agent kind

@@ -143,6 +143,13 @@ inline const char* sync(const char* begin, const char* p, const char* end, sync_
     while (true) {
         p = skip_separators(p, end);
         if (p >= end) return end;
+        if (*p == '#') {
+            // a comment as other languages write it (reported with a hint): skip its whole line,
+            // so a keyword in it does not look like the next declaration
+            while (p < end && *p != '\n') ++p;
+            consumed = true;
+            continue;
+        }
         if (consumed && is_word_start(*p)) {
             const bool line_start = first_on_line(begin, p);
             if (line_start && declaration_at(p, end)) return p;

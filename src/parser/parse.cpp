@@ -235,7 +235,9 @@ struct State {
         return s;
     }
 
-    // Records text skipped by a sync rule, with its words.
+    // Records text skipped by a sync rule, with its words. Comments hold no words, and neither
+    // does the rest of a line after `#`: that is a comment written as in another language
+    // (reported with a hint), and a name it mentions declares nothing.
     void skip(std::uint32_t begin, std::uint32_t end, bool declaration) {
         SkippedText s;
         s.span = {begin, end};
@@ -243,6 +245,10 @@ struct State {
         const char* p = text.data() + begin;
         const char* stop = text.data() + end;
         while ((p = g::scan::skip_separators(p, stop)) < stop) {
+            if (*p == '#') {
+                while (p < stop && *p != '\n') ++p;
+                continue;
+            }
             const char* e = g::scan::token_end(p, stop);
             if (g::scan::is_word_start(*p)) s.words.emplace_back(p, static_cast<std::size_t>(e - p));
             p = e;
