@@ -11,6 +11,9 @@
 
 #include "common/diagnostic_codes.hpp"
 
+#include <array>
+#include <string_view>
+
 namespace hatp::grammar {
 
 namespace code = diag::code;
@@ -176,6 +179,27 @@ template<> inline constexpr error_entry error_info< cost_value > = { code::expec
 template<> inline constexpr error_entry error_info< method_weight_value > = { code::expected_integer, "expected a positive integer weight after `weight`" };
 template<> inline constexpr error_entry error_info< communicate_cost_value > = { code::expected_integer, "expected an integer cost after `cost`" };
 template<> inline constexpr error_entry error_info< cost_decl_value > = { code::expected_integer, "expected an integer cost after `)`" };
+
+// The keywords that fit where a rule failed, for "did you mean" on a misspelt one (a word found
+// where the rule wanted one of these). Rules without an entry get no keyword suggestion.
+template< typename Rule > inline constexpr std::array< std::string_view, 0 > keyword_info = {};
+template< typename Rule > inline constexpr auto keyword_info< p< Rule > > = keyword_info< Rule >;
+template<> inline constexpr auto keyword_info< declaration > = declaration_words;
+template<> inline constexpr std::array< std::string_view, 4 > keyword_info< action_clause > = { "pre", "done", "effect", "cost" };
+template<> inline constexpr std::array< std::string_view, 2 > keyword_info< task_item > = { "method", "done" };
+template<> inline constexpr std::array< std::string_view, 5 > keyword_info< problem_clause > = { "init", "belief", "agenda", "first", "goal" };
+template<> inline constexpr std::array< std::string_view, 2 > keyword_info< communicate_clause > = { "cost", "about" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< vary > = { "vary" };
+template<> inline constexpr std::array< std::string_view, 2 > keyword_info< agent_kind > = { "controllable", "uncontrollable" };
+template<> inline constexpr std::array< std::string_view, 3 > keyword_info< observability > = { "observable", "inferable", "hidden" };
+template<> inline constexpr std::array< std::string_view, 2 > keyword_info< observable_target > = { "at", "position" };
+template<> inline constexpr std::array< std::string_view, 3 > keyword_info< cost_kind > = { "wait", "idle", "delay" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< extern_function > = { "function" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< sweep_of > = { "of" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< action_by > = { "by" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< task_by > = { "by" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< trigger_by > = { "by" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< trigger_when > = { "when" };
 
 // Constructs named in messages: "in action `move`" once the name is known, else the fallback.
 struct context_entry {

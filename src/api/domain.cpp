@@ -10,6 +10,7 @@
 #include "planner/planner.hpp"
 #include "semantics/check.hpp"
 #include "semantics/consequences.hpp"
+#include "semantics/keyword_suggestions.hpp"
 
 #include <hatp/suggest.hpp>
 
@@ -34,6 +35,7 @@ namespace {
 
 sema::CompileResult parse_and_check_unguarded(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     syntax::Module module = syntax::parse(text, diagnostics);
+    sema::suggest_misspelt_keywords(module, text, diagnostics);
     bool syntax_errors = std::any_of(diagnostics.begin(), diagnostics.end(),
                                      [](const Diagnostic& d) { return d.severity == Severity::error; });
     std::size_t first_checker_diagnostic = diagnostics.size();

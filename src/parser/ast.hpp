@@ -273,9 +273,17 @@ struct SkippedText {
     std::vector<std::string> words;  // its identifiers and keywords, in order (comments left out)
 };
 
+// A syntax error where one of a few keywords was expected and a word was found (`actoin`,
+// `uncontrolable`): later stages may suggest the closest keyword.
+struct ExpectedKeyword {
+    Span found;                           // the word, as the diagnostic's span
+    std::vector<std::string_view> words;  // the keywords that fit there (static strings)
+};
+
 struct Module {
     std::vector<Decl> decls;
     std::vector<SkippedText> skipped;  // in source order
+    std::vector<ExpectedKeyword> expected_keywords;
 };
 
 // Text to AST. Syntax diagnostics (codes E01xx) are appended to `diagnostics`; the module holds

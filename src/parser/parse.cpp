@@ -174,6 +174,7 @@ struct State {
     std::set<std::uint32_t> reported;
     bool unterminated_comment = false;
     std::vector<SkippedText> skipped;
+    std::vector<ExpectedKeyword> expected_keywords;
 
     State(std::string_view t, std::vector<Diagnostic>& d) : text(t), diagnostics(d) {}
 
@@ -449,8 +450,13 @@ struct control : pegtl::normal<Rule> {
             else message += ", found " + describe_token(found);
             add_hints(found, at, in.end(), st.offset(at), notes);
             message += st.context_suffix();
-            if (Diagnostic* d = st.report_at(entry.code, std::move(message), begin, end, st.offset(at)))
+            if (Diagnostic* d = st.report_at(entry.code, std::move(message), begin, end, st.offset(at))) {
                 d->notes.insert(d->notes.end(), notes.begin(), notes.end());
+                // a word where keywords were expected may be one misspelt (the checker suggests)
+                constexpr auto& keywords = g::keyword_info<Rule>;
+                if (!keywords.empty() && at < in.end() && g::scan::is_word_start(*at) && !reserved)
+                    st.expected_keywords.push_back({d->span, {keywords.begin(), keywords.end()}});
+            }
             throw pegtl::parse_error(entry.message, pegtl::position(st.offset(at), 1, 1, std::string()));
         }
     }
@@ -524,6 +530,7 @@ Module parse(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     }
     Module module = cst::lower(st.cst, text, diagnostics);
     module.skipped = std::move(st.skipped);
+    module.expected_keywords = std::move(st.expected_keywords);
     return module;
 }
 
