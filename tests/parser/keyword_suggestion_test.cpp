@@ -48,3 +48,20 @@ TEST_CASE("a word far from every keyword, or a reserved word, gets no keyword su
     for (const auto& d : result.diagnostics)
         for (const auto& note : d.notes) CHECK(note.message.rfind("did you mean", 0) != 0);
 }
+
+TEST_CASE("`refutable` after `inferable`: the help note's replacement removes the word and its blank", "[diagnostics]") {
+    const std::string text = "attribute seen(p: place) : bool inferable  refutable = false;\n";
+    const auto result = hatp::load_string(text);
+    bool found = false;
+    for (const auto& d : result.diagnostics) {
+        if (d.code != "E0114") continue;
+        CHECK(d.message == "`refutable` applies only to an observable attribute, not to an `inferable` one, in attribute `seen`");
+        REQUIRE(d.notes.size() == 1);
+        REQUIRE(d.notes[0].replacement);
+        const auto& r = *d.notes[0].replacement;
+        CHECK(text.substr(r.span.begin, r.span.end - r.span.begin) == "  refutable");
+        CHECK(r.text.empty());
+        found = true;
+    }
+    CHECK(found);
+}
