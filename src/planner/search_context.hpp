@@ -2,12 +2,14 @@
 // buffer, the domain index, the state registry (StateSpace), the limits, and the tables steps
 // and edges point into (failures, communication payloads).
 //
-// The search is split the way Fast Downward splits its own: the state registry (state_space.hpp),
-// refinement (refinement.hpp), the human's beliefs (beliefs.hpp: divergences, situation
-// assessment, the minimal-communication search), successor generation (successors.hpp), the
-// results and the public policy built from them (results.hpp), and `Search` (search.hpp), which
-// owns them all and runs the depth-first search. They talk through this context and through
-// each other's small interfaces; none of them is usable on its own outside a Search.
+// The search is split the way Fast Downward splits its own: the state registry (state_space.hpp,
+// with the typed ids of ids.hpp), refinement (refinement.hpp), the human's beliefs (beliefs.hpp:
+// divergences, situation assessment, the minimal-communication search), successor generation
+// (successors.hpp, over the step records of steps.hpp), the results and the public policy built
+// from them (policy_builder.hpp), and `Search` (search.hpp), which owns them all and runs the
+// depth-first search. They talk through this context and through each other's small
+// interfaces; none of them is usable on its own outside a Search. A sweep lends its searches
+// memory through a SearchWorkspace (workspace.hpp).
 #pragma once
 
 #include "planner/domain_index.hpp"
