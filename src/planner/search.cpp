@@ -38,8 +38,7 @@ std::size_t Search::bytes_in_use() const {
 }
 
 StateId Search::intern_state(const Key& key) {
-    bool added = false;
-    const StateId id = ctx_.space.intern_state(key, added);
+    const StateId id = ctx_.space.intern_state(key);
     grow_info();
     return id;
 }

@@ -51,13 +51,10 @@ StateKey StateSpace::decode(StateId state) const {
     return key;
 }
 
-StateId StateSpace::intern_state(const StateKey& key, bool& added) {
+StateId StateSpace::intern_state(const StateKey& key) {
     const std::int64_t seq[8] = {key.truth, key.belief,      key.agenda[0].value, key.agenda[1].value,
                                  key.turn,  key.inactive[0], key.inactive[1],     key.armed};
-    const std::size_t before = states_.size();
-    const StateId id{states_.intern(seq, 8)};
-    added = states_.size() != before;
-    return id;
+    return StateId{states_.intern(seq, 8)};
 }
 
 CallId StateSpace::intern_call(bool is_action, std::int32_t target, const Value* args, std::size_t count) {

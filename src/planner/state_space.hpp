@@ -42,8 +42,9 @@ public:
 
     // ---- states
     StateKey decode(StateId state) const;
-    // The state's id; `added` says whether it is new (the caller's side tables grow then).
-    StateId intern_state(const StateKey& key, bool& added);
+    // The state's id (a new one when the state is new: side tables indexed by StateId grow to
+    // state_count()).
+    StateId intern_state(const StateKey& key);
     std::size_t state_count() const { return states_.size(); }
 
     // ---- calls and agendas

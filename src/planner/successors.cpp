@@ -355,8 +355,7 @@ void Successors::finish_step(const StateKey& key, int actor, StepRec step, bool 
     next.belief = step.belief;
     next.turn = 1 - actor;
     edge.outcome = Outcome::child;
-    bool added = false;
-    edge.child = space_.intern_state(next, added);
+    edge.child = space_.intern_state(next);
 }
 
 void Successors::fail_edge(Edge& edge, FailureKind kind, std::string step, std::string message) {
