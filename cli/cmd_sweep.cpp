@@ -134,6 +134,7 @@ SweepRun run_one(const SweepCommandOptions& options, const std::string& file, bo
     const SweepFormat format = options.format == "tsv"    ? SweepFormat::tsv
                                : options.format == "json" ? SweepFormat::json
                                                           : SweepFormat::table;
+    sweep_options.plans = format != SweepFormat::table;  // only TSV and JSON print the plans
     const SweepResult heading = domain.sweep_heading(*sweep, sweep_options);
     if (!heading.error.empty()) {
         print_error(fmt::format("sweep `{}`: {}", *sweep, heading.error));

@@ -149,6 +149,23 @@ SweepRow::Outcome summarise(const Policy& policy) {
     return outcome;
 }
 
+SweepRow::Outcome summarise(const planner::PlanOutline& plan) {
+    SweepRow::Outcome outcome;
+    if (plan.status == PlanStatus::solved)
+        outcome.result = "S";
+    else if (plan.failure)
+        outcome.result = to_string(plan.failure->kind);
+    else
+        outcome.result = to_string(plan.status == PlanStatus::limit ? FailureKind::limit : FailureKind::error);
+    outcome.communicates = plan.communications > 0;
+    outcome.human_waits = plan.human_wait_steps > 0;
+    outcome.communications = plan.communications;
+    outcome.human_wait_steps = plan.human_wait_steps;
+    outcome.cost = plan.cost;
+    if (plan.status != PlanStatus::solved) outcome.failure = plan.failure;
+    return outcome;
+}
+
 }  // namespace sweeps
 
 namespace {
@@ -175,6 +192,13 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
         }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
+        if (!options.plans && plan_options.semantics == Semantics::v2022) {
+            planner::PlanOutline outline =
+                planner::plan_outline(*impl.ir, problem, plan_options, impl.functions, &index, workspace.get());
+            if (outline.failure) locate::failure(*outline.failure, impl.text);
+            row.outcomes.push_back(sweeps::summarise(outline));
+            continue;
+        }
         Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions, &index, workspace.get());
         locate::policy(policy, impl.text);
         row.outcomes.push_back(sweeps::summarise(policy));

@@ -10,6 +10,7 @@
 // paper's Table 1, as TSV or as JSON, row by row or from a whole result.
 #pragma once
 
+#include "planner/planner.hpp"
 #include "semantics/ir.hpp"
 
 #include <hatp/hatp.hpp>
@@ -32,5 +33,7 @@ ir::Problem instantiate(const ir::Domain& domain, const ir::Sweep& sweep, std::u
 // The Table-1 columns of one plan: its result (`S` or the failure kind) and whether some branch
 // of its printed policy (the branches `Policy::plans` lists) has a communication / a human WAIT.
 SweepRow::Outcome summarise(const Policy& policy);
+// The same columns from a plan's outline (planner.hpp), with `plans` left empty.
+SweepRow::Outcome summarise(const planner::PlanOutline& plan);
 
 }  // namespace hatp::sweeps

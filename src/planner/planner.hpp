@@ -10,6 +10,8 @@
 
 #include <hatp/hatp.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,21 @@ struct SearchWorkspace;
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
             const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr,
             SearchWorkspace* workspace = nullptr);
+
+// What a sweep's table needs of a plan, without its `Policy`: the result, the root's cost, and
+// the robot's communications and the human's WAIT steps in the printed policy (the branches
+// `Policy::plans` lists, each shared node counted once), exactly as they would be read from the
+// policy `plan` returns. The 2022 rules only: the 2023 figures come from the policy's metrics.
+struct PlanOutline {
+    PlanStatus status = PlanStatus::unsolved;
+    std::optional<Failure> failure;  // as Policy::failure
+    double cost = 0;
+    std::uint64_t communications = 0;
+    std::uint64_t human_wait_steps = 0;
+};
+PlanOutline plan_outline(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
+                         const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr,
+                         SearchWorkspace* workspace = nullptr);
 
 // Why `options` cannot be planned with, or empty: delay needs the 2023 rules, and the 2023 rules
 // the observed model (planning.md §9). `plan` then returns an unsolved policy whose failure is

@@ -2,6 +2,7 @@
 
 #include "common/errors.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -136,6 +137,86 @@ Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root
                                                             domain.value_text(static_cast<ir::InstanceId>(i), belief[i]),
                                                             domain.value_text(static_cast<ir::InstanceId>(i), truth[i])});
     return policy;
+}
+
+PlanOutline PolicyBuilder::outline(std::uint32_t root_link) const {
+    // The policy's nodes are the chains that start at the root and at the choices' alternatives
+    // (a node per chain head, as build_policy makes them); a node's steps run to the next
+    // non-step link, so two heads that share a tail each count its steps, like the two nodes
+    // build_policy would make.
+    auto alternatives = [&](std::uint32_t head, bool printed_only, std::vector<std::uint32_t>& pending) {
+        std::uint32_t l = head;
+        while (links_[l].kind == Link::Kind::step) l = links_[l].next;
+        if (links_[l].kind != Link::Kind::choice) return;
+        const ChoiceRec& choice = choices_[links_[l].ref];
+        // Policy::plans: at a solved robot choice only the selected alternative is printed.
+        if (printed_only && choice.kind == ChoiceKind::robot && links_[head].solved && choice.selected >= 0)
+            pending.push_back(choice.heads[static_cast<std::size_t>(choice.selected)]);
+        else
+            pending.insert(pending.end(), choice.heads.begin(), choice.heads.end());
+    };
+    std::vector<char> seen(links_.size(), 0);
+    std::vector<std::uint32_t> pending{root_link};
+    // build_policy's budget: every node's steps, their divergences and payload entries. A step
+    // whose truth and belief differ has at most one divergence per instance; they are counted
+    // only when that bound passes the budget.
+    std::size_t bound = 0;
+    std::size_t built = 0;
+    const std::size_t instances = ctx_.domain.instances.size();
+    while (!pending.empty()) {
+        const std::uint32_t head = pending.back();
+        pending.pop_back();
+        if (seen[head]) continue;
+        seen[head] = 1;
+        if (++built % policy_nodes_per_check == 0) ctx_.limits.check();
+        for (std::uint32_t l = head; links_[l].kind == Link::Kind::step; l = links_[l].next) {
+            const StepRec& step = steps_[links_[l].ref];
+            bound += 1 + (step.payload_end - step.payload_begin) + (step.truth != step.belief ? instances : 0);
+        }
+        alternatives(head, false, pending);
+    }
+    if (bound > policy_budget) {
+        std::size_t materialised = 0;
+        std::vector<std::uint32_t> differences;
+        std::fill(seen.begin(), seen.end(), 0);
+        pending.assign(1, root_link);
+        while (!pending.empty()) {
+            const std::uint32_t head = pending.back();
+            pending.pop_back();
+            if (seen[head]) continue;
+            seen[head] = 1;
+            for (std::uint32_t l = head; links_[l].kind == Link::Kind::step; l = links_[l].next) {
+                const StepRec& step = steps_[links_[l].ref];
+                if (step.truth != step.belief) ctx_.space.vectors().differences(step.truth, step.belief, instances, differences);
+                materialised += 1 + (step.payload_end - step.payload_begin) + (step.truth != step.belief ? differences.size() : 0);
+                if (materialised > policy_budget)
+                    throw LimitReached{"the policy is too large to return (more than " + std::to_string(policy_budget) +
+                                       " steps, divergences and payload entries)"};
+            }
+            alternatives(head, false, pending);
+        }
+    }
+
+    PlanOutline result;
+    const Link& root = links_[root_link];
+    result.cost = root.value.to_double();
+    result.status = root.solved ? PlanStatus::solved : PlanStatus::unsolved;
+    if (!root.solved && root.first_failure >= 0) result.failure = ctx_.failures[static_cast<std::size_t>(root.first_failure)];
+    std::fill(seen.begin(), seen.end(), 0);
+    pending.assign(1, root_link);
+    while (!pending.empty()) {
+        const std::uint32_t head = pending.back();
+        pending.pop_back();
+        if (seen[head]) continue;
+        seen[head] = 1;
+        for (std::uint32_t l = head; links_[l].kind == Link::Kind::step; l = links_[l].next) {
+            const StepRec& step = steps_[links_[l].ref];
+            if (step.kind == StepKind::communicate) ++result.communications;
+            if (step.kind == StepKind::wait && step.agent != ir::robot) ++result.human_wait_steps;
+        }
+        alternatives(head, true, pending);
+    }
+    return result;
 }
 
 void PolicyBuilder::summarise_2023(Policy& policy) {

@@ -8,6 +8,7 @@
 // branch metrics (TerminalExtra).
 #pragma once
 
+#include "planner/planner.hpp"
 #include "planner/rational.hpp"
 #include "planner/refinement.hpp"
 #include "planner/search_context.hpp"
@@ -76,6 +77,9 @@ public:
 
     // The public policy of the chain `root_link`, from the state `root` (its initial divergences).
     Policy build_policy(std::uint32_t root_link, const StateKey& root);
+    // What `build_policy(root_link, …)` would give a sweep (planner.hpp), without building it:
+    // the same LIMIT when that policy would be too large to return.
+    PlanOutline outline(std::uint32_t root_link) const;
     // 2023: the policy's metrics and flags, from its root node.
     static void summarise_2023(Policy& policy);
 

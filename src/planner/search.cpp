@@ -198,6 +198,17 @@ std::uint32_t Search::search_loop(Push& push, StateId root) {
     return finished;
 }
 
+std::uint32_t Search::search_root(StateId& root) {
+    std::optional<Failure> initial_error;
+    root = StateId{explore_root(initial_error)};
+    if (initial_error && initial_error->kind == FailureKind::limit) throw LimitReached{initial_error->message};
+    if (initial_error) {
+        ctx_.failures.push_back(*initial_error);
+        return results_.terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(ctx_.failures.size() - 1), false);
+    }
+    return ctx_.options.semantics == Semantics::v2023 ? search_2023(root) : search_from(root);
+}
+
 Policy Search::run() {
     Policy policy;
     if (const std::string invalid = invalid_options(ctx_.options); !invalid.empty()) {
@@ -208,16 +219,8 @@ Policy Search::run() {
         return policy;
     }
     try {
-        std::optional<Failure> initial_error;
-        const StateId root{explore_root(initial_error)};
-        if (initial_error && initial_error->kind == FailureKind::limit) throw LimitReached{initial_error->message};
-        std::uint32_t root_link = 0;
-        if (initial_error) {
-            ctx_.failures.push_back(*initial_error);
-            root_link = results_.terminal_link(Link::Kind::failure, static_cast<std::uint32_t>(ctx_.failures.size() - 1), false);
-        } else {
-            root_link = ctx_.options.semantics == Semantics::v2023 ? search_2023(root) : search_from(root);
-        }
+        StateId root;
+        const std::uint32_t root_link = search_root(root);
         policy = results_.build_policy(root_link, decode(root));
         if (ctx_.options.semantics == Semantics::v2023) PolicyBuilder::summarise_2023(policy);
     } catch (const LimitReached& stopped) {  // RationalOverflow included
@@ -236,6 +239,23 @@ Policy Search::run() {
     return policy;
 }
 
+PlanOutline Search::run_outline() {
+    PlanOutline outline;
+    if (const std::string invalid = invalid_options(ctx_.options); !invalid.empty()) {
+        outline.failure = Failure{FailureKind::error, "", invalid};
+        return outline;
+    }
+    try {
+        StateId root;
+        outline = results_.outline(search_root(root));
+    } catch (const LimitReached& stopped) {  // RationalOverflow included
+        outline = PlanOutline{};
+        outline.status = PlanStatus::limit;
+        outline.failure = Failure{FailureKind::limit, "", stopped.what()};
+    }
+    return outline;
+}
+
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
             const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
     try {
@@ -250,6 +270,23 @@ Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOpti
         node.failure = policy.failure;
         policy.nodes.push_back(std::move(node));
         return policy;
+    }
+}
+
+} // namespace hatp::planner
+
+namespace hatp::planner {
+
+PlanOutline plan_outline(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
+                         const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
+    try {
+        Search search(domain, problem, options, functions, index, workspace);
+        return search.run_outline();
+    } catch (const std::bad_alloc&) {
+        PlanOutline outline;
+        outline.status = PlanStatus::limit;
+        outline.failure = Failure{FailureKind::limit, "", out_of_memory_message("planning `" + problem.name + "`")};
+        return outline;
     }
 }
 

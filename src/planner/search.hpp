@@ -43,6 +43,8 @@ public:
     Search(const Search&) = delete;
     Search& operator=(const Search&) = delete;
     Policy run();
+    // What `run` would give a sweep, without building the policy (planner.hpp, PlanOutline).
+    PlanOutline run_outline();
 
     // ==== exploration interface, used by the stepper (src/api/stepper.cpp) ====================
     // Defined in explore.cpp. The stepper walks the joint tree one turn at a time over this
@@ -144,6 +146,9 @@ private:
     };
     std::uint32_t finish_frame(Frame& frame);
     std::uint32_t search_from(StateId root);
+    // The problem's initial state (into `root`) and the head of its result chain: searched, or
+    // the failure of its situation assessment. Throws LimitReached.
+    std::uint32_t search_root(StateId& root);
     template <class Push>
     std::uint32_t search_loop(Push& push, StateId root);
     void abandon_turn(std::size_t edges_before);  // after a limit in explore_turn

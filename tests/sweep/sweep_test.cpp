@@ -440,3 +440,52 @@ sweep cans of base { vary can_full : true, false; vary watered : true, false; }
         CHECK(json["summary"][model]["GOAL"]["of"] == 1);
     }
 }
+
+TEST_CASE("a sweep without plans summarises every problem as the one with plans does", "[sweep][outline]") {
+    // SweepOptions::plans = false summarises each search without building its Policy
+    // (planner::plan_outline): every column but the plans must be what the Policy gives.
+    for (const char* file : {"cooking.hatp", "box.hatp"}) {
+        INFO(file);
+        const sweep_test::LoadedExample loaded = sweep_test::load_example(file);
+        INFO(loaded.errors);
+        REQUIRE(loaded.domain);
+        hatp::SweepOptions with_plans;
+        hatp::SweepOptions without_plans;
+        without_plans.plans = false;
+        const hatp::SweepResult full = loaded.domain->sweep("paper", with_plans);
+        const hatp::SweepResult outlined = loaded.domain->sweep("paper", without_plans);
+        REQUIRE(full.error.empty());
+        REQUIRE(outlined.error.empty());
+        REQUIRE(full.rows.size() == outlined.rows.size());
+        std::size_t communicating = 0, failing = 0, waiting = 0;
+        for (std::size_t r = 0; r < full.rows.size(); ++r) {
+            REQUIRE(full.rows[r].outcomes.size() == outlined.rows[r].outcomes.size());
+            for (std::size_t m = 0; m < full.rows[r].outcomes.size(); ++m) {
+                const auto& a = full.rows[r].outcomes[m];
+                const auto& b = outlined.rows[r].outcomes[m];
+                INFO("row " << r << " model " << m);
+                CHECK(a.result == b.result);
+                CHECK(a.communicates == b.communicates);
+                CHECK(a.human_waits == b.human_waits);
+                CHECK(a.cost == b.cost);
+                CHECK(a.communications == b.communications);
+                CHECK(a.human_wait_steps == b.human_wait_steps);
+                CHECK(a.failure.has_value() == b.failure.has_value());
+                if (a.failure && b.failure) {
+                    CHECK(a.failure->kind == b.failure->kind);
+                    CHECK(a.failure->step == b.failure->step);
+                    CHECK(a.failure->message == b.failure->message);
+                }
+                CHECK_FALSE(a.plans.empty());
+                CHECK(b.plans.empty());
+                communicating += a.communicates ? 1 : 0;
+                failing += a.failure ? 1 : 0;
+                waiting += a.human_waits ? 1 : 0;
+            }
+        }
+        // The comparison covers communications, waits and failures.
+        CHECK(communicating > 0);
+        CHECK(failing > 0);
+        CHECK(waiting > 0);
+    }
+}
