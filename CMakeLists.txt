@@ -23,6 +23,10 @@ include(GNUInstallDirs)
 
 find_package(pegtl 3.2 REQUIRED)
 find_package(fmt 9 REQUIRED)
+# fmt is used header-only, by the library and everything built with it: Debian ships no static
+# libfmt, and a shared library fewer to load makes the program start faster (docs/performance.md);
+# an installed static libhatp.a then needs no libfmt either.
+set(HATP_FMT fmt::fmt-header-only)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # libedit gives the REPL line editing, history and completion on a terminal; without it (or with
@@ -86,7 +90,7 @@ function(hatp_stage name)
   target_compile_options(hatp_${name} PRIVATE ${HATP_WARNINGS})
   target_compile_definitions(hatp_${name} PRIVATE HATP_VERSION="${PROJECT_VERSION}")
   set_target_properties(hatp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(hatp_${name} PRIVATE fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json Threads::Threads)
+  target_link_libraries(hatp_${name} PRIVATE ${HATP_FMT} taocpp::pegtl nlohmann_json::nlohmann_json Threads::Threads)
 endfunction()
 add_library(hatp)
 add_library(hatp::hatp ALIAS hatp)
@@ -98,7 +102,7 @@ foreach(stage common parser semantics planner api)
 endforeach()
 target_include_directories(hatp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(hatp PRIVATE fmt::fmt Threads::Threads)
+target_link_libraries(hatp PRIVATE ${HATP_FMT} Threads::Threads)
 target_compile_features(hatp PUBLIC cxx_std_20)
 
 # The language server's protocol logic (cli/lsp_*.cpp): an internal library, so that the program,
@@ -108,18 +112,23 @@ file(GLOB lsp_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/lsp_*.cpp)
 add_library(hatp_lsp STATIC ${lsp_sources})
 target_compile_options(hatp_lsp PRIVATE ${HATP_WARNINGS})
 target_include_directories(hatp_lsp PUBLIC ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(hatp_lsp PUBLIC hatp::hatp nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_link_libraries(hatp_lsp PUBLIC hatp::hatp nlohmann_json::nlohmann_json PRIVATE ${HATP_FMT})
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX "/lsp_[^/]*\\.cpp$")
 add_executable(hatp_cli ${cli_sources})
 set_target_properties(hatp_cli PROPERTIES OUTPUT_NAME hatp)
 target_compile_options(hatp_cli PRIVATE ${HATP_WARNINGS})
-target_link_libraries(hatp_cli PRIVATE hatp_lsp hatp::hatp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hatp_cli PRIVATE hatp_lsp hatp::hatp CLI11::CLI11 ${HATP_FMT} nlohmann_json::nlohmann_json)
 if(LIBEDIT_FOUND)
   target_link_libraries(hatp_cli PRIVATE PkgConfig::LIBEDIT)
   # Only the terminal front end needs to know (so the other sources do not rebuild).
   set_source_files_properties(${PROJECT_SOURCE_DIR}/cli/repl_terminal.cpp PROPERTIES COMPILE_DEFINITIONS HATP_HAVE_LIBEDIT=1)
+endif()
+if(NOT BUILD_SHARED_LIBS AND NOT HATP_SANITIZE AND NOT HATP_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # With fmt header-only and a static libhatp, the C++ runtime can be linked into the program:
+  # two shared libraries and their relocations fewer at every start (docs/performance.md).
+  target_link_options(hatp_cli PRIVATE -static-libstdc++ -static-libgcc)
 endif()
 if(BUILD_SHARED_LIBS)
   # The installed program finds the installed libhatp.so next to it.

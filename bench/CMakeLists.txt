@@ -6,7 +6,7 @@ foreach(src ${bench_sources})
   add_executable(bench_${name} ${src})
   target_compile_options(bench_${name} PRIVATE ${HATP_WARNINGS})
   target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar)
-  target_link_libraries(bench_${name} PRIVATE hatp::hatp fmt::fmt taocpp::pegtl Threads::Threads)
+  target_link_libraries(bench_${name} PRIVATE hatp::hatp ${HATP_FMT} taocpp::pegtl Threads::Threads)
   target_compile_definitions(bench_${name} PRIVATE HATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 # The re-check benchmark measures the language server's own document code.

@@ -10,7 +10,7 @@ function(hatp_test_program name)
   add_executable(test_${name} ${sources})
   target_compile_options(test_${name} PRIVATE ${HATP_WARNINGS})
   target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_${name} PRIVATE hatp::hatp fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json Catch2::Catch2WithMain Threads::Threads)
+  target_link_libraries(test_${name} PRIVATE hatp::hatp ${HATP_FMT} taocpp::pegtl nlohmann_json::nlohmann_json Catch2::Catch2WithMain Threads::Threads)
   target_compile_definitions(test_${name} PRIVATE
     HATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HATP_BINARY="$<TARGET_FILE:hatp_cli>")
   add_dependencies(test_${name} hatp_cli)
