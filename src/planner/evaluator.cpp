@@ -14,6 +14,21 @@ namespace {
 // Source nesting deeper than this is refused rather than risking the stack (the parser accepts
 // far less in practice).
 constexpr int max_nesting = 1000;
+
+// Evaluator::instance_of without its error, taken inline on the hot paths: -1 when an argument
+// is outside its parameter's type (instance_of then says which).
+inline std::int64_t instance_or_none(const ir::Attribute& attr, const Value* args, std::size_t count) {
+    std::int64_t index = 0;
+    for (std::size_t p = 0; p < count && p < attr.params.size(); ++p) {
+        const auto& positions = attr.domain_position[p];
+        const Value v = args[p];
+        if (v < 0 || v >= static_cast<Value>(positions.size())) return -1;
+        const std::int32_t position = positions[static_cast<std::size_t>(v)];
+        if (position < 0) return -1;
+        index = index * static_cast<std::int64_t>(attr.params[p].domain.size()) + position;
+    }
+    return attr.first_instance + index;
+}
 } // namespace
 
 Evaluator::Evaluator(const ir::Domain& domain, const std::vector<HostFunction>& functions)
@@ -62,8 +77,23 @@ ir::InstanceId Evaluator::instance_of(ir::AttrId attribute, const Value* args, s
     return attr.first_instance + static_cast<ir::InstanceId>(index);
 }
 
+// The same checks, steps and value as eval_at.
+inline Value Evaluator::operand(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
+    const Expr& e = domain_.exprs[static_cast<std::size_t>(id)];
+    if (depth <= max_nesting) {
+        switch (e.op) {
+        case Expr::Op::constant: count_step(); return e.value;
+        case Expr::Op::variable: count_step(); return slots[e.slot];
+        case Expr::Op::self: count_step(); return self;
+        case Expr::Op::read: count_step(); return state[e.value];
+        default: break;
+        }
+    }
+    return eval_at(id, state, slots, self, depth);
+}
+
 Value Evaluator::eval(ir::ExprId expr, const Value* state, Value* slots, ir::ConstId self) {
-    return eval_at(expr, state, slots, self, 0);
+    return operand(expr, state, slots, self, 0);
 }
 
 Value Evaluator::eval_at(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
@@ -73,7 +103,7 @@ Value Evaluator::eval_at(ir::ExprId id, const Value* state, Value* slots, ir::Co
     auto child = [&](std::int32_t k) {
         return domain_.expr_children[static_cast<std::size_t>(e.first_child + k)];
     };
-    auto sub = [&](std::int32_t k) { return eval_at(child(k), state, slots, self, depth + 1); };
+    auto sub = [&](std::int32_t k) { return operand(child(k), state, slots, self, depth + 1); };
     switch (e.op) {
     case Expr::Op::constant: return e.value;
     case Expr::Op::variable: return slots[e.slot];
@@ -88,7 +118,10 @@ Value Evaluator::eval_at(ir::ExprId id, const Value* state, Value* slots, ir::Co
             buffer = many.data();
         }
         for (std::int32_t k = 0; k < e.child_count; ++k) buffer[k] = sub(k);
-        return state[instance_of(static_cast<ir::AttrId>(e.value), buffer, static_cast<std::size_t>(e.child_count))];
+        const auto count = static_cast<std::size_t>(e.child_count);
+        const std::int64_t instance =
+            instance_or_none(domain_.attributes[static_cast<std::size_t>(e.value)], buffer, count);
+        return state[instance >= 0 ? instance : instance_of(static_cast<ir::AttrId>(e.value), buffer, count)];
     }
     case Expr::Op::call: {
         const auto index = static_cast<std::size_t>(e.value);
@@ -210,12 +243,13 @@ void Evaluator::collect_effect(std::int32_t index, const Value* from, Value* slo
             buffer = many.data();
         }
         for (std::size_t k = 0; k < effect.args.size(); ++k)
-            buffer[k] = eval_at(effect.args[k], from, slots, self, depth + 1);
+            buffer[k] = operand(effect.args[k], from, slots, self, depth + 1);
         const auto& attr = domain_.attributes[static_cast<std::size_t>(effect.attribute)];
-        const ir::InstanceId instance = attr.params.empty()
-                                            ? attr.first_instance
-                                            : instance_of(effect.attribute, buffer, effect.args.size());
-        const Value value = eval_at(effect.value, from, slots, self, depth + 1);
+        const std::int64_t found = instance_or_none(attr, buffer, effect.args.size());
+        const ir::InstanceId instance = attr.params.empty() ? attr.first_instance
+                                        : found >= 0        ? static_cast<ir::InstanceId>(found)
+                                                            : instance_of(effect.attribute, buffer, effect.args.size());
+        const Value value = operand(effect.value, from, slots, self, depth + 1);
         auto& stamp = write_stamp_[static_cast<std::size_t>(instance)];
         if (stamp == write_generation_)
             throw RuntimeError{"two assignments to `" + domain_.instances[static_cast<std::size_t>(instance)].text +

@@ -72,6 +72,9 @@ public:
 
 private:
     ir::Value eval_at(ir::ExprId expr, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
+    // eval_at, with a leaf (constant, variable, self, fixed read) taken inline: most operands
+    // are leaves, and a call per leaf was a good part of the evaluator's cost.
+    ir::Value operand(ir::ExprId expr, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
     void collect_effect(std::int32_t effect, const ir::Value* from, ir::Value* slots, ir::ConstId self,
                         std::vector<Write>& out, int depth);
     [[noreturn]] void fail_at(const ir::Expr& expr, const std::string& what) const;
