@@ -28,7 +28,30 @@ bool parameter_test(const ir::Domain& domain, ir::ExprId id, std::size_t params,
 
 } // namespace
 
+namespace {
+
+// Whether evaluating `id` never reads the state (no attribute read, no extern function).
+bool reads_no_state(const ir::Domain& domain, ir::ExprId id) {
+    const Expr& e = domain.exprs[static_cast<std::size_t>(id)];
+    if (e.op == Expr::Op::read || e.op == Expr::Op::read_indexed || e.op == Expr::Op::call) return false;
+    for (std::int32_t k = 0; k < e.child_count; ++k)
+        if (!reads_no_state(domain, domain.expr_children[static_cast<std::size_t>(e.first_child + k)])) return false;
+    return true;
+}
+
+} // namespace
+
 DomainIndex::DomainIndex(const ir::Domain& domain) {
+    // ---- method bodies whose arguments read no state
+    pure_bodies_.resize(domain.tasks.size());
+    for (std::size_t t = 0; t < domain.tasks.size(); ++t)
+        for (const auto& method : domain.tasks[t].methods) {
+            bool pure = true;
+            for (const auto& subtask : method.body)
+                for (const auto arg : subtask.args) pure = pure && reads_no_state(domain, arg);
+            pure_bodies_[t].push_back(pure ? 1 : 0);
+        }
+
     // ---- situation assessment
     at_place_.resize(domain.constants.size());
     with_agent_.resize(2);

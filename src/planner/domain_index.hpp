@@ -67,6 +67,13 @@ public:
     bool candidate_methods(std::int32_t task, const ir::Value* args, std::size_t count,
                            std::vector<std::uint32_t>& out) const;
 
+    // Whether every argument of method `method`'s body reads no state (only constants, the task's
+    // parameters, `self` and quantified variables): the calls it pushes then depend on the task's
+    // call alone (Refiner caches them).
+    bool body_reads_no_state(std::int32_t task, std::uint32_t method) const {
+        return pure_bodies_[static_cast<std::size_t>(task)][method] != 0;
+    }
+
     // ---- communication
     bool readable(ir::InstanceId instance) const { return readable_[static_cast<std::size_t>(instance)] != 0; }
 
@@ -81,6 +88,7 @@ private:
     std::vector<std::uint8_t> hidden_;       // per instance
     std::vector<int> role_of_constant_;      // ConstId -> ir::robot, ir::human or -1
     std::vector<std::int32_t> triggers_of_[2];
+    std::vector<std::vector<std::uint8_t>> pure_bodies_;  // per task, per method
 
     struct MethodSelection {
         std::int32_t param = -1;  // -1: no index

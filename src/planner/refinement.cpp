@@ -28,7 +28,9 @@ Refiner::Refiner(SearchContext& context)
       space_(context.space),
       slots_(context.slots),
       guards_(context.domain),
-      method_trails_(context.workspace ? std::move(context.workspace->trails) : InternerStorage{}) {
+      method_trails_(context.workspace ? std::move(context.workspace->trails) : InternerStorage{}),
+      body_keys_(context.workspace ? std::move(context.workspace->bodies) : InternerStorage{}),
+      body_lists_(SearchWorkspace::take(context.workspace, &SearchWorkspace::body_lists)) {
     method_trails_.intern(nullptr, 0);  // id 0: no method
 }
 
@@ -151,7 +153,7 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
                         if (!known_to_hold && !eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
                         next.methods = extend_trail(frame.methods, target, m);
                         if (!method.body.empty()) {
-                            next.list = push_subtasks(method.body, state, self, rest);
+                            next.list = push_body(target, m, call, agent, state, self, rest);
                             ancestors_.push_back(Ancestor{call, space_.length(rest), frame.ancestry});
                             next.ancestry = static_cast<std::int32_t>(ancestors_.size() - 1);
                         }
@@ -178,6 +180,19 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
             throw LimitReached{"a refinement produced more than " + std::to_string(max_refinement_alternatives) +
                                " alternatives"};
     }
+}
+
+ListId Refiner::push_body(std::int32_t task, std::uint32_t method, CallId call, int agent,
+                          const std::vector<Value>& state, ir::ConstId self, ListId rest) {
+    const auto& body = domain_.tasks[static_cast<std::size_t>(task)].methods[method].body;
+    if (!ctx_.index.body_reads_no_state(task, method)) return push_subtasks(body, state, self, rest);
+    const std::int64_t key[3] = {call.value, static_cast<std::int64_t>(method) * 2 + agent, rest.value};
+    const std::uint32_t id = body_keys_.intern(key, 3);
+    if (id < body_lists_.size() && body_lists_[id] != no_list) return ListId{body_lists_[id]};
+    if (body_lists_.size() <= id) body_lists_.resize(id + 1, no_list);
+    const ListId list = push_subtasks(body, state, self, rest);  // may throw: nothing is kept then
+    body_lists_[id] = list.value;
+    return list;
 }
 
 std::uint32_t Refiner::extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method) {

@@ -56,7 +56,11 @@ public:
 
     std::size_t bytes() const { return guards_.bytes(); }
     // Gives the method trails' memory to `workspace` (the refiner must not be used again).
-    void release_to(SearchWorkspace& workspace) { SearchWorkspace::keep(workspace.trails, method_trails_.release()); }
+    void release_to(SearchWorkspace& workspace) {
+        SearchWorkspace::keep(workspace.trails, method_trails_.release());
+        SearchWorkspace::keep(workspace.bodies, body_keys_.release());
+        SearchWorkspace::keep(workspace.body_lists, std::move(body_lists_));
+    }
 
 private:
     struct RefineFrame {
@@ -75,6 +79,11 @@ private:
     };
     // `trail` followed by method `method` of task `task`.
     std::uint32_t extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method);
+    // push_subtasks of method `method` of the task `call` (refined by `agent`), from the cache
+    // when the body reads no state (DomainIndex::body_reads_no_state): the same call, method,
+    // agent and rest always give the same list.
+    ListId push_body(std::int32_t task, std::uint32_t method, CallId call, int agent, const std::vector<ir::Value>& state,
+                     ir::ConstId self, ListId rest);
 
     SearchContext& ctx_;
     const ir::Domain& domain_;
@@ -86,6 +95,11 @@ private:
     // id 0 is the empty trail.
     SequenceInterner method_trails_;
     std::vector<std::string> messages_;
+    // push_body's cache: (call, method and agent, rest) interned, and its list by that id
+    // (no_list: not computed, its arguments failed to evaluate).
+    SequenceInterner body_keys_;
+    std::vector<std::uint32_t> body_lists_;
+    static constexpr std::uint32_t no_list = 0xffffffffu;
 
     // Scratch, reused across refinements.
     std::vector<RefineFrame> refine_stack_, method_frames_;

@@ -28,7 +28,8 @@ struct SearchWorkspace {
     // A kept table is cleared for every search: this many entries at most.
     static constexpr std::size_t max_kept_table = std::size_t{1} << 14;
 
-    InternerStorage calls, lists, states, chunks, vectors, trails;
+    InternerStorage calls, lists, states, chunks, vectors, trails, bodies;
+    std::vector<std::uint32_t> body_lists;
     std::vector<std::uint32_t> list_lengths;
     std::vector<Edge> edges;
     std::vector<StepRec> steps;
