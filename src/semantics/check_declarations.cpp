@@ -198,35 +198,75 @@ void Checker::lower_actions() {
         for (std::size_t k = 0; k < decl.agents.size(); ++k) detail += (k ? ", " : " ") + decl.agents[k].text;
         if (decl.cost_expression) detail += ", cost " + syntax::expr_text(*decl.cost_expression);  // X6
         index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
-        bool first_role = true;
-        for (int role : roles) {
-            // Diagnostics are reported once: the second agent's copy compiles silently.
-            std::size_t diag_mark = diagnostics_.size();
-            bool errors_before = errors_;
-            ir::Action action;
-            action.name = decl.name.text;
-            action.agent = role;
-            action.cost = cost;
-            Scope scope;
-            scope.self_role = role;
-            action.params = resolve_params(decl.params, "action", scope, false);
-            if (!decl.pre.empty()) action.pre = expect_bool(decl.pre[0], scope, "a precondition").id;
-            if (!decl.done.empty()) action.done = expect_bool(decl.done[0], scope, "a `done` condition").id;
-            for (const auto& block : decl.effects) {
-                auto ids = compile_effects(block, scope);
-                action.effects.insert(action.effects.end(), ids.begin(), ids.end());
-            }
-            if (decl.cost_expression) action.cost_expr = lower_cost_expression(*decl.cost_expression, scope);
-            action.slot_count = scope.max_slot;
-            info->index[role] = static_cast<std::int32_t>(ir_->actions.size());
+        if (roles.empty()) continue;  // no agent of the action is declared: reported above
+        // Checked once, emitting the first role's IR; the other role's is a copy.
+        const PoolMark begin = pool_mark();
+        ir::Action checked;
+        checked.name = decl.name.text;
+        checked.cost = cost;
+        Scope scope;
+        scope.self_role = roles.front();
+        checked.params = resolve_params(decl.params, "action", scope, false);
+        if (!decl.pre.empty()) checked.pre = expect_bool(decl.pre[0], scope, "a precondition").id;
+        if (!decl.done.empty()) checked.done = expect_bool(decl.done[0], scope, "a `done` condition").id;
+        for (const auto& block : decl.effects) {
+            auto ids = compile_effects(block, scope);
+            checked.effects.insert(checked.effects.end(), ids.begin(), ids.end());
+        }
+        if (decl.cost_expression) checked.cost_expr = lower_cost_expression(*decl.cost_expression, scope);
+        checked.slot_count = scope.max_slot;
+        const PoolMark end = pool_mark();
+        for (std::size_t k = 0; k < roles.size(); ++k) {
+            const PoolShift shift = k == 0 ? PoolShift{} : copy_pools(begin, end);
+            ir::Action action = checked;
+            action.agent = roles[k];
+            action.pre = shift.expr(checked.pre);
+            action.done = shift.expr(checked.done);
+            for (auto& e : action.effects) e = shift.effect(e);
+            action.cost_expr = shift.expr(checked.cost_expr);
+            info->index[roles[k]] = static_cast<std::int32_t>(ir_->actions.size());
             ir_->actions.push_back(std::move(action));
-            if (!first_role) {
-                diagnostics_.resize(diag_mark);
-                errors_ = errors_before || errors_;
-            }
-            first_role = false;
         }
     }
+}
+
+PoolShift Checker::copy_pools(const PoolMark& from, const PoolMark& to) {
+    const PoolShift shift{static_cast<std::int32_t>(ir_->exprs.size() - from.exprs),
+                          static_cast<std::int32_t>(ir_->effects.size() - from.effects)};
+    const auto child_shift = static_cast<std::int32_t>(ir_->expr_children.size() - from.children);
+    const auto domain_shift = static_cast<std::int32_t>(ir_->domains.size() - from.domains);
+    for (std::size_t d = from.domains; d < to.domains; ++d) {
+        std::vector<ir::ConstId> domain = ir_->domains[d];
+        ir_->domains.push_back(std::move(domain));
+    }
+    for (std::size_t c = from.children; c < to.children; ++c) ir_->expr_children.push_back(shift.expr(ir_->expr_children[c]));
+    for (std::size_t x = from.exprs; x < to.exprs; ++x) {
+        ir::Expr e = ir_->exprs[x];
+        e.first_child += child_shift;
+        if (e.op == ir::Expr::Op::exists || e.op == ir::Expr::Op::forall) e.quantifier_domain += domain_shift;
+        ir_->exprs.push_back(e);
+    }
+    for (std::size_t f = from.effects; f < to.effects; ++f) {
+        ir::Effect e = ir_->effects[f];
+        for (auto& a : e.args) a = shift.expr(a);
+        e.value = shift.expr(e.value);
+        e.condition = shift.expr(e.condition);
+        for (auto& t : e.then_effects) t = shift.effect(t);
+        for (auto& t : e.else_effects) t = shift.effect(t);
+        if (e.kind == ir::Effect::Kind::forall) e.quantifier_domain += domain_shift;
+        ir_->effects.push_back(std::move(e));
+    }
+    return shift;
+}
+
+std::optional<ir::Subtask> Checker::lower_call(const CheckedCall& call, int role, const PoolShift& shift) {
+    const auto& target = call.target[role];
+    if (!target) return std::nullopt;
+    ir::Subtask st;
+    st.is_action = target->is_action;
+    st.target = target->index;
+    for (const auto arg : call.args) st.args.push_back(shift.expr(arg));
+    return st;
 }
 
 void Checker::lower_tasks() {
@@ -245,20 +285,23 @@ void Checker::lower_tasks() {
         t.agent = key->second;
         ir_->tasks.push_back(std::move(t));
     }
-    // Parameters first (a body may call a task declared further down).
-    for (auto& [key, info] : ordered) {
+    // Parameters first (a body may call a task declared further down), resolved once per
+    // declaration; the scope they make is the one its body is checked in.
+    struct Parameters {
         Scope scope;
+        std::vector<ir::Param> params;
+    };
+    std::map<const syntax::TaskDecl*, Parameters> parameters;
+    for (auto& [key, info] : ordered) {
+        auto [resolved, fresh] = parameters.try_emplace(info->decl);
+        if (fresh) resolved->second.params = resolve_params(info->decl->params, "task", resolved->second.scope, false);
         ir::Task& t = ir_->tasks[static_cast<std::size_t>(task_index_[*key])];
-        std::size_t mark = diagnostics_.size();
-        t.params = resolve_params(info->decl->params, "task", scope, false);
-        if (key->second == ir::human && tasks_.count({key->first, ir::robot}) &&
-            tasks_[{key->first, ir::robot}].decl == info->decl)
-            diagnostics_.resize(mark);
+        t.params = resolved->second.params;
+        t.source_begin = info->decl->name.span.begin;
+        t.source_end = info->decl->name.span.end;
     }
-    std::set<const syntax::TaskDecl*> diagnosed;
-    for (const auto& decl : module_.decls) {
-        const auto* task = std::get_if<syntax::TaskDecl>(&decl.body);
-        if (!task) continue;
+    for (const TaskInfo& declared : task_decls_) {
+        const syntax::TaskDecl* task = declared.decl;
         std::vector<int> roles = resolve_agents(task->agents);
         std::string detail = "task " + task->name.text + "(";
         for (std::size_t k = 0; k < task->params.size(); ++k) detail += (k ? ", " : "") + task->params[k].name.text + ": " +
@@ -267,10 +310,7 @@ void Checker::lower_tasks() {
         for (std::size_t k = 0; k < task->agents.size(); ++k) detail += (k ? ", " : " ") + task->agents[k].text;
         detail += ", methods:";
         for (auto& m : task->methods) detail += " " + m.name.text;
-        auto sym = task_symbol_by_name_.find(task->name.text);
-        for (auto& s : index_.symbols)
-            if (s.kind == SymbolKind::task && s.name_span.begin == task->name.span.begin) s.detail = detail;
-        (void)sym;
+        index_.symbols[static_cast<std::size_t>(declared.symbol)].detail = detail;
         if (task->methods.empty())
             error(code::task_without_method, "task `" + task->name.text + "` has no method: give it at least one `method NAME { ... }` (an empty body `{ }` means nothing to do)", task->name.span);
         if (task->done.size() > 1) error(code::clause_twice, "`done` is given twice in task `" + task->name.text + "`", task->done[1].span);
@@ -284,50 +324,50 @@ void Checker::lower_tasks() {
                        m.doc);
             symbol_used_.back() = true;
         }
-        bool first_role = true;
-        for (int role : roles) {
-            auto it = task_index_.find({task->name.text, role});
-            if (it == task_index_.end() || tasks_[{task->name.text, role}].decl != task) continue;
-            std::size_t mark = diagnostics_.size();
-            bool errors_before = errors_;
-            ir::Task& t = ir_->tasks[static_cast<std::size_t>(it->second)];
-            Scope scope;
-            scope.self_role = role;
-            for (std::size_t k = 0; k < t.params.size(); ++k)
-                scope.variables.push_back({t.params[k].name, static_cast<std::int32_t>(k), t.params[k].type, -1});
-            scope.next_slot = scope.max_slot = static_cast<std::int32_t>(t.params.size());
-            // Parameters were given symbols by resolve_params; reuse them for references.
-            for (auto& v : scope.variables)
-                for (std::size_t s = index_.symbols.size(); s-- > 0;)
-                    if (index_.symbols[s].kind == SymbolKind::parameter && index_.symbols[s].name == v.name &&
-                        index_.symbols[s].name_span.begin >= task->name.span.begin && index_.symbols[s].name_span.end <= decl.span.end) {
-                        v.symbol = static_cast<std::int32_t>(s);
-                        break;
-                    }
-            if (!task->done.empty()) {
-                Typed d = expect_bool(task->done[0], scope, "a `done` condition");
-                ir_->tasks[static_cast<std::size_t>(it->second)].done = d.id;
-            }
-            std::vector<ir::Method> methods;
-            for (const auto& m : task->methods) {
-                ir::Method method;
-                method.name = m.name.text;
-                method.weight = method_weight(m, first_role);
-                if (m.guard) method.guard = expect_bool(*m.guard, scope, "a method guard").id;
-                for (const auto& call : m.body)
-                    if (auto st = compile_subtask(call, role, scope, "this method")) method.body.push_back(std::move(*st));
-                methods.push_back(std::move(method));
-            }
-            ir::Task& target = ir_->tasks[static_cast<std::size_t>(it->second)];
-            target.methods = std::move(methods);
-            target.slot_count = scope.max_slot;
-            if (!first_role) {
-                diagnostics_.resize(mark);
-                errors_ = errors_before || errors_;
-            }
-            first_role = false;
+        // The agents this declaration is lowered for (not one whose task of this name is an
+        // earlier declaration: a duplicate, reported when collected).
+        roles.erase(std::remove_if(roles.begin(), roles.end(), [&](int role) {
+                        auto it = tasks_.find({task->name.text, role});
+                        return it == tasks_.end() || it->second.decl != task;
+                    }),
+                    roles.end());
+        if (roles.empty()) continue;
+        // Checked once, emitting the first role's IR; each subtask call is resolved per role.
+        struct CheckedMethod {
+            ir::ExprId guard = ir::no_expr;
+            std::int64_t weight = 1;
+            std::vector<CheckedCall> body;
+        };
+        const PoolMark begin = pool_mark();
+        Scope scope = parameters.at(task).scope;
+        scope.self_role = roles.front();
+        ir::ExprId done = ir::no_expr;
+        if (!task->done.empty()) done = expect_bool(task->done[0], scope, "a `done` condition").id;
+        std::vector<CheckedMethod> methods;
+        for (const auto& m : task->methods) {
+            CheckedMethod method;
+            method.weight = method_weight(m);
+            if (m.guard) method.guard = expect_bool(*m.guard, scope, "a method guard").id;
+            for (const auto& call : m.body) method.body.push_back(check_call(call, roles, scope, "this method"));
+            methods.push_back(std::move(method));
         }
-        diagnosed.insert(task);
+        const PoolMark end = pool_mark();
+        // Lowered per agent: the other role's IR is a copy of the first's.
+        for (std::size_t k = 0; k < roles.size(); ++k) {
+            const PoolShift shift = k == 0 ? PoolShift{} : copy_pools(begin, end);
+            ir::Task& target = ir_->tasks[static_cast<std::size_t>(task_index_.at({task->name.text, roles[k]}))];
+            target.done = shift.expr(done);
+            for (std::size_t n = 0; n < methods.size(); ++n) {
+                ir::Method method;
+                method.name = task->methods[n].name.text;
+                method.weight = methods[n].weight;
+                method.guard = shift.expr(methods[n].guard);
+                for (const auto& call : methods[n].body)
+                    if (auto st = lower_call(call, roles[k], shift)) method.body.push_back(std::move(*st));
+                target.methods.push_back(std::move(method));
+            }
+            target.slot_count = scope.max_slot;
+        }
     }
 }
 
@@ -340,6 +380,8 @@ void Checker::lower_triggers() {
         scope.self_role = role < 0 ? ir::robot : role;
         ir::Trigger t;
         t.name = trig->name.text;
+        t.source_begin = trig->name.span.begin;
+        t.source_end = trig->name.span.end;
         t.agent = role < 0 ? ir::robot : role;
         t.condition = expect_bool(trig->condition, scope, "a trigger condition").id;
         for (const auto& call : trig->body)

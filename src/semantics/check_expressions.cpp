@@ -18,8 +18,7 @@ ir::ExprId Checker::emit(ir::Expr e, const std::vector<ir::ExprId>& children, Sp
     return static_cast<ir::ExprId>(ir_->exprs.size() - 1);
 }
 
-std::int32_t Checker::push_quantifier_domain(const syntax::Name& type_name, std::int32_t& symbol_out, ir::Type& type_out) {
-    symbol_out = -1;
+std::int32_t Checker::push_quantifier_domain(const syntax::Name& type_name, ir::Type& type_out) {
     // X8.6: any finite type, `bool` included (false, then true); `int` is not finite.
     if (type_name.text == "bool") {
         type_out = single(ir::type_bool);
@@ -75,8 +74,7 @@ Typed Checker::compile_expr(const syntax::Expr& root, Scope& scope) {
             v.name = f.e->name.text;
             v.slot = scope.next_slot++;
             scope.max_slot = std::max(scope.max_slot, scope.next_slot);
-            std::int32_t dummy;
-            std::int32_t dom = push_quantifier_domain(f.e->type_name, dummy, v.type);
+            std::int32_t dom = push_quantifier_domain(f.e->type_name, v.type);
             f.saved_product = scope.quantifier_product;
             enter_quantifier(scope, dom, f.e->span);
             v.symbol = add_symbol(SymbolKind::parameter, f.e->name, f.e->span, v.name + " : " + type_text(v.type), {});
@@ -133,6 +131,20 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         out.id = emit(node, {}, e.span);
         out.type = {};
         return out;
+    };
+    // An operator node (its type already in `out`): its value when `foldable` (constant, well
+    // typed operands), an overflow being an error; otherwise the node itself.
+    auto folded_or_emitted = [&](const ir::Expr& node, bool foldable, auto fold) {
+        if (!foldable) {
+            out.id = emit(node, child_ids(), e.span);
+            return out;
+        }
+        const std::optional<ir::Value> v = fold();
+        if (!v) {
+            error(code::constant_overflow, "integer overflow in a constant expression", e.span);
+            return error_result();
+        }
+        return constant(*v, out.type);
     };
     switch (e.kind) {
     case K::boolean: return constant(e.bool_value ? 1 : 0, single(ir::type_bool));
@@ -244,7 +256,6 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         }
         if (auto f = functions_.find(e.name.text); f != functions_.end()) {
             reference(e.name.span, f->second.symbol);
-            f->second.used = true;
             const ir::ExternFunction& fn = ir_->functions[static_cast<std::size_t>(f->second.index)];
             if (fn.params.size() != kids.size()) {
                 error(code::wrong_argument_count, "function `" + e.name.text + "` takes " + std::to_string(fn.params.size()) + " argument" +
@@ -289,16 +300,8 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             node.op = Op::negate;
             out.type = single(ir::type_int);
         }
-        if (a.is_constant && (node.op == Op::logical_not || a.type.is_int())) {
-            auto v = fold_unary(node.op, a.constant_value);
-            if (!v) {
-                error(code::constant_overflow, "integer overflow in a constant expression", e.span);
-                return error_result();
-            }
-            return constant(*v, out.type);
-        }
-        out.id = emit(node, child_ids(), e.span);
-        return out;
+        return folded_or_emitted(node, a.is_constant && (node.op == Op::logical_not || a.type.is_int()),
+                                 [&] { return fold_unary(node.op, a.constant_value); });
     }
     case K::binary: {
         const Typed& a = kids[0];
@@ -361,16 +364,8 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             break;
         }
         }
-        if (foldable && a.is_constant && b.is_constant) {
-            auto v = fold_binary(node.op, a.constant_value, b.constant_value);
-            if (!v) {
-                error(code::constant_overflow, "integer overflow in a constant expression", e.span);
-                return error_result();
-            }
-            return constant(*v, out.type);
-        }
-        out.id = emit(node, child_ids(), e.span);
-        return out;
+        return folded_or_emitted(node, foldable && a.is_constant && b.is_constant,
+                                 [&] { return fold_binary(node.op, a.constant_value, b.constant_value); });
     }
     case K::exists:
     case K::forall: {
@@ -492,8 +487,7 @@ std::int32_t Checker::compile_effect(const syntax::Effect& e, Scope& scope) {
         v.name = e.variable.text;
         v.slot = scope.next_slot++;
         scope.max_slot = std::max(scope.max_slot, scope.next_slot);
-        std::int32_t dummy;
-        effect.quantifier_domain = push_quantifier_domain(e.variable_type, dummy, v.type);
+        effect.quantifier_domain = push_quantifier_domain(e.variable_type, v.type);
         const std::uint64_t saved_product = scope.quantifier_product;
         enter_quantifier(scope, effect.quantifier_domain, e.span);
         effect.slot = v.slot;
@@ -512,58 +506,89 @@ std::int32_t Checker::compile_effect(const syntax::Effect& e, Scope& scope) {
     return static_cast<std::int32_t>(ir_->effects.size() - 1);
 }
 
-std::optional<ir::Subtask> Checker::compile_subtask(const syntax::SubtaskCall& call, int role, Scope& scope, const char* where) {
-    const std::vector<ir::Param>* params = nullptr;
-    ir::Subtask st;
-    const char* role_word = role == ir::robot ? "robot" : "human";
-    std::string agent_name;
-    for (auto& a : agents_)
-        if (a.second == role) agent_name = a.first;
-    if (auto t = task_index_.find({call.name.text, role}); t != task_index_.end()) {
-        st.is_action = false;
-        st.target = t->second;
-        params = &ir_->tasks[static_cast<std::size_t>(t->second)].params;
-        reference(call.name.span, tasks_[{call.name.text, role}].symbol);
-    } else if (auto a = actions_.find(call.name.text); a != actions_.end() && a->second.index[role] >= 0) {
-        st.is_action = true;
-        st.target = a->second.index[role];
-        params = &ir_->actions[static_cast<std::size_t>(st.target)].params;
-        reference(call.name.span, a->second.symbol);
-        a->second.used = true;
-    } else if (owned_by_unknown_agent_.count(call.name.text)) {
-        // declared for an agent that does not exist: already reported there
-        for (auto& arg : call.args) compile_expr(arg, scope);
-        return std::nullopt;
-    } else if (a != actions_.end() || task_symbol_by_name_.count(call.name.text)) {
-        auto& d = error(code::subtask_of_other_agent, "agent `" + agent_name + "` has no action or task `" + call.name.text + "`", call.name.span);
+std::optional<Checker::CallTarget> Checker::call_target(const std::string& name, int role) {
+    if (auto t = task_index_.find({name, role}); t != task_index_.end())
+        return CallTarget{{false, t->second}, &ir_->tasks[static_cast<std::size_t>(t->second)].params, tasks_.at({name, role}).symbol};
+    if (auto a = actions_.find(name); a != actions_.end() && a->second.index[role] >= 0)
+        return CallTarget{{true, a->second.index[role]}, &ir_->actions[static_cast<std::size_t>(a->second.index[role])].params, a->second.symbol};
+    return std::nullopt;
+}
+
+void Checker::report_missing_call_target(const syntax::SubtaskCall& call, int role, const char* where) {
+    // Declared for an agent that does not exist: already reported there.
+    if (owned_by_unknown_agent_.count(call.name.text)) return;
+    if (actions_.count(call.name.text) || task_symbol_by_name_.count(call.name.text)) {
+        auto& d = error(code::subtask_of_other_agent, "agent `" + agent_name(role) + "` has no action or task `" + call.name.text + "`", call.name.span);
         d.notes.push_back({std::string("`") + call.name.text + "` is declared for another agent; " + where +
-                               " belongs to the " + role_word, std::nullopt});
-        for (auto& arg : call.args) compile_expr(arg, scope);
-        return std::nullopt;
+                               " belongs to the " + (role == ir::robot ? "robot" : "human"), std::nullopt});
+        return;
+    }
+    auto& d = error(code::unknown_action_or_task, "unknown action or task `" + call.name.text + "`", call.name.span);
+    suggest_from(d, call.name.text, NameSet::actions_and_tasks);
+}
+
+// The arguments are checked once; the target is looked up for each role, and what is wrong for
+// a later role but not for the first (a task of the same name with other parameters, or none)
+// is reported too, once.
+CheckedCall Checker::check_call(const syntax::SubtaskCall& call, const std::vector<int>& roles, Scope& scope, const char* where) {
+    CheckedCall checked;
+    const int first_role = roles.front();
+    const std::optional<CallTarget> first = call_target(call.name.text, first_role);
+    if (!first) {
+        report_missing_call_target(call, first_role, where);
     } else {
-        auto& d = error(code::unknown_action_or_task, "unknown action or task `" + call.name.text + "`", call.name.span);
-        suggest_from(d, call.name.text, NameSet::actions_and_tasks);
-        for (auto& arg : call.args) compile_expr(arg, scope);
-        return std::nullopt;
+        reference(call.name.span, first->symbol);
+        if (first->params->size() != call.args.size()) {
+            error(code::wrong_argument_count, "`" + call.name.text + "` takes " + std::to_string(first->params->size()) + " argument" +
+                               (first->params->size() == 1 ? "" : "s") + ", " + std::to_string(call.args.size()) + " given",
+                  call.span);
+            return checked;
+        }
     }
-    if (params->size() != call.args.size()) {
-        error(code::wrong_argument_count, "`" + call.name.text + "` takes " + std::to_string(params->size()) + " argument" +
-                           (params->size() == 1 ? "" : "s") + ", " + std::to_string(call.args.size()) + " given",
-              call.span);
-        return std::nullopt;
+    std::vector<ir::Type> types;
+    for (const auto& arg : call.args) {
+        Typed t = compile_expr(arg, scope);
+        checked.args.push_back(t.id);
+        types.push_back(std::move(t.type));
     }
-    bool ok = true;
-    for (std::size_t k = 0; k < call.args.size(); ++k) {
-        Typed t = compile_expr(call.args[k], scope);
-        if (!overlaps(t.type, (*params)[k].type)) {
-            error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + call.name.text + "` must be `" +
-                               type_text((*params)[k].type) + "`, found `" + type_text(t.type) + "`", call.args[k].span);
+    // The argument mismatches reported for the first role, so that another role whose
+    // parameter has the same type does not repeat them.
+    std::vector<std::string> reported(call.args.size());
+    auto arguments_fit = [&](const std::vector<ir::Param>& params) {
+        bool ok = true;
+        for (std::size_t k = 0; k < call.args.size(); ++k) {
+            if (overlaps(types[k], params[k].type)) continue;
+            std::string message = "argument " + std::to_string(k + 1) + " of `" + call.name.text + "` must be `" +
+                                  type_text(params[k].type) + "`, found `" + type_text(types[k]) + "`";
+            if (message != reported[k]) error(code::type_mismatch, message, call.args[k].span);
+            reported[k] = std::move(message);
             ok = false;
         }
-        st.args.push_back(t.id);
+        return ok;
+    };
+    if (first && arguments_fit(*first->params)) checked.target[first_role] = first->target;
+    for (std::size_t r = 1; r < roles.size(); ++r) {
+        const int role = roles[r];
+        const std::optional<CallTarget> target = call_target(call.name.text, role);
+        if (!target) {
+            if (first) report_missing_call_target(call, role, where);  // else reported for the first role
+            continue;
+        }
+        if (!first || target->symbol != first->symbol) reference(call.name.span, target->symbol);
+        if (target->params->size() != call.args.size()) {
+            error(code::wrong_argument_count, "`" + call.name.text + "` of agent `" + agent_name(role) + "` takes " +
+                               std::to_string(target->params->size()) + " argument" + (target->params->size() == 1 ? "" : "s") +
+                               ", " + std::to_string(call.args.size()) + " given",
+                  call.span);
+            continue;
+        }
+        if (arguments_fit(*target->params)) checked.target[role] = target->target;
     }
-    if (!ok) return std::nullopt;
-    return st;
+    return checked;
+}
+
+std::optional<ir::Subtask> Checker::compile_subtask(const syntax::SubtaskCall& call, int role, Scope& scope, const char* where) {
+    return lower_call(check_call(call, {role}, scope, where), role, PoolShift{});
 }
 
 } // namespace hatp::sema::detail

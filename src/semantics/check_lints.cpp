@@ -24,8 +24,8 @@ void Checker::warnings() {
                          sym.kind == SymbolKind::type || sym.kind == SymbolKind::enum_type || sym.kind == SymbolKind::function;
         if (!candidate || symbol_used_[s]) continue;
         // Attributes are used by reading or writing; the position attribute is used by the planner.
-        if (sym.kind == SymbolKind::attribute && attributes_.count(sym.name) &&
-            attributes_[sym.name].decl->observability == syntax::Observability::position)
+        if (sym.kind == SymbolKind::attribute && static_cast<std::size_t>(ir_->position_attribute) < ir_->attributes.size() &&
+            ir_->attributes[static_cast<std::size_t>(ir_->position_attribute)].name == sym.name)
             continue;
         report(Severity::warning, code::unused_declaration, std::string(to_string(sym.kind)) + " `" + sym.name + "` is never used", sym.name_span);
     }
@@ -164,10 +164,8 @@ void Checker::warn_recursion() {
                 const auto task = static_cast<std::int32_t>(nodes[static_cast<std::size_t>(n)][0]);
                 if (reported.insert(task).second) {
                     const ir::Task& t = tasks[static_cast<std::size_t>(task)];
-                    auto it = tasks_.find({t.name, t.agent});
-                    if (it != tasks_.end())
-                        report(Severity::warning, code::recursion_without_action, "task `" + t.name + "` can expand into itself before any action is reached: refinement may not terminate",
-                               it->second.decl->name.span);
+                    report(Severity::warning, code::recursion_without_action, "task `" + t.name + "` can expand into itself before any action is reached: refinement may not terminate",
+                           Span{t.source_begin, t.source_end});
                 }
                 continue;
             }
@@ -206,11 +204,7 @@ void Checker::warn_triggers() {
             only_value[a] = only_value[a] == -2 || only_value[a] == v ? v : -1;
         }
     }
-    std::size_t k = 0;
-    for (const auto& decl : module_.decls) {
-        const auto* trig = std::get_if<syntax::TriggerDecl>(&decl.body);
-        if (!trig) continue;
-        const ir::Trigger& t = ir_->triggers[k++];
+    for (const ir::Trigger& t : ir_->triggers) {
         if (t.condition == ir::no_expr) continue;
         std::set<ir::AttrId> read;
         std::vector<ir::ExprId> work{t.condition};
@@ -243,9 +237,9 @@ void Checker::warn_triggers() {
             }
         }
         if (!why.empty())
-            report(Severity::warning, "W0004", "the condition of trigger `" + trig->name.text +
+            report(Severity::warning, code::trigger_forever, "the condition of trigger `" + t.name +
                        "` can never become false again once true (" + why + "): it fires at most once",
-                   trig->name.span);
+                   Span{t.source_begin, t.source_end});
     }
 }
 
@@ -310,7 +304,7 @@ void Checker::warn_narration() {
                                   "(co-presence is judged after each action)") +
                         "; after the robot changes `" + name + "` unseen, it will have to tell the human (a " +
                         "communication, or UNRESOLVED without a channel) before each `" + action.name + "`";
-                    auto& d = report(Severity::warning, "W0008", std::move(message), Span{e.source_begin, e.source_end});
+                    auto& d = report(Severity::warning, code::robot_must_narrate, std::move(message), Span{e.source_begin, e.source_end});
                     d.notes.push_back({hidden ? "to avoid it: if the human can see `" + name +
                                                     "`, make it `observable at …`; otherwise keep it out of the robot's preconditions"
                                               : "to avoid it: make `" + name +

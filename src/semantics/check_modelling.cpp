@@ -16,11 +16,10 @@ ir::ExprId Checker::lower_cost_expression(const syntax::Expr& cost, Scope& scope
 }
 
 // X5: `weight N`, at least 1 (default 1).
-std::int64_t Checker::method_weight(const syntax::MethodDecl& method, bool report_errors) {
+std::int64_t Checker::method_weight(const syntax::MethodDecl& method) {
     if (!method.weight) return 1;
     if (method.weight->value < 1) {
-        if (report_errors)
-            error("E0313", "a method's weight must be 1 or more, found " + std::to_string(method.weight->value),
+        error("E0313", "a method's weight must be 1 or more, found " + std::to_string(method.weight->value),
                   method.weight->span);
         return 1;
     }

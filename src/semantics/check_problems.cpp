@@ -153,7 +153,6 @@ void Checker::lower_problems() {
                                                 : "set them here, or give their attributes a default (`= VALUE`)",
                                std::nullopt, NoteKind::help});
         }
-        std::vector<bool> belief_seen[2];
         for (std::size_t k = 0; k < p->beliefs.size(); ++k) {
             const auto& b = p->beliefs[k];
             int role = resolve_agent(b.agent);

@@ -247,13 +247,13 @@ void Checker::collect() {
                     }
                     ActionInfo info;
                     info.decl = &body;
-                    info.outer = &decl;
                     info.symbol = add_symbol(SymbolKind::action, body.name, decl.span, "", decl.doc);
                     actions_[body.name.text] = info;
                 } else if constexpr (std::is_same_v<T, syntax::TaskDecl>) {
                     // Keyed by (name, agent); resolved in lower_tasks once agents are known.
                     std::int32_t sym = add_symbol(SymbolKind::task, body.name, decl.span, "", decl.doc);
                     task_symbol_by_name_.emplace(body.name.text, sym);
+                    task_decls_.push_back(TaskInfo{&body, sym});
                     for (const auto& agent : body.agents) {
                         int role = -1;
                         for (auto& a : agents_)
@@ -265,7 +265,7 @@ void Checker::collect() {
                             d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(it->second.symbol)].name_span});
                             continue;
                         }
-                        tasks_[key] = TaskInfo{&body, &decl, sym};
+                        tasks_[key] = TaskInfo{&body, sym};
                     }
                 } else if constexpr (std::is_same_v<T, syntax::ExternDecl>) {
                     if (auto it = functions_.find(body.name.text); it != functions_.end()) {

@@ -52,15 +52,12 @@ struct AttributeInfo {
 
 struct ActionInfo {
     const syntax::ActionDecl* decl = nullptr;
-    const syntax::Decl* outer = nullptr;
     std::int32_t index[2] = {-1, -1};  // ir::Action per agent role
     std::int32_t symbol = -1;
-    bool used = false;
 };
 
 struct TaskInfo {
     const syntax::TaskDecl* decl = nullptr;
-    const syntax::Decl* outer = nullptr;
     std::int32_t symbol = -1;
 };
 
@@ -68,7 +65,37 @@ struct FunctionInfo {
     const syntax::ExternDecl* decl = nullptr;
     std::int32_t index = 0;
     std::int32_t symbol = -1;
-    bool used = false;
+};
+
+// A declaration shared by both agents (an action or a task `by robot, human`) is checked once;
+// what checking it emitted into the IR pools is a stretch of each pool, marked here, and its
+// lowering for the second agent copies that stretch (see Checker::copy_pools).
+struct PoolMark {
+    std::size_t exprs = 0;
+    std::size_t children = 0;
+    std::size_t effects = 0;
+    std::size_t domains = 0;
+};
+
+// How far a copy of a stretch of the pools lies from the original: what to add to an expression
+// or effect id of the original to get the copy's.
+struct PoolShift {
+    std::int32_t exprs = 0;
+    std::int32_t effects = 0;
+    ir::ExprId expr(ir::ExprId id) const { return id == ir::no_expr ? id : id + exprs; }
+    std::int32_t effect(std::int32_t id) const { return id + effects; }
+};
+
+// A subtask call checked once for all the agents of the declaration it is in: the IR of its
+// arguments, and per agent role the action or task it calls (none when that agent has none of
+// that name, or the call is wrong; both diagnosed).
+struct CheckedCall {
+    struct Target {
+        bool is_action = false;
+        std::int32_t index = 0;  // into ir::Domain::actions or ir::Domain::tasks
+    };
+    std::vector<ir::ExprId> args;
+    std::optional<Target> target[2];
 };
 
 // A variable visible in an expression: a parameter or a quantifier variable.
@@ -123,6 +150,7 @@ private:
     std::unordered_map<std::string, ActionInfo> actions_;
     std::map<std::pair<std::string, int>, TaskInfo> tasks_;
     std::unordered_map<std::string, std::int32_t> task_symbol_by_name_;
+    std::vector<TaskInfo> task_decls_;  // every task declaration in order, with its symbol
     std::unordered_map<std::string, FunctionInfo> functions_;
     std::unordered_map<std::string, std::int32_t> problems_;   // -> symbol
     std::vector<const syntax::ProblemDecl*> problem_decls_;
@@ -130,7 +158,6 @@ private:
     std::unordered_map<std::string, std::int32_t> triggers_;
     std::vector<bool> symbol_used_;
     std::map<std::pair<std::string, int>, std::int32_t> task_index_;  // (name, role) -> ir task
-    int agent_role_of_const_[2] = {-1, -1};
     std::vector<std::pair<std::string, int>> agents_;  // name, role (0 robot, 1 human, -1 extra)
     bool have_agents_ = false;
     std::set<std::string> owned_by_unknown_agent_;  // actions and tasks with an undeclared agent
@@ -264,8 +291,24 @@ private:
     std::optional<std::pair<ir::AttrId, std::vector<Typed>>> compile_lvalue(const syntax::LValue& lv, Scope& scope);
     std::int32_t compile_effect(const syntax::Effect& e, Scope& scope);
     std::vector<std::int32_t> compile_effects(const std::vector<syntax::Effect>& effects, Scope& scope);
+    // A call checked for every role of `roles` (the first role's diagnostics first), lowered
+    // for one role by `lower_call`; `compile_subtask` does both for a single role.
+    CheckedCall check_call(const syntax::SubtaskCall& call, const std::vector<int>& roles, Scope& scope, const char* where);
+    struct CallTarget {
+        CheckedCall::Target target;
+        const std::vector<ir::Param>* params = nullptr;
+        std::int32_t symbol = -1;
+    };
+    std::optional<CallTarget> call_target(const std::string& name, int role);
+    void report_missing_call_target(const syntax::SubtaskCall& call, int role, const char* where);
+    static std::optional<ir::Subtask> lower_call(const CheckedCall& call, int role, const PoolShift& shift);
     std::optional<ir::Subtask> compile_subtask(const syntax::SubtaskCall& call, int role, Scope& scope, const char* where);
-    std::int32_t push_quantifier_domain(const syntax::Name& type_name, std::int32_t& symbol_out, ir::Type& type_out);
+    PoolMark pool_mark() const {
+        return {ir_->exprs.size(), ir_->expr_children.size(), ir_->effects.size(), ir_->domains.size()};
+    }
+    // Appends a copy of the pools' stretch [from, to) with every reference inside it moved along.
+    PoolShift copy_pools(const PoolMark& from, const PoolMark& to);
+    std::int32_t push_quantifier_domain(const syntax::Name& type_name, ir::Type& type_out);
     // Counts a quantifier over `domain` into the scope, reporting E0602/E0603 where the nesting
     // or the product of the domains first goes past its limit.
     void enter_quantifier(Scope& scope, std::int32_t domain, Span span);
@@ -286,9 +329,14 @@ private:
     void warn_narration();
     // The modelling extensions (X3, X5, X6), in check_modelling.cpp.
     ir::ExprId lower_cost_expression(const syntax::Expr& cost, Scope& scope);
-    std::int64_t method_weight(const syntax::MethodDecl& method, bool report_errors);
+    std::int64_t method_weight(const syntax::MethodDecl& method);
     void lower_goal(const syntax::ProblemDecl& decl, ir::Problem& problem);
 
+    std::string agent_name(int role) const {
+        for (const auto& [name, r] : agents_)
+            if (r == role) return name;
+        return {};
+    }
     std::vector<std::string> names_of_constants() const {
         std::vector<std::string> v;
         for (auto& [n, _] : constants_) v.push_back(n);

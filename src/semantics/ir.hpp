@@ -78,6 +78,9 @@ struct Attribute {
     std::int32_t instance_count = 1;
     // For each parameter: ConstId -> position in that parameter's domain, or -1 (size = #consts).
     std::vector<std::vector<std::int32_t>> domain_position;
+    // `at EXPR` as written, for any observability (the planner reads `Instance::location`, set
+    // for observable attributes only); no_expr without one. For the lints.
+    ExprId location = no_expr;
 };
 
 struct Instance {
@@ -169,6 +172,8 @@ struct Task {
     std::int32_t slot_count = 0;
     ExprId done = no_expr;
     std::vector<Method> methods;
+    std::uint32_t source_begin = 0;  // the task's name as written, for the lints' warnings
+    std::uint32_t source_end = 0;
 };
 
 struct Trigger {
@@ -177,6 +182,8 @@ struct Trigger {
     std::int32_t slot_count = 0;
     ExprId condition = no_expr;
     std::vector<Subtask> body;  // arguments evaluated with no parameters bound
+    std::uint32_t source_begin = 0;  // the trigger's name as written, for the lints' warnings
+    std::uint32_t source_end = 0;
 };
 
 struct Channel {
