@@ -132,7 +132,7 @@ void Checker::lower_attributes() {
     // Locations and defaults.
     for (auto* info : ordered) {
         const auto& decl = *info->decl;
-        const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info->id)];
+        ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(info->id)];
         if (decl.location) {
             Scope scope;
             scope.self_context = "an attribute's location";
@@ -140,18 +140,13 @@ void Checker::lower_attributes() {
                 scope.variables.push_back({decl.params[k].name.text, static_cast<std::int32_t>(k), attr.params[k].type, -1});
             scope.next_slot = scope.max_slot = static_cast<std::int32_t>(decl.params.size());
             Typed loc = compile_expr(*decl.location, scope);
-            if (!loc.type.bases.empty() && !loc.type.contains(ir::type_place) && !loc.type.contains(ir::type_agent)) {
-                // X8.7: an `inferable at` location is checked like an observable one.
-                const bool inferable = decl.observability == syntax::Observability::inferable;
-                if (decl.observability == syntax::Observability::observable || inferable)
-                    report(Severity::warning, code::unobservable_location, "the location of " + std::string(inferable ? "inferable" : "observable") +
-                               " attribute `" + attr.name + "` is " + a_type(loc.type) +
-                               ", which can never be an agent's position" +
-                               (inferable ? "" : ": no one will ever see it"),
-                           decl.location->span);
-                else
-                    error(code::type_mismatch, "a location must be a `place` or an `agent`, found `" + type_text(loc.type) + "`", decl.location->span);
-            }
+            // An observable or inferable attribute's location that can never be an agent's
+            // position is a lint (W0002, check_lints.cpp), from the IR recorded here.
+            const bool seen_at = decl.observability == syntax::Observability::observable ||
+                                 decl.observability == syntax::Observability::inferable;
+            if (!loc.type.bases.empty() && !seen_at && !loc.type.contains(ir::type_place) && !loc.type.contains(ir::type_agent))
+                error(code::type_mismatch, "a location must be a `place` or an `agent`, found `" + type_text(loc.type) + "`", decl.location->span);
+            if (!loc.type.bases.empty()) attr.location = loc.id;  // well typed (else already reported)
             if (decl.observability == syntax::Observability::observable)
                 for (std::int32_t n = 0; n < attr.instance_count; ++n)
                     ir_->instances[static_cast<std::size_t>(attr.first_instance + n)].location = loc.id;

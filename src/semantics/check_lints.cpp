@@ -11,6 +11,7 @@
 namespace hatp::sema::detail {
 
 void Checker::warnings() {
+    warn_unobservable_locations();
     warn_recursion();
     warn_triggers();
     warn_narration();
@@ -28,6 +29,44 @@ void Checker::warnings() {
             ir_->attributes[static_cast<std::size_t>(ir_->position_attribute)].name == sym.name)
             continue;
         report(Severity::warning, code::unused_declaration, std::string(to_string(sym.kind)) + " `" + sym.name + "` is never used", sym.name_span);
+    }
+}
+
+// The type of an attribute's location, from its IR (slots 0..n-1 are the attribute's
+// parameters; quantifier variables appear only inside a quantifier, whose value is a `bool`).
+ir::Type Checker::location_type(const ir::Attribute& attribute) const {
+    const ir::Expr& e = ir_->exprs[static_cast<std::size_t>(attribute.location)];
+    using Op = ir::Expr::Op;
+    switch (e.op) {
+    case Op::constant: return single(e.constant_type);
+    case Op::variable:
+        if (static_cast<std::size_t>(e.slot) < attribute.params.size()) return attribute.params[static_cast<std::size_t>(e.slot)].type;
+        return {};
+    case Op::self: return single(ir::type_agent);
+    case Op::read: return ir_->instance_type(static_cast<ir::InstanceId>(e.value));
+    case Op::read_indexed: return ir_->attributes[static_cast<std::size_t>(e.value)].type;
+    case Op::call: return ir_->functions[static_cast<std::size_t>(e.value)].result;
+    case Op::negate:
+    case Op::add:
+    case Op::sub:
+    case Op::mul: return single(ir::type_int);
+    default: return single(ir::type_bool);  // not, comparisons, and, or, quantifiers
+    }
+}
+
+// W0002: an observable attribute is seen by the agents at its location, an inferable one judged
+// there (X8.7); a location that is neither a place nor an agent is never anyone's position.
+void Checker::warn_unobservable_locations() {
+    for (const ir::Attribute& attribute : ir_->attributes) {
+        const bool inferable = attribute.observability == ir::Observability::inferable;
+        if (attribute.location == ir::no_expr || (attribute.observability != ir::Observability::observable && !inferable)) continue;
+        const ir::Type type = location_type(attribute);
+        if (type.bases.empty() || type.contains(ir::type_place) || type.contains(ir::type_agent)) continue;
+        const ir::Expr& e = ir_->exprs[static_cast<std::size_t>(attribute.location)];
+        report(Severity::warning, code::unobservable_location,
+               "the location of " + std::string(inferable ? "inferable" : "observable") + " attribute `" + attribute.name + "` is " +
+                   a_type(type) + ", which can never be an agent's position" + (inferable ? "" : ": no one will ever see it"),
+               Span{e.source_begin, e.source_end});
     }
 }
 
@@ -96,13 +135,60 @@ void Checker::warn_recursion() {
         work += out.size();
         return out;
     };
+    // The methods of a task that may apply to given arguments. A guard that pins a parameter to
+    // a constant (a conjunct `b == b3` of its top-level `and`, or the whole guard) makes
+    // partial_eval 0 for every other value, so those methods are looked up by the argument's
+    // value instead of evaluated for every ground call: a task with one method per constant,
+    // called with each constant (boxes-chain), costs N, not N², evaluations.
+    struct MethodIndex {
+        std::vector<std::size_t> unpinned;
+        std::vector<std::unordered_map<ir::Value, std::vector<std::size_t>>> pinned;  // per slot: value -> methods
+    };
+    std::unordered_map<std::int32_t, MethodIndex> method_indexes;
+    auto pin_of = [&](ir::ExprId guard, std::size_t slots) -> std::optional<std::pair<std::size_t, ir::Value>> {
+        const ir::Expr& g = ir_->exprs[static_cast<std::size_t>(guard)];
+        const std::int32_t conjuncts = g.op == ir::Expr::Op::logical_and ? g.child_count : 1;
+        for (std::int32_t k = 0; k < conjuncts; ++k) {
+            const ir::Expr& c = g.op == ir::Expr::Op::logical_and
+                                    ? ir_->exprs[static_cast<std::size_t>(ir_->expr_children[static_cast<std::size_t>(g.first_child + k)])]
+                                    : g;
+            if (c.op != ir::Expr::Op::eq) continue;
+            const ir::Expr& a = ir_->exprs[static_cast<std::size_t>(ir_->expr_children[static_cast<std::size_t>(c.first_child)])];
+            const ir::Expr& b = ir_->exprs[static_cast<std::size_t>(ir_->expr_children[static_cast<std::size_t>(c.first_child + 1)])];
+            const ir::Expr* variable = a.op == ir::Expr::Op::variable ? &a : b.op == ir::Expr::Op::variable ? &b : nullptr;
+            const ir::Expr* constant = a.op == ir::Expr::Op::constant ? &a : b.op == ir::Expr::Op::constant ? &b : nullptr;
+            if (variable && constant && static_cast<std::size_t>(variable->slot) < slots)
+                return std::make_pair(static_cast<std::size_t>(variable->slot), constant->value);
+        }
+        return std::nullopt;
+    };
+    auto method_index = [&](std::int32_t task) -> const MethodIndex& {
+        auto [it, fresh] = method_indexes.try_emplace(task);
+        if (fresh) {
+            const ir::Task& t = tasks[static_cast<std::size_t>(task)];
+            it->second.pinned.resize(t.params.size());
+            for (std::size_t m = 0; m < t.methods.size(); ++m) {
+                const auto pin = t.methods[m].guard == ir::no_expr ? std::nullopt : pin_of(t.methods[m].guard, t.params.size());
+                if (pin) it->second.pinned[pin->first][pin->second].push_back(m);
+                else it->second.unpinned.push_back(m);
+            }
+        }
+        return it->second;
+    };
     auto successors = [&](std::int32_t node) {
         std::vector<std::int32_t> out;
         const Ground ground = nodes[static_cast<std::size_t>(node)];
         const std::int32_t task = static_cast<std::int32_t>(ground[0]);
         const std::vector<ir::Value> args(ground.begin() + 1, ground.end());
         const ir::Task& caller = tasks[static_cast<std::size_t>(task)];
-        for (const auto& m : caller.methods) {
+        const MethodIndex& index = method_index(task);
+        std::vector<std::size_t> candidates = index.unpinned;
+        for (std::size_t slot = 0; slot < index.pinned.size() && slot < args.size(); ++slot)
+            if (auto pinned = index.pinned[slot].find(args[slot]); pinned != index.pinned[slot].end())
+                candidates.insert(candidates.end(), pinned->second.begin(), pinned->second.end());
+        std::sort(candidates.begin(), candidates.end());  // in the methods' order, as written
+        for (const std::size_t method : candidates) {
+            const ir::Method& m = caller.methods[method];
             if (m.guard != ir::no_expr) {
                 auto holds = partial_eval(m.guard, args, ir_->agent_constant[caller.agent]);
                 if (holds && *holds == 0) continue;  // this method never applies to these arguments

@@ -323,6 +323,8 @@ private:
     std::optional<ir::InstanceId> constant_instance(const syntax::LValue& lv);
     std::optional<std::pair<ir::Value, ir::Type>> constant_value(const syntax::Expr& e);
     void warnings();
+    ir::Type location_type(const ir::Attribute& attribute) const;
+    void warn_unobservable_locations();
     void warn_recursion();
     std::optional<ir::Value> partial_eval(ir::ExprId id, const std::vector<ir::Value>& slots, ir::ConstId self) const;
     void warn_triggers();

@@ -66,6 +66,29 @@ TEST_CASE("the trigger lint over a long task chain warns for every trigger", "[s
     for (const auto& d : analysis.diagnostics) CHECK(d.message.find("`waits`") == std::string::npos);
 }
 
+TEST_CASE("the recursion lint on a task with one method per constant warns only where its guard applies", "[semantics][lint]") {
+    // `step(x)` has one method per constant, `when x == cK`, calling `step(cK+1)` before any
+    // action (boxes-chain's `prepare`): 4,000 ground calls of 4,000 methods each. The chain ends
+    // at the last constant, except when its method calls the first again: a cycle.
+    constexpr int count = 4000;
+    for (const bool closed : {false, true}) {
+        INFO(closed);
+        std::string text = header + "type k;\nobject ";
+        for (int c = 0; c < count; ++c) text += (c ? ", c" : "c") + std::to_string(c);
+        text += " : k;\naction wave() by robot { }\ntask step(x: k) by robot {\n  method idle when x == c0 and x != c0 { step(x); }\n";
+        for (int c = 0; c < count; ++c) {
+            text += "  method m" + std::to_string(c) + " when c" + std::to_string(c) + " == x { ";
+            if (c + 1 < count) text += "step(c" + std::to_string(c + 1) + "); ";
+            else if (closed) text += "step(c0); ";
+            text += "wave(); }\n";
+        }
+        text += "}\nproblem p { init { at(robot) = kitchen; at(human) = room; } agenda robot { step(c0); } }\n";
+        const hatp::Analysis analysis = hatp::analyze(text);
+        CHECK(count_code(analysis, "W0003") == (closed ? 1 : 0));
+        for (const auto& d : analysis.diagnostics) CHECK(d.severity == hatp::Severity::warning);
+    }
+}
+
 TEST_CASE("did you mean: thousands of unknown names among thousands of constants", "[semantics][suggest]") {
     constexpr int count = 3000;
     std::string text = header + "type spot;\nobject ";
