@@ -6,11 +6,26 @@
 
 #include "semantics/limits.hpp"
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <limits>
 #include <set>
 
 namespace hatp::sema::detail {
+
+namespace {
+
+// `name(p: type, …) by a, b` as written: the hover text of an action or a task.
+std::string written_signature(const syntax::Name& name, const std::vector<syntax::Param>& params, const std::vector<syntax::Name>& agents) {
+    std::vector<std::string> written_params, written_agents;
+    for (const auto& p : params)
+        written_params.push_back(fmt::format("{}: {}", p.name.text, p.type.alternatives.empty() ? "?" : p.type.alternatives[0].text));
+    for (const auto& a : agents) written_agents.push_back(a.text);
+    return fmt::format("{}({}) by{}{}", name.text, fmt::join(written_params, ", "), agents.empty() ? "" : " ", fmt::join(written_agents, ", "));
+}
+
+} // namespace
 
 void Checker::lower_attributes() {
     std::vector<AttributeInfo*> ordered;
@@ -37,19 +52,20 @@ void Checker::lower_attributes() {
         for (auto& p : attr.params) product = limits::saturating_product(product, p.domain.size());  // 0 when a type failed
         if (product > limits::max_instances) {
             // Say where the number comes from: one factor per parameter, its type's size.
-            std::string factors;
-            for (auto& p : attr.params) factors += (factors.empty() ? "" : " × ") + std::to_string(p.domain.size());
-            error(code::parameter_type_not_allowed, "attribute `" + attr.name + "` would have " + factors +
-                               (product == std::numeric_limits<std::uint64_t>::max() ? " instances (more than 18446744073709551615)"
-                                                                                    : " = " + std::to_string(product) + " instances") +
-                               "; at most " + std::to_string(limits::max_instances) + " are supported",
+            std::vector<std::size_t> factors;
+            for (auto& p : attr.params) factors.push_back(p.domain.size());
+            error(code::parameter_type_not_allowed,
+                  fmt::format("attribute `{}` would have {} {}; at most {} are supported", attr.name, fmt::join(factors, " × "),
+                              product == std::numeric_limits<std::uint64_t>::max() ? "instances (more than 18446744073709551615)"
+                                                                                   : fmt::format("= {} instances", product),
+                              limits::max_instances),
                   decl.name.span);
             product = 0;
             info->refused = true;
         } else if (!too_many_in_all && total + product > limits::max_instances) {
-            error(code::too_many_instances, "attribute `" + attr.name + "` brings the domain to " + std::to_string(total + product) +
-                               " attribute instances; at most " + std::to_string(limits::max_instances) +
-                               " are supported in all",
+            error(code::too_many_instances,
+                  fmt::format("attribute `{}` brings the domain to {} attribute instances; at most {} are supported in all", attr.name,
+                              total + product, limits::max_instances),
                   decl.name.span);
             too_many_in_all = true;
         }
@@ -98,20 +114,18 @@ void Checker::lower_attributes() {
             }
             ir_->instances.push_back(std::move(inst));
         }
-        std::string detail = "attribute " + attr.name;
-        if (decl.has_parens) {
-            detail += "(";
-            for (std::size_t k = 0; k < attr.params.size(); ++k) detail += (k ? ", " : "") + attr.params[k].name + ": " + type_text(attr.params[k].type);
-            detail += ")";
-        }
+        std::vector<std::string> params;
+        for (const auto& p : attr.params) params.push_back(fmt::format("{}: {}", p.name, type_text(p.type)));
         static const char* obs[] = {"observable", "observable position", "inferable", "hidden"};
-        detail += " : " + type_text(attr.type) + " " + obs[static_cast<int>(decl.observability)];
-        if (decl.refutable) detail += " refutable";
-        index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
+        index_.symbols[static_cast<std::size_t>(info->symbol)].detail =
+            fmt::format("attribute {}{} : {} {}{}", attr.name, decl.has_parens ? fmt::format("({})", fmt::join(params, ", ")) : std::string(),
+                        type_text(attr.type), obs[static_cast<int>(decl.observability)], decl.refutable ? " refutable" : "");
         if (decl.location) index_.symbols[static_cast<std::size_t>(info->symbol)].location_span = decl.location->span;
         if (decl.observability == syntax::Observability::position) {
             if (position) {
-                auto& d = error(code::second_position_attribute, "a second position attribute `" + attr.name + "`: exactly one attribute is `observable position`", decl.observability_span);
+                auto& d = error(code::second_position_attribute,
+                                fmt::format("a second position attribute `{}`: exactly one attribute is `observable position`", attr.name),
+                                decl.observability_span);
                 d.notes.push_back({"the position attribute is declared here", position->name.span});
             } else {
                 position = &decl;
@@ -145,7 +159,8 @@ void Checker::lower_attributes() {
             const bool seen_at = decl.observability == syntax::Observability::observable ||
                                  decl.observability == syntax::Observability::inferable;
             if (!loc.type.bases.empty() && !seen_at && !loc.type.contains(ir::type_place) && !loc.type.contains(ir::type_agent))
-                error(code::type_mismatch, "a location must be a `place` or an `agent`, found `" + type_text(loc.type) + "`", decl.location->span);
+                error(code::type_mismatch, fmt::format("a location must be a `place` or an `agent`, found `{}`", type_text(loc.type)),
+                      decl.location->span);
             if (!loc.type.bases.empty()) attr.location = loc.id;  // well typed (else already reported)
             if (decl.observability == syntax::Observability::observable)
                 for (std::int32_t n = 0; n < attr.instance_count; ++n)
@@ -175,7 +190,7 @@ void Checker::lower_actions() {
         const auto& decl = *info->decl;
         std::vector<int> roles = resolve_agents(decl.agents);
         auto twice = [&](std::size_t n, const char* clause, Span second) {
-            if (n > 1) error(code::clause_twice, std::string("`") + clause + "` is given twice in action `" + decl.name.text + "`", second);
+            if (n > 1) error(code::clause_twice, fmt::format("`{}` is given twice in action `{}`", clause, decl.name.text), second);
         };
         if (decl.pre.size() > 1) twice(decl.pre.size(), "pre", decl.pre[1].span);
         if (decl.done.size() > 1) twice(decl.done.size(), "done", decl.done[1].span);
@@ -183,16 +198,12 @@ void Checker::lower_actions() {
         if (decl.effects.size() > 1) twice(decl.effects.size(), "effect", decl.effect_spans[1]);
         std::int64_t cost = decl.cost.empty() ? 1 : decl.cost[0].value;
         if (cost < 0) {
-            error(code::negative_cost, "a cost must be 0 or more, found " + std::to_string(cost), decl.cost[0].span);
+            error(code::negative_cost, fmt::format("a cost must be 0 or more, found {}", cost), decl.cost[0].span);
             cost = 0;
         }
-        std::string detail = "action " + decl.name.text + "(";
-        for (std::size_t k = 0; k < decl.params.size(); ++k) detail += (k ? ", " : "") + decl.params[k].name.text + ": " +
-                                                                     (decl.params[k].type.alternatives.empty() ? "?" : decl.params[k].type.alternatives[0].text);
-        detail += ") by";
-        for (std::size_t k = 0; k < decl.agents.size(); ++k) detail += (k ? ", " : " ") + decl.agents[k].text;
-        if (decl.cost_expression) detail += ", cost " + syntax::expr_text(*decl.cost_expression);  // X6
-        index_.symbols[static_cast<std::size_t>(info->symbol)].detail = detail;
+        index_.symbols[static_cast<std::size_t>(info->symbol)].detail =
+            fmt::format("action {}{}", written_signature(decl.name, decl.params, decl.agents),
+                        decl.cost_expression ? fmt::format(", cost {}", syntax::expr_text(*decl.cost_expression)) : std::string());  // X6
         if (roles.empty()) continue;  // no agent of the action is declared: reported above
         // Checked once, emitting the first role's IR; the other role's is a copy.
         const PoolMark begin = pool_mark();
@@ -298,24 +309,25 @@ void Checker::lower_tasks() {
     for (const TaskInfo& declared : task_decls_) {
         const syntax::TaskDecl* task = declared.decl;
         std::vector<int> roles = resolve_agents(task->agents);
-        std::string detail = "task " + task->name.text + "(";
-        for (std::size_t k = 0; k < task->params.size(); ++k) detail += (k ? ", " : "") + task->params[k].name.text + ": " +
-                                                                     (task->params[k].type.alternatives.empty() ? "?" : task->params[k].type.alternatives[0].text);
-        detail += ") by";
-        for (std::size_t k = 0; k < task->agents.size(); ++k) detail += (k ? ", " : " ") + task->agents[k].text;
-        detail += ", methods:";
-        for (auto& m : task->methods) detail += " " + m.name.text;
-        index_.symbols[static_cast<std::size_t>(declared.symbol)].detail = detail;
+        std::vector<std::string> method_list;
+        for (const auto& m : task->methods) method_list.push_back(m.name.text);
+        index_.symbols[static_cast<std::size_t>(declared.symbol)].detail =
+            fmt::format("task {}, methods:{}{}", written_signature(task->name, task->params, task->agents), method_list.empty() ? "" : " ",
+                        fmt::join(method_list, " "));
         if (task->methods.empty())
-            error(code::task_without_method, "task `" + task->name.text + "` has no method: give it at least one `method NAME { ... }` (an empty body `{ }` means nothing to do)", task->name.span);
-        if (task->done.size() > 1) error(code::clause_twice, "`done` is given twice in task `" + task->name.text + "`", task->done[1].span);
+            error(code::task_without_method,
+                  fmt::format("task `{}` has no method: give it at least one `method NAME {{ ... }}` (an empty body `{{ }}` means nothing to do)",
+                              task->name.text),
+                  task->name.span);
+        if (task->done.size() > 1)
+            error(code::clause_twice, fmt::format("`done` is given twice in task `{}`", task->name.text), task->done[1].span);
         std::set<std::string> method_names;
         for (auto& m : task->methods) {
             if (!method_names.insert(m.name.text).second)
-                error("E0205", "duplicate method `" + m.name.text + "` in task `" + task->name.text + "`", m.name.span);
+                error(code::duplicate_declaration, fmt::format("duplicate method `{}` in task `{}`", m.name.text, task->name.text), m.name.span);
             add_symbol(SymbolKind::method, m.name, m.span,
-                       "method " + m.name.text + (m.weight ? " weight " + std::to_string(m.weight->value) : std::string()) +
-                           " of task " + task->name.text,
+                       fmt::format("method {}{} of task {}", m.name.text, m.weight ? fmt::format(" weight {}", m.weight->value) : std::string(),
+                                   task->name.text),
                        m.doc);
             symbol_used_.back() = true;
         }

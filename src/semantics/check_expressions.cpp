@@ -4,6 +4,8 @@
 
 #include "semantics/limits.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace hatp::sema::detail {
@@ -39,16 +41,16 @@ std::int32_t Checker::push_quantifier_domain(const syntax::Name& type_name, ir::
 void Checker::enter_quantifier(Scope& scope, std::int32_t domain, Span span) {
     ++scope.quantifier_depth;
     if (scope.quantifier_depth == limits::max_quantifier_nesting + 1)
-        error(code::quantifiers_too_deep, "quantifiers nested " + std::to_string(scope.quantifier_depth) + " deep; at most " +
-                           std::to_string(limits::max_quantifier_nesting) + " are supported",
+        error(code::quantifiers_too_deep,
+              fmt::format("quantifiers nested {} deep; at most {} are supported", scope.quantifier_depth, limits::max_quantifier_nesting),
               span);
     const std::uint64_t before = scope.quantifier_product;
     const std::uint64_t size = ir_->domains[static_cast<std::size_t>(domain)].size();
     scope.quantifier_product = limits::saturating_product(before, size);
     if (before <= limits::max_quantifier_product && scope.quantifier_product > limits::max_quantifier_product)
-        error(code::quantifiers_too_large, "nested quantifiers range over " + limits::count_text(scope.quantifier_product) +
-                           " combinations; at most " + std::to_string(limits::max_quantifier_product) +
-                           " are supported in one expression or effect",
+        error(code::quantifiers_too_large,
+              fmt::format("nested quantifiers range over {} combinations; at most {} are supported in one expression or effect",
+                          limits::count_text(scope.quantifier_product), limits::max_quantifier_product),
               span);
 }
 
@@ -77,7 +79,7 @@ Typed Checker::compile_expr(const syntax::Expr& root, Scope& scope) {
             std::int32_t dom = push_quantifier_domain(f.e->type_name, v.type);
             f.saved_product = scope.quantifier_product;
             enter_quantifier(scope, dom, f.e->span);
-            v.symbol = add_symbol(SymbolKind::parameter, f.e->name, f.e->span, v.name + " : " + type_text(v.type), {});
+            v.symbol = add_symbol(SymbolKind::parameter, f.e->name, f.e->span, fmt::format("{} : {}", v.name, type_text(v.type)), {});
             symbol_used_[static_cast<std::size_t>(v.symbol)] = true;
             scope.variables.push_back(v);
             // Remember the domain in an extra pseudo-kid consumed by compile_expr_node.
@@ -182,8 +184,8 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             reference(e.name.span, a->second.symbol);
             const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
             if (!attr.params.empty()) {
-                error(code::wrong_argument_count, "attribute `" + e.name.text + "` takes " + std::to_string(attr.params.size()) +
-                                   " argument" + (attr.params.size() == 1 ? "" : "s") + ", written here without any",
+                error(code::wrong_argument_count,
+                      fmt::format("attribute `{}` takes {}, written here without any", e.name.text, arguments_text(attr.params.size())),
                       e.span);
                 return error_result();
             }
@@ -195,7 +197,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             out.type = attr.type;
             return out;
         }
-        auto& d = error(code::unknown_name, "unknown name `" + e.name.text + "`", e.name.span);
+        auto& d = error(code::unknown_name, fmt::format("unknown name `{}`", e.name.text), e.name.span);
         std::vector<std::string> variables;
         for (auto& v : scope.variables) variables.push_back(v.name);
         auto best = names_index(NameSet::values).closest(e.name.text, suggestion_budget_);
@@ -210,8 +212,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             reference(e.name.span, a->second.symbol);
             const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
             if (attr.params.size() != kids.size()) {
-                error(code::wrong_argument_count, "attribute `" + e.name.text + "` takes " + std::to_string(attr.params.size()) + " argument" +
-                                   (attr.params.size() == 1 ? "" : "s") + ", " + std::to_string(kids.size()) + " given",
+                error(code::wrong_argument_count, fmt::format("attribute `{}` takes {}, {} given", e.name.text, arguments_text(attr.params.size()), kids.size()),
                       e.span);
                 return error_result();
             }
@@ -221,9 +222,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             std::int32_t stride = attr.instance_count;
             for (std::size_t k = 0; k < kids.size(); ++k) {
                 if (!overlaps(kids[k].type, attr.params[k].type)) {
-                    error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
-                                       type_text(attr.params[k].type) + "`, found `" + type_text(kids[k].type) + "`",
-                          e.args[k].span);
+                    error(code::type_mismatch, argument_mismatch(k, e.name.text, attr.params[k].type, kids[k].type), e.args[k].span);
                     return error_result();
                 }
                 stride /= std::max<std::int32_t>(1, static_cast<std::int32_t>(attr.params[k].domain.size()));
@@ -235,8 +234,8 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
                 std::int32_t pos = (v >= 0 && static_cast<std::size_t>(v) < attr.domain_position[k].size())
                                        ? attr.domain_position[k][static_cast<std::size_t>(v)] : -1;
                 if (pos < 0) {
-                    error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
-                                       type_text(attr.params[k].type) + "`", e.args[k].span);
+                    error(code::type_mismatch, fmt::format("argument {} of `{}` must be `{}`", k + 1, e.name.text, type_text(attr.params[k].type)),
+                          e.args[k].span);
                     return error_result();
                 }
                 instance += pos * stride;
@@ -258,16 +257,13 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             reference(e.name.span, f->second.symbol);
             const ir::ExternFunction& fn = ir_->functions[static_cast<std::size_t>(f->second.index)];
             if (fn.params.size() != kids.size()) {
-                error(code::wrong_argument_count, "function `" + e.name.text + "` takes " + std::to_string(fn.params.size()) + " argument" +
-                                   (fn.params.size() == 1 ? "" : "s") + ", " + std::to_string(kids.size()) + " given",
+                error(code::wrong_argument_count, fmt::format("function `{}` takes {}, {} given", e.name.text, arguments_text(fn.params.size()), kids.size()),
                       e.span);
                 return error_result();
             }
             for (std::size_t k = 0; k < kids.size(); ++k) {
                 if (!overlaps(kids[k].type, fn.params[k].type)) {
-                    error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + e.name.text + "` must be `" +
-                                       type_text(fn.params[k].type) + "`, found `" + type_text(kids[k].type) + "`",
-                          e.args[k].span);
+                    error(code::type_mismatch, argument_mismatch(k, e.name.text, fn.params[k].type, kids[k].type), e.args[k].span);
                     return error_result();
                 }
             }
@@ -279,10 +275,11 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             return out;
         }
         if (constants_.count(e.name.text) || std::any_of(scope.variables.begin(), scope.variables.end(), [&](auto& v) { return v.name == e.name.text; })) {
-            error(code::value_as_function, "`" + e.name.text + "` is a value, not an attribute or a function: it takes no arguments", e.name.span);
+            error(code::value_as_function, fmt::format("`{}` is a value, not an attribute or a function: it takes no arguments", e.name.text),
+                  e.name.span);
             return error_result();
         }
-        auto& d = error(code::unknown_attribute, "unknown attribute or function `" + e.name.text + "`", e.name.span);
+        auto& d = error(code::unknown_attribute, fmt::format("unknown attribute or function `{}`", e.name.text), e.name.span);
         suggest_from(d, e.name.text, NameSet::attributes_and_functions);
         return error_result();
     }
@@ -291,12 +288,12 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         ir::Expr node;
         if (e.unary_op == UnaryOp::logical_not) {
             if (!a.type.bases.empty() && !a.type.is_bool())
-                error(code::type_mismatch, "`not` needs a `bool`, found `" + type_text(a.type) + "`", e.args[0].span);
+                error(code::type_mismatch, fmt::format("`not` needs a `bool`, found `{}`", type_text(a.type)), e.args[0].span);
             node.op = Op::logical_not;
             out.type = single(ir::type_bool);
         } else {
             if (!a.type.bases.empty() && !a.type.is_int())
-                error(code::type_mismatch, "`-` needs an `int`, found `" + type_text(a.type) + "`", e.args[0].span);
+                error(code::type_mismatch, fmt::format("`-` needs an `int`, found `{}`", type_text(a.type)), e.args[0].span);
             node.op = Op::negate;
             out.type = single(ir::type_int);
         }
@@ -310,8 +307,8 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         auto need = [&](const Typed& t, std::size_t k, bool want_int, const char* op) {
             bool ok = t.type.bases.empty() || (want_int ? t.type.is_int() : t.type.is_bool());
             if (!ok)
-                error(code::type_mismatch, std::string("`") + op + "` needs " + (want_int ? "`int`" : "`bool`") + " operands, found `" +
-                                   type_text(t.type) + "`", e.args[k].span);
+                error(code::type_mismatch, fmt::format("`{}` needs `{}` operands, found `{}`", op, want_int ? "int" : "bool", type_text(t.type)),
+                      e.args[k].span);
             return ok;
         };
         static const char* op_names[] = {"or", "and", "==", "!=", "<", "<=", ">", ">=", "+", "-", "*"};
@@ -338,7 +335,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         case BinaryOp::ne: {
             foldable = comparable(a.type, b.type);
             if (!foldable) {
-                error(code::not_comparable, "cannot compare `" + type_text(a.type) + "` with `" + type_text(b.type) + "`", e.span);
+                error(code::not_comparable, fmt::format("cannot compare `{}` with `{}`", type_text(a.type), type_text(b.type)), e.span);
             }
             node.op = e.binary_op == BinaryOp::eq ? Op::eq : Op::ne;
             out.type = single(ir::type_bool);
@@ -372,8 +369,9 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         // kids[0] is the marker pushed by compile_expr: its id is the slot, its value the domain.
         const Typed& body = kids[1];
         if (!body.type.bases.empty() && !body.type.is_bool())
-            error(code::type_mismatch, std::string("the body of `") + (e.kind == K::exists ? "exists" : "forall") +
-                               "` must be a `bool`, found `" + type_text(body.type) + "`", e.args[0].span);
+            error(code::type_mismatch,
+                  fmt::format("the body of `{}` must be a `bool`, found `{}`", e.kind == K::exists ? "exists" : "forall", type_text(body.type)),
+                  e.args[0].span);
         ir::Expr node;
         node.op = e.kind == K::exists ? Op::exists : Op::forall;
         node.slot = kids[0].id;
@@ -389,7 +387,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
 Typed Checker::expect_bool(const syntax::Expr& e, Scope& scope, const char* where) {
     Typed t = compile_expr(e, scope);
     if (!t.type.bases.empty() && !t.type.is_bool())
-        error(code::type_mismatch, std::string(where) + " must be a `bool`, found `" + type_text(t.type) + "`", e.span);
+        error(code::type_mismatch, fmt::format("{} must be a `bool`, found `{}`", where, type_text(t.type)), e.span);
     return t;
 }
 
@@ -398,16 +396,15 @@ Typed Checker::expect_bool(const syntax::Expr& e, Scope& scope, const char* wher
 const AttributeInfo* Checker::target_attribute(const syntax::LValue& lv) {
     auto a = attributes_.find(lv.attribute.text);
     if (a == attributes_.end()) {
-        auto& d = error(code::unknown_attribute, "unknown attribute `" + lv.attribute.text + "`", lv.attribute.span);
+        auto& d = error(code::unknown_attribute, fmt::format("unknown attribute `{}`", lv.attribute.text), lv.attribute.span);
         suggest_from(d, lv.attribute.text, NameSet::attributes);
         return nullptr;
     }
     reference(lv.attribute.span, a->second.symbol);
     const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
     if (attr.params.size() != lv.args.size()) {
-        error(code::wrong_argument_count, "attribute `" + lv.attribute.text + "` takes " + std::to_string(attr.params.size()) + " argument" +
-                           (attr.params.size() == 1 ? "" : "s") + ", " + std::to_string(lv.args.size()) + " given",
-              lv.span);
+        error(code::wrong_argument_count,
+              fmt::format("attribute `{}` takes {}, {} given", lv.attribute.text, arguments_text(attr.params.size()), lv.args.size()), lv.span);
         return nullptr;
     }
     return &a->second;
@@ -422,8 +419,7 @@ std::optional<std::pair<ir::AttrId, std::vector<Typed>>> Checker::compile_lvalue
     for (std::size_t k = 0; k < lv.args.size(); ++k) {
         Typed t = compile_expr(lv.args[k], scope);
         if (!overlaps(t.type, attr.params[k].type)) {
-            error(code::type_mismatch, "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +
-                               type_text(attr.params[k].type) + "`, found `" + type_text(t.type) + "`", lv.args[k].span);
+            error(code::type_mismatch, argument_mismatch(k, lv.attribute.text, attr.params[k].type, t.type), lv.args[k].span);
             ok = false;
         }
         args.push_back(t);
@@ -454,17 +450,18 @@ std::int32_t Checker::compile_effect(const syntax::Effect& e, Scope& scope) {
         const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(target->first)];
         if (e.kind != K::assign) {
             if (!attr.type.is_int()) {
-                error(code::increment_on_non_int, std::string("`") + (e.kind == K::add ? "+=" : "-=") + "` needs an `int` attribute; `" +
-                                   attr.name + "` is `" + type_text(attr.type) + "`", e.target.span);
+                error(code::increment_on_non_int,
+                      fmt::format("`{}` needs an `int` attribute; `{}` is `{}`", e.kind == K::add ? "+=" : "-=", attr.name, type_text(attr.type)),
+                      e.target.span);
                 return -1;
             }
             if (!value.type.bases.empty() && !value.type.is_int()) {
-                error(code::type_mismatch, "the amount must be an `int`, found `" + type_text(value.type) + "`", e.value.span);
+                error(code::type_mismatch, fmt::format("the amount must be an `int`, found `{}`", type_text(value.type)), e.value.span);
                 return -1;
             }
         } else if (!overlaps(value.type, attr.type)) {
-            error(code::type_mismatch, "cannot assign " + a_type(value.type) + " to `" + attr.name + "`, which is `" +
-                               type_text(attr.type) + "`", e.value.span);
+            error(code::type_mismatch, fmt::format("cannot assign {} to `{}`, which is `{}`", a_type(value.type), attr.name, type_text(attr.type)),
+                  e.value.span);
             return -1;
         }
         effect.kind = e.kind == K::assign ? ir::Effect::Kind::assign : e.kind == K::add ? ir::Effect::Kind::add : ir::Effect::Kind::subtract;
@@ -491,7 +488,7 @@ std::int32_t Checker::compile_effect(const syntax::Effect& e, Scope& scope) {
         const std::uint64_t saved_product = scope.quantifier_product;
         enter_quantifier(scope, effect.quantifier_domain, e.span);
         effect.slot = v.slot;
-        v.symbol = add_symbol(SymbolKind::parameter, e.variable, e.span, v.name + " : " + type_text(v.type), {});
+        v.symbol = add_symbol(SymbolKind::parameter, e.variable, e.span, fmt::format("{} : {}", v.name, type_text(v.type)), {});
         symbol_used_[static_cast<std::size_t>(v.symbol)] = true;
         scope.variables.push_back(v);
         effect.then_effects = compile_effects(e.then_effects, scope);
@@ -518,12 +515,14 @@ void Checker::report_missing_call_target(const syntax::SubtaskCall& call, int ro
     // Declared for an agent that does not exist: already reported there.
     if (owned_by_unknown_agent_.count(call.name.text)) return;
     if (actions_.count(call.name.text) || task_symbol_by_name_.count(call.name.text)) {
-        auto& d = error(code::subtask_of_other_agent, "agent `" + agent_name(role) + "` has no action or task `" + call.name.text + "`", call.name.span);
-        d.notes.push_back({std::string("`") + call.name.text + "` is declared for another agent; " + where +
-                               " belongs to the " + (role == ir::robot ? "robot" : "human"), std::nullopt});
+        auto& d = error(code::subtask_of_other_agent, fmt::format("agent `{}` has no action or task `{}`", agent_name(role), call.name.text),
+                        call.name.span);
+        d.notes.push_back({fmt::format("`{}` is declared for another agent; {} belongs to the {}", call.name.text, where,
+                                       role == ir::robot ? "robot" : "human"),
+                           std::nullopt});
         return;
     }
-    auto& d = error(code::unknown_action_or_task, "unknown action or task `" + call.name.text + "`", call.name.span);
+    auto& d = error(code::unknown_action_or_task, fmt::format("unknown action or task `{}`", call.name.text), call.name.span);
     suggest_from(d, call.name.text, NameSet::actions_and_tasks);
 }
 
@@ -539,9 +538,8 @@ CheckedCall Checker::check_call(const syntax::SubtaskCall& call, const std::vect
     } else {
         reference(call.name.span, first->symbol);
         if (first->params->size() != call.args.size()) {
-            error(code::wrong_argument_count, "`" + call.name.text + "` takes " + std::to_string(first->params->size()) + " argument" +
-                               (first->params->size() == 1 ? "" : "s") + ", " + std::to_string(call.args.size()) + " given",
-                  call.span);
+            error(code::wrong_argument_count,
+                  fmt::format("`{}` takes {}, {} given", call.name.text, arguments_text(first->params->size()), call.args.size()), call.span);
             return checked;
         }
     }
@@ -558,8 +556,7 @@ CheckedCall Checker::check_call(const syntax::SubtaskCall& call, const std::vect
         bool ok = true;
         for (std::size_t k = 0; k < call.args.size(); ++k) {
             if (overlaps(types[k], params[k].type)) continue;
-            std::string message = "argument " + std::to_string(k + 1) + " of `" + call.name.text + "` must be `" +
-                                  type_text(params[k].type) + "`, found `" + type_text(types[k]) + "`";
+            std::string message = argument_mismatch(k, call.name.text, params[k].type, types[k]);
             if (message != reported[k]) error(code::type_mismatch, message, call.args[k].span);
             reported[k] = std::move(message);
             ok = false;
@@ -576,9 +573,9 @@ CheckedCall Checker::check_call(const syntax::SubtaskCall& call, const std::vect
         }
         if (!first || target->symbol != first->symbol) reference(call.name.span, target->symbol);
         if (target->params->size() != call.args.size()) {
-            error(code::wrong_argument_count, "`" + call.name.text + "` of agent `" + agent_name(role) + "` takes " +
-                               std::to_string(target->params->size()) + " argument" + (target->params->size() == 1 ? "" : "s") +
-                               ", " + std::to_string(call.args.size()) + " given",
+            error(code::wrong_argument_count,
+                  fmt::format("`{}` of agent `{}` takes {}, {} given", call.name.text, agent_name(role), arguments_text(target->params->size()),
+                              call.args.size()),
                   call.span);
             continue;
         }

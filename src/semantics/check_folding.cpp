@@ -84,8 +84,8 @@ std::optional<ir::InstanceId> Checker::constant_instance(const syntax::LValue& l
                                : -1;
         if (pos < 0) {
             error(code::type_mismatch,
-                  "argument " + std::to_string(k + 1) + " of `" + lv.attribute.text + "` must be `" +
-                      type_text(attr.params[k].type) + "`",
+                  fmt::format("argument {} of `{}` must be `{}`", k + 1, lv.attribute.text,
+                              type_text(attr.params[k].type)),
                   lv.args[k].span);
             return std::nullopt;
         }

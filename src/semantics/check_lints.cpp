@@ -28,7 +28,7 @@ void Checker::warnings() {
         if (sym.kind == SymbolKind::attribute && static_cast<std::size_t>(ir_->position_attribute) < ir_->attributes.size() &&
             ir_->attributes[static_cast<std::size_t>(ir_->position_attribute)].name == sym.name)
             continue;
-        report(Severity::warning, code::unused_declaration, std::string(to_string(sym.kind)) + " `" + sym.name + "` is never used", sym.name_span);
+        report(Severity::warning, code::unused_declaration, fmt::format("{} `{}` is never used", to_string(sym.kind), sym.name), sym.name_span);
     }
 }
 
@@ -64,8 +64,8 @@ void Checker::warn_unobservable_locations() {
         if (type.bases.empty() || type.contains(ir::type_place) || type.contains(ir::type_agent)) continue;
         const ir::Expr& e = ir_->exprs[static_cast<std::size_t>(attribute.location)];
         report(Severity::warning, code::unobservable_location,
-               "the location of " + std::string(inferable ? "inferable" : "observable") + " attribute `" + attribute.name + "` is " +
-                   a_type(type) + ", which can never be an agent's position" + (inferable ? "" : ": no one will ever see it"),
+               fmt::format("the location of {} attribute `{}` is {}, which can never be an agent's position{}", inferable ? "inferable" : "observable",
+                           attribute.name, a_type(type), inferable ? "" : ": no one will ever see it"),
                Span{e.source_begin, e.source_end});
     }
 }
@@ -250,7 +250,8 @@ void Checker::warn_recursion() {
                 const auto task = static_cast<std::int32_t>(nodes[static_cast<std::size_t>(n)][0]);
                 if (reported.insert(task).second) {
                     const ir::Task& t = tasks[static_cast<std::size_t>(task)];
-                    report(Severity::warning, code::recursion_without_action, "task `" + t.name + "` can expand into itself before any action is reached: refinement may not terminate",
+                    report(Severity::warning, code::recursion_without_action,
+                           fmt::format("task `{}` can expand into itself before any action is reached: refinement may not terminate", t.name),
                            Span{t.source_begin, t.source_end});
                 }
                 continue;
@@ -319,12 +320,12 @@ void Checker::warn_triggers() {
             if (cond->op == ir::Expr::Op::read) {
                 const auto a = static_cast<std::size_t>(ir_->instances[static_cast<std::size_t>(cond->value)].attribute);
                 if (ir_->attributes[a].type.is_bool() && only_value[a] == (wanted ? 1 : 0))
-                    why = std::string("every action sets `") + ir_->attributes[a].name + "` to " + (wanted ? "true" : "false") + " only";
+                    why = fmt::format("every action sets `{}` to {} only", ir_->attributes[a].name, wanted ? "true" : "false");
             }
         }
         if (!why.empty())
-            report(Severity::warning, code::trigger_forever, "the condition of trigger `" + t.name +
-                       "` can never become false again once true (" + why + "): it fires at most once",
+            report(Severity::warning, code::trigger_forever,
+                   fmt::format("the condition of trigger `{}` can never become false again once true ({}): it fires at most once", t.name, why),
                    Span{t.source_begin, t.source_end});
     }
 }
@@ -382,20 +383,23 @@ void Checker::warn_narration() {
                 const bool inferable = attribute.observability == ir::Observability::inferable;
                 if (hidden || (inferable && robot_moves)) {
                     const std::string& name = attribute.name;
-                    std::string message =
-                        "robot action `" + action.name + "` needs `" + name + "` in its precondition, which the human " +
-                        (hidden ? "never learns by watching (it is `hidden`)"
-                                : "cannot see (it is `inferable`): it learns it only by watching the robot change it, "
-                                  "and it does not see what the robot does away from it or just before leaving "
-                                  "(co-presence is judged after each action)") +
-                        "; after the robot changes `" + name + "` unseen, it will have to tell the human (a " +
-                        "communication, or UNRESOLVED without a channel) before each `" + action.name + "`";
+                    std::string message = fmt::format(
+                        "robot action `{0}` needs `{1}` in its precondition, which the human {2}; after the robot changes `{1}` unseen, "
+                        "it will have to tell the human (a communication, or UNRESOLVED without a channel) before each `{0}`",
+                        action.name, name,
+                        hidden ? "never learns by watching (it is `hidden`)"
+                               : "cannot see (it is `inferable`): it learns it only by watching the robot change it, "
+                                 "and it does not see what the robot does away from it or just before leaving "
+                                 "(co-presence is judged after each action)");
                     auto& d = report(Severity::warning, code::robot_must_narrate, std::move(message), Span{e.source_begin, e.source_end});
-                    d.notes.push_back({hidden ? "to avoid it: if the human can see `" + name +
-                                                    "`, make it `observable at …`; otherwise keep it out of the robot's preconditions"
-                                              : "to avoid it: make `" + name +
-                                                    "` `observable at …` where it can be seen, or keep it out of the robot's preconditions",
-                                       std::nullopt});
+                    d.notes.push_back(
+                        {hidden ? fmt::format("to avoid it: if the human can see `{}`, make it `observable at …`; otherwise keep it out "
+                                              "of the robot's preconditions",
+                                              name)
+                                : fmt::format("to avoid it: make `{}` `observable at …` where it can be seen, or keep it out of the "
+                                              "robot's preconditions",
+                                              name),
+                         std::nullopt});
                     break;
                 }
             }

@@ -11,7 +11,7 @@ namespace hatp::sema::detail {
 ir::ExprId Checker::lower_cost_expression(const syntax::Expr& cost, Scope& scope) {
     Typed t = compile_expr(cost, scope);
     if (!t.type.bases.empty() && !t.type.is_int())
-        error("E0301", "a cost must be an `int`, found `" + type_text(t.type) + "`", cost.span);
+        error(code::type_mismatch, fmt::format("a cost must be an `int`, found `{}`", type_text(t.type)), cost.span);
     return t.id;
 }
 
@@ -19,8 +19,8 @@ ir::ExprId Checker::lower_cost_expression(const syntax::Expr& cost, Scope& scope
 std::int64_t Checker::method_weight(const syntax::MethodDecl& method) {
     if (!method.weight) return 1;
     if (method.weight->value < 1) {
-        error("E0313", "a method's weight must be 1 or more, found " + std::to_string(method.weight->value),
-                  method.weight->span);
+        error(code::method_weight_below_one, fmt::format("a method's weight must be 1 or more, found {}", method.weight->value),
+              method.weight->span);
         return 1;
     }
     return method.weight->value;
@@ -30,7 +30,7 @@ std::int64_t Checker::method_weight(const syntax::MethodDecl& method) {
 void Checker::lower_goal(const syntax::ProblemDecl& decl, ir::Problem& problem) {
     if (decl.goals.empty()) return;
     for (std::size_t k = 1; k < decl.goals.size(); ++k) {
-        auto& d = error("E0504", "`goal` is given twice in problem `" + decl.name.text + "`", decl.goals[k].span);
+        auto& d = error(code::problem_clause_twice, fmt::format("`goal` is given twice in problem `{}`", decl.name.text), decl.goals[k].span);
         d.notes.push_back({"first given here", decl.goals[0].span});
     }
     Scope scope;

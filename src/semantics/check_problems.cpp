@@ -3,6 +3,8 @@
 
 #include "semantics/limits.hpp"
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
 
 namespace hatp::sema::detail {
@@ -36,7 +38,7 @@ void Checker::lower_problems() {
             }
             if (c->cost.size() > 1) error(code::clause_twice, "`cost` is given twice in `communicate`", c->cost[1].span);
             if (!c->cost.empty()) {
-                if (c->cost[0].value < 0) error(code::negative_cost, "a cost must be 0 or more, found " + std::to_string(c->cost[0].value), c->cost[0].span);
+                if (c->cost[0].value < 0) error(code::negative_cost, fmt::format("a cost must be 0 or more, found {}", c->cost[0].value), c->cost[0].span);
                 else channel.cost = c->cost[0].value;
             }
             if (!c->has_about) {
@@ -45,7 +47,7 @@ void Checker::lower_problems() {
                 for (const auto& name : c->about) {
                     auto a = attributes_.find(name.text);
                     if (a == attributes_.end()) {
-                        auto& d = error(code::unknown_attribute, "`communicate … about` an unknown attribute `" + name.text + "`", name.span);
+                        auto& d = error(code::unknown_attribute, fmt::format("`communicate … about` an unknown attribute `{}`", name.text), name.span);
                         suggest_from(d, name.text, NameSet::attributes);
                         continue;
                     }
@@ -59,14 +61,14 @@ void Checker::lower_problems() {
             int role = resolve_agent(c->agent);
             if (role < 0) continue;
             if (c->value.value < 0) {
-                error(code::negative_cost, "a cost must be 0 or more, found " + std::to_string(c->value.value), c->value.span);
+                error(code::negative_cost, fmt::format("a cost must be 0 or more, found {}", c->value.value), c->value.span);
                 continue;
             }
             if (c->kind == syntax::CostDecl::Kind::delay) {
                 // Only the controllable agent delays (planning.md §9.4): a human DELAY cost would be dead text.
                 if (role != ir::robot) {
-                    error(code::delay_for_uncontrollable, "`cost delay` is for the controllable agent: `" + c->agent.text +
-                                       "` is uncontrollable and never delays",
+                    error(code::delay_for_uncontrollable,
+                          fmt::format("`cost delay` is for the controllable agent: `{}` is uncontrollable and never delays", c->agent.text),
                           c->agent.span);
                     continue;
                 }
@@ -96,7 +98,8 @@ void Checker::lower_problems() {
             if (!v) continue;
             if (!value_in_type(attr.type, v->second, v->first)) {
                 if (p == problem_decls_.front())
-                    error(code::value_outside_type, "the default of `" + attr.name + "` is not " + a_type(attr.type) + "", info.decl->default_value->span);
+                    error(code::value_outside_type, fmt::format("the default of `{}` is not {}", attr.name, a_type(attr.type)),
+                          info.decl->default_value->span);
                 continue;
             }
             for (std::int32_t k = 0; k < attr.instance_count; ++k) {
@@ -112,14 +115,15 @@ void Checker::lower_problems() {
             if (!inst || !v) return std::nullopt;
             const ir::Type& type = ir_->instance_type(*inst);
             if (!value_in_type(type, v->second, v->first)) {
-                error(code::value_outside_type, "`" + ir_->instances[static_cast<std::size_t>(*inst)].text + "` is " + a_type(type) +
-                                   "; this value is " + a_type(v->second), as.value.span);
+                error(code::value_outside_type,
+                      fmt::format("`{}` is {}; this value is {}", ir_->instances[static_cast<std::size_t>(*inst)].text, a_type(type), a_type(v->second)),
+                      as.value.span);
                 seen[static_cast<std::size_t>(*inst)] = true;
                 return std::nullopt;
             }
             auto i = static_cast<std::size_t>(*inst);
             if (seen[i]) {
-                auto& d = error(code::instance_set_twice, "`" + ir_->instances[i].text + "` is set twice in " + where, as.target.span);
+                auto& d = error(code::instance_set_twice, fmt::format("`{}` is set twice in {}", ir_->instances[i].text, where), as.target.span);
                 d.notes.push_back({"first set here", seen_at[i]});
                 return std::nullopt;
             }
@@ -129,7 +133,7 @@ void Checker::lower_problems() {
             return inst;
         };
         auto clause_twice = [&](const char* what, Span second, Span first) {
-            auto& d = error(code::problem_clause_twice, std::string("`") + what + "` is given twice in problem `" + p->name.text + "`", second);
+            auto& d = error(code::problem_clause_twice, fmt::format("`{}` is given twice in problem `{}`", what, p->name.text), second);
             d.notes.push_back({"first given here", first});
         };
         for (std::size_t k = 0; k < p->inits.size(); ++k) {
@@ -141,14 +145,14 @@ void Checker::lower_problems() {
         }
         std::vector<std::string> missing;
         for (std::size_t i = 0; i < n; ++i)
-            if (!set[i] && !has_default[i] && !ir_->instance_type(static_cast<ir::InstanceId>(i)).bases.empty()) missing.push_back("`" + ir_->instances[i].text + "`");
+            if (!set[i] && !has_default[i] && !ir_->instance_type(static_cast<ir::InstanceId>(i)).bases.empty()) missing.push_back(fmt::format("`{}`", ir_->instances[i].text));
         if (!missing.empty()) {
-            std::string list;
-            for (std::size_t k = 0; k < missing.size() && k < 8; ++k) list += (k ? ", " : "") + missing[k];
-            if (missing.size() > 8) list += " and " + std::to_string(missing.size() - 8) + " more";
+            const std::size_t shown = std::min<std::size_t>(missing.size(), 8);
+            std::string list = fmt::format("{}", fmt::join(missing.begin(), missing.begin() + static_cast<std::ptrdiff_t>(shown), ", "));
+            if (missing.size() > shown) list += fmt::format(" and {} more", missing.size() - shown);
             // At the `init` keyword, where the values go (at the problem's name when it has none).
             const Span where = p->inits.empty() ? p->name.span : Span{p->inits[0].span.begin, p->inits[0].span.begin + 4};
-            auto& d = error(code::instances_without_value, "problem `" + p->name.text + "` leaves " + list + " without a value", where);
+            auto& d = error(code::instances_without_value, fmt::format("problem `{}` leaves {} without a value", p->name.text, list), where);
             d.notes.push_back({p->inits.empty() ? "set them in an `init { … }` block, or give their attributes a default (`= VALUE`)"
                                                 : "set them here, or give their attributes a default (`= VALUE`)",
                                std::nullopt, NoteKind::help});
@@ -232,14 +236,14 @@ void Checker::lower_sweeps() {
         if (base == problems_.end()) {
             std::vector<std::string> candidates;
             for (auto& [n, _] : problems_) candidates.push_back(n);
-            auto& d = error(code::unknown_problem, "unknown problem `" + s->base.text + "`", s->base.span);
+            auto& d = error(code::unknown_problem, fmt::format("unknown problem `{}`", s->base.text), s->base.span);
             suggest(d, s->base.text, candidates);
             continue;
         }
         reference(s->base.span, base->second);
         for (std::size_t k = 0; k < problem_decls_.size(); ++k)
             if (problem_decls_[k]->name.text == s->base.text) sweep.base_problem = static_cast<std::int32_t>(k);
-        if (s->dimensions.empty()) error(code::sweep_size, "sweep `" + s->name.text + "` has no `vary` dimension", s->name.span);
+        if (s->dimensions.empty()) error(code::sweep_size, fmt::format("sweep `{}` has no `vary` dimension", s->name.text), s->name.span);
         std::map<std::pair<int, ir::InstanceId>, Span> seen;
         double total = 1;
         for (const auto& v : s->dimensions) {
@@ -269,8 +273,10 @@ void Checker::lower_sweeps() {
                     auto val = constant_value(e);
                     if (!val) continue;
                     if (!value_in_type(type, val->second, val->first)) {
-                        error(code::sweep_value_outside_type, "sweep value outside the type of `" + ir_->instances[static_cast<std::size_t>(*inst)].text +
-                                           "`, which is `" + type_text(type) + "`", e.span);
+                        error(code::sweep_value_outside_type,
+                              fmt::format("sweep value outside the type of `{}`, which is `{}`", ir_->instances[static_cast<std::size_t>(*inst)].text,
+                                          type_text(type)),
+                              e.span);
                         continue;
                     }
                     dim.values.push_back(val->first);
@@ -279,7 +285,7 @@ void Checker::lower_sweeps() {
             }
             auto key = std::make_pair(static_cast<int>(dim.kind), dim.kind == ir::Dimension::Kind::first ? -1 : dim.instance);
             if (auto it = seen.find(key); it != seen.end()) {
-                auto& d = error(code::sweep_dimension_twice, "sweep `" + s->name.text + "` varies `" + dim.header + "` twice", v.span);
+                auto& d = error(code::sweep_dimension_twice, fmt::format("sweep `{}` varies `{}` twice", s->name.text, dim.header), v.span);
                 d.notes.push_back({"first varied here", it->second});
                 continue;
             }
@@ -288,7 +294,7 @@ void Checker::lower_sweeps() {
             total *= static_cast<double>(dim.values.size());
             sweep.dimensions.push_back(std::move(dim));
         }
-        if (total > 1e9) error(code::sweep_size, "sweep `" + s->name.text + "` has more than 10^9 problems", s->name.span);
+        if (total > 1e9) error(code::sweep_size, fmt::format("sweep `{}` has more than 10^9 problems", s->name.text), s->name.span);
         ir_->sweeps.push_back(std::move(sweep));
     }
 }

@@ -7,6 +7,8 @@
 
 #include "semantics/limits.hpp"
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
 
 namespace hatp::sema::detail {
@@ -27,7 +29,8 @@ void Checker::collect_constant(const syntax::Name& name, ir::BaseTypeId type, Sy
 std::optional<ir::BaseTypeId> Checker::resolve_base_type(const syntax::Name& name, bool allow_scalars) {
     if (name.text == "bool" || name.text == "int") {
         if (!allow_scalars) {
-            error(code::parameter_type_not_allowed, "a parameter cannot be of type `" + name.text + "`: parameters range over `place`, `agent`, user types and enums", name.span);
+            error(code::parameter_type_not_allowed, fmt::format("a parameter cannot be of type `{}`: parameters range over `place`, `agent`, user types and enums", name.text),
+                  name.span);
             return std::nullopt;
         }
         return name.text == "bool" ? ir::type_bool : ir::type_int;
@@ -40,7 +43,7 @@ std::optional<ir::BaseTypeId> Checker::resolve_base_type(const syntax::Name& nam
     }
     std::vector<std::string> candidates = {"bool", "int", "place", "agent"};
     for (auto& [n, _] : types_) candidates.push_back(n);
-    auto& d = error(code::unknown_type, "unknown type `" + name.text + "`", name.span);
+    auto& d = error(code::unknown_type, fmt::format("unknown type `{}`", name.text), name.span);
     suggest(d, name.text, candidates);
     return std::nullopt;
 }
@@ -80,10 +83,10 @@ std::vector<ir::Param> Checker::resolve_params(const std::vector<syntax::Param>&
             param.domain = ir_->base_types[static_cast<std::size_t>(param.type.bases[0])].constants;
         for (const auto& v : scope.variables)
             if (v.name == p.name.text) {
-                auto& d = error(code::duplicate_declaration, std::string("duplicate parameter `") + p.name.text + "` in " + owner, p.name.span);
+                auto& d = error(code::duplicate_declaration, fmt::format("duplicate parameter `{}` in {}", p.name.text, owner), p.name.span);
                 if (v.symbol >= 0) d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(v.symbol)].name_span});
             }
-        std::int32_t sym = add_symbol(SymbolKind::parameter, p.name, p.span, p.name.text + " : " + type_text(param.type), {});
+        std::int32_t sym = add_symbol(SymbolKind::parameter, p.name, p.span, fmt::format("{} : {}", p.name.text, type_text(param.type)), {});
         symbol_used_[static_cast<std::size_t>(sym)] = true;  // unused parameters are not worth a warning
         scope.variables.push_back({p.name.text, scope.next_slot++, param.type, sym});
         scope.max_slot = std::max(scope.max_slot, scope.next_slot);
@@ -101,7 +104,7 @@ int Checker::resolve_agent(const syntax::Name& name) {
     }
     std::vector<std::string> candidates;
     for (auto& a : agents_) candidates.push_back(a.first);
-    auto& d = error(code::unknown_agent, "unknown agent `" + name.text + "`", name.span);
+    auto& d = error(code::unknown_agent, fmt::format("unknown agent `{}`", name.text), name.span);
     suggest(d, name.text, candidates);
     return -1;
 }
@@ -112,7 +115,7 @@ std::vector<int> Checker::resolve_agents(const std::vector<syntax::Name>& names)
         int r = resolve_agent(n);
         if (r < 0) continue;
         if (std::find(roles.begin(), roles.end(), r) != roles.end()) {
-            error(code::duplicate_declaration, "agent `" + n.text + "` is listed twice", n.span);
+            error(code::duplicate_declaration, fmt::format("agent `{}` is listed twice", n.text), n.span);
             continue;
         }
         roles.push_back(r);
@@ -138,7 +141,7 @@ void Checker::collect() {
             auto id = static_cast<ir::BaseTypeId>(ir_->base_types.size());
             ir_->base_types.push_back({t->name.text, {}});
             types_[t->name.text] = id;
-            type_symbol_.push_back(add_symbol(SymbolKind::type, t->name, decl.span, "type " + t->name.text, decl.doc));
+            type_symbol_.push_back(add_symbol(SymbolKind::type, t->name, decl.span, fmt::format("type {}", t->name.text), decl.doc));
         } else if (auto* e = std::get_if<syntax::EnumDecl>(&decl.body)) {
             if (types_.count(e->name.text)) {
                 duplicate(e->name, "type", type_symbol_[static_cast<std::size_t>(types_[e->name.text])]);
@@ -147,9 +150,11 @@ void Checker::collect() {
             auto id = static_cast<ir::BaseTypeId>(ir_->base_types.size());
             ir_->base_types.push_back({e->name.text, {}});
             types_[e->name.text] = id;
-            std::string detail = "enum " + e->name.text + " {";
-            for (std::size_t k = 0; k < e->literals.size(); ++k) detail += (k ? ", " : " ") + e->literals[k].text;
-            type_symbol_.push_back(add_symbol(SymbolKind::enum_type, e->name, decl.span, detail + " }", decl.doc));
+            std::vector<std::string> literals;
+            for (const auto& literal : e->literals) literals.push_back(literal.text);
+            type_symbol_.push_back(add_symbol(SymbolKind::enum_type, e->name, decl.span,
+                                              fmt::format("enum {} {{ {}{}}}", e->name.text, fmt::join(literals, ", "), literals.empty() ? "" : " "),
+                                              decl.doc));
         }
     }
 
@@ -162,8 +167,8 @@ void Checker::collect() {
             } else {
                 seen_domain = true;
                 ir_->name = d.name.text;
-                add_symbol(SymbolKind::domain, d.name, decl.span, "domain " + d.name.text, decl.doc);
-                if (!first_decl) error(code::domain_not_first, "`domain " + d.name.text + ";` must be the first declaration", decl.keyword_span);
+                add_symbol(SymbolKind::domain, d.name, decl.span, fmt::format("domain {}", d.name.text), decl.doc);
+                if (!first_decl) error(code::domain_not_first, fmt::format("`domain {};` must be the first declaration", d.name.text), decl.keyword_span);
             }
         }
         first_decl = false;
@@ -171,24 +176,26 @@ void Checker::collect() {
             [&](const auto& body) {
                 using T = std::decay_t<decltype(body)>;
                 if constexpr (std::is_same_v<T, syntax::PlaceDecl>) {
-                    for (const auto& n : body.names) collect_constant(n, ir::type_place, SymbolKind::place, decl.span, decl.doc, "place " + n.text);
+                    for (const auto& n : body.names) collect_constant(n, ir::type_place, SymbolKind::place, decl.span, decl.doc, fmt::format("place {}", n.text));
                 } else if constexpr (std::is_same_v<T, syntax::ObjectDecl>) {
                     auto it = types_.find(body.type.text);
                     if (it == types_.end() || ir_->base_types[static_cast<std::size_t>(it->second)].name != body.type.text) {
                         std::vector<std::string> candidates;
                         for (auto& [n, _] : types_) candidates.push_back(n);
-                        auto& d = error(code::unknown_type, "unknown type `" + body.type.text + "`", body.type.span);
+                        auto& d = error(code::unknown_type, fmt::format("unknown type `{}`", body.type.text), body.type.span);
                         suggest(d, body.type.text, candidates);
                         return;
                     }
                     reference(body.type.span, type_symbol_[static_cast<std::size_t>(it->second)]);
-                    for (const auto& n : body.names) collect_constant(n, it->second, SymbolKind::object, decl.span, decl.doc, "object " + n.text + " : " + body.type.text);
+                    for (const auto& n : body.names) collect_constant(n, it->second, SymbolKind::object, decl.span, decl.doc,
+                                         fmt::format("object {} : {}", n.text, body.type.text));
                 } else if constexpr (std::is_same_v<T, syntax::EnumDecl>) {
                     auto it = types_.find(body.name.text);
                     if (it == types_.end()) return;
-                    for (const auto& n : body.literals) collect_constant(n, it->second, SymbolKind::enum_literal, decl.span, decl.doc, n.text + " : " + body.name.text);
+                    for (const auto& n : body.literals) collect_constant(n, it->second, SymbolKind::enum_literal, decl.span, decl.doc,
+                                         fmt::format("{} : {}", n.text, body.name.text));
                 } else if constexpr (std::is_same_v<T, syntax::AgentDecl>) {
-                    std::string detail = "agent " + body.name.text + (body.controllable ? " controllable" : " uncontrollable");
+                    std::string detail = fmt::format("agent {} {}", body.name.text, body.controllable ? "controllable" : "uncontrollable");
                     if (constants_.count(body.name.text)) {
                         duplicate(body.name, "constant", constant_symbol_[static_cast<std::size_t>(constants_[body.name.text])]);
                         return;
@@ -196,7 +203,9 @@ void Checker::collect() {
                     int role = -1;
                     if (body.controllable) {
                         if (controllable) {
-                            auto& d = error(code::not_one_controllable_agent, "a second controllable agent `" + body.name.text + "`: this version plans for exactly one robot", body.name.span);
+                            auto& d = error(code::not_one_controllable_agent,
+                                            fmt::format("a second controllable agent `{}`: this version plans for exactly one robot", body.name.text),
+                                            body.name.span);
                             d.notes.push_back({"the controllable agent is declared here", controllable->span});
                         } else {
                             controllable = &decl;
@@ -204,7 +213,9 @@ void Checker::collect() {
                         }
                     } else {
                         if (uncontrollable) {
-                            auto& d = error(code::not_one_uncontrollable_agent, "a second uncontrollable agent `" + body.name.text + "`: this version models exactly one human", body.name.span);
+                            auto& d = error(code::not_one_uncontrollable_agent,
+                                            fmt::format("a second uncontrollable agent `{}`: this version models exactly one human", body.name.text),
+                                            body.name.span);
                             d.notes.push_back({"the uncontrollable agent is declared here", uncontrollable->span});
                         } else {
                             uncontrollable = &decl;
@@ -261,7 +272,8 @@ void Checker::collect() {
                         if (role < 0) continue;  // diagnosed when the task is lowered
                         auto key = std::make_pair(body.name.text, role);
                         if (auto it = tasks_.find(key); it != tasks_.end()) {
-                            auto& d = error(code::duplicate_declaration, "duplicate task `" + body.name.text + "` for agent `" + agent.text + "`", body.name.span);
+                            auto& d = error(code::duplicate_declaration, fmt::format("duplicate task `{}` for agent `{}`", body.name.text, agent.text),
+                                            body.name.span);
                             d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(it->second.symbol)].name_span});
                             continue;
                         }
@@ -283,8 +295,8 @@ void Checker::collect() {
                         return;
                     }
                     std::int32_t sym = add_symbol(SymbolKind::problem, body.name, decl.span,
-                                                  "problem " + body.name.text +
-                                                      (body.goals.empty() ? std::string() : ", goal " + syntax::expr_text(body.goals[0])),
+                                                  body.goals.empty() ? fmt::format("problem {}", body.name.text)
+                                                                     : fmt::format("problem {}, goal {}", body.name.text, syntax::expr_text(body.goals[0])),
                                                   decl.doc);
                     symbol_used_[static_cast<std::size_t>(sym)] = true;
                     problems_[body.name.text] = sym;
@@ -294,7 +306,7 @@ void Checker::collect() {
                         duplicate(body.name, "sweep", it->second);
                         return;
                     }
-                    std::int32_t sym = add_symbol(SymbolKind::sweep, body.name, decl.span, "sweep " + body.name.text + " of " + body.base.text, decl.doc);
+                    std::int32_t sym = add_symbol(SymbolKind::sweep, body.name, decl.span, fmt::format("sweep {} of {}", body.name.text, body.base.text), decl.doc);
                     symbol_used_[static_cast<std::size_t>(sym)] = true;
                     sweeps_[body.name.text] = sym;
                 } else if constexpr (std::is_same_v<T, syntax::TriggerDecl>) {
@@ -302,7 +314,7 @@ void Checker::collect() {
                         duplicate(body.name, "trigger", it->second);
                         return;
                     }
-                    std::int32_t sym = add_symbol(SymbolKind::trigger, body.name, decl.span, "trigger " + body.name.text, decl.doc);
+                    std::int32_t sym = add_symbol(SymbolKind::trigger, body.name, decl.span, fmt::format("trigger {}", body.name.text), decl.doc);
                     symbol_used_[static_cast<std::size_t>(sym)] = true;
                     triggers_[body.name.text] = sym;
                 }
@@ -320,9 +332,10 @@ void Checker::collect() {
         Scope scope;
         fn.params = resolve_params(f->decl->params, "extern function", scope, true);
         fn.result = resolve_type(f->decl->result, true);
-        std::string detail = "extern function " + fn.name + "(";
-        for (std::size_t k = 0; k < fn.params.size(); ++k) detail += (k ? ", " : "") + fn.params[k].name + ": " + type_text(fn.params[k].type);
-        index_.symbols[static_cast<std::size_t>(f->symbol)].detail = detail + ") : " + type_text(fn.result);
+        std::vector<std::string> params;
+        for (const auto& p : fn.params) params.push_back(fmt::format("{}: {}", p.name, type_text(p.type)));
+        index_.symbols[static_cast<std::size_t>(f->symbol)].detail =
+            fmt::format("extern function {}({}) : {}", fn.name, fmt::join(params, ", "), type_text(fn.result));
         ir_->functions.push_back(std::move(fn));
     }
 }

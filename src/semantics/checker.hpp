@@ -21,6 +21,8 @@
 #include "semantics/check.hpp"
 #include "semantics/suggest.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -182,7 +184,7 @@ private:
     // "did you mean": a help note whose replacement is the known name in place of the unknown
     // one (every caller's diagnostic points at the unknown name).
     void add_suggestion(Diagnostic& d, const std::string& name) {
-        d.notes.push_back({"did you mean `" + name + "`?", std::nullopt, NoteKind::help, Replacement{d.span, name}});
+        d.notes.push_back({fmt::format("did you mean `{}`?", name), std::nullopt, NoteKind::help, Replacement{d.span, name}});
     }
     // The candidate sets looked up for every unknown name of the bodies, built once (after the
     // declarations are collected, so they no longer change) and indexed (suggest.hpp).
@@ -231,7 +233,7 @@ private:
         symbol_used_[static_cast<std::size_t>(symbol)] = true;
     }
     void duplicate(const syntax::Name& name, const char* what, std::int32_t first_symbol) {
-        auto& d = error(code::duplicate_declaration, std::string("duplicate ") + what + " `" + name.text + "`", name.span);
+        auto& d = error(code::duplicate_declaration, fmt::format("duplicate {} `{}`", what, name.text), name.span);
         if (first_symbol >= 0)
             d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(first_symbol)].name_span});
     }
@@ -246,7 +248,13 @@ private:
     std::string a_type(const ir::Type& t) const {
         std::string text = type_text(t);
         bool vowel = !text.empty() && std::string_view("aeiou").find(text[0]) != std::string_view::npos;
-        return std::string(vowel ? "an `" : "a `") + text + "`";
+        return fmt::format("{} `{}`", vowel ? "an" : "a", text);
+    }
+    // "1 argument", "2 arguments".
+    static std::string arguments_text(std::size_t count) { return fmt::format("{} argument{}", count, count == 1 ? "" : "s"); }
+    // The message for argument `k` (from 0) of `name` whose type does not fit its parameter's.
+    std::string argument_mismatch(std::size_t k, const std::string& name, const ir::Type& expected, const ir::Type& found) const {
+        return fmt::format("argument {} of `{}` must be `{}`, found `{}`", k + 1, name, type_text(expected), type_text(found));
     }
     static ir::Type single(ir::BaseTypeId b) { return ir::Type{{b}}; }
     static bool overlaps(const ir::Type& a, const ir::Type& b) {
