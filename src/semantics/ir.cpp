@@ -1,8 +1,11 @@
 // IR helpers used by printers, and the readable IR dump (`hatp dump --stage ir`).
 #include "semantics/ir.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
-#include <sstream>
+#include <iterator>
 
 namespace hatp::ir {
 
@@ -18,7 +21,7 @@ std::string Domain::value_text(const Type& type, Value v) const {
     if (type.is_bool()) return v ? "true" : "false";
     if (type.is_int()) return std::to_string(v);
     if (v >= 0 && static_cast<std::size_t>(v) < constants.size()) return constants[static_cast<std::size_t>(v)].name;
-    return "<" + std::to_string(v) + ">";
+    return fmt::format("<{}>", v);
 }
 
 std::string Domain::value_text(InstanceId instance, Value v) const {
@@ -92,13 +95,13 @@ public:
             };
             switch (e.op) {
             case Expr::Op::constant: text(d_.value_text(Type{{e.constant_type}}, e.value)); break;
-            case Expr::Op::variable: text("$" + std::to_string(e.slot)); break;
+            case Expr::Op::variable: text(fmt::format("${}", e.slot)); break;
             case Expr::Op::self: text("self"); break;
             case Expr::Op::read: text(d_.instances[static_cast<std::size_t>(e.value)].text); break;
             case Expr::Op::read_indexed:
             case Expr::Op::call: {
-                text((e.op == Expr::Op::call ? d_.functions[static_cast<std::size_t>(e.value)].name
-                                             : d_.attributes[static_cast<std::size_t>(e.value)].name) + "(");
+                text(fmt::format("{}(", e.op == Expr::Op::call ? d_.functions[static_cast<std::size_t>(e.value)].name
+                                                               : d_.attributes[static_cast<std::size_t>(e.value)].name));
                 for (int k = 0; k < e.child_count; ++k) {
                     if (k) text(", ");
                     seq.push_back({child(k), 0});
@@ -108,21 +111,20 @@ public:
             }
             case Expr::Op::logical_not:
             case Expr::Op::negate:
-                text(std::string("(") + op_text(e.op) + (e.op == Expr::Op::logical_not ? " " : ""));
+                text(fmt::format("({}{}", op_text(e.op), e.op == Expr::Op::logical_not ? " " : ""));
                 seq.push_back({child(0), 0});
                 text(")");
                 break;
             case Expr::Op::exists:
             case Expr::Op::forall:
-                text(std::string(e.op == Expr::Op::exists ? "exists" : "forall") + " $" + std::to_string(e.slot) +
-                     " in #" + std::to_string(e.quantifier_domain) + " (");
+                text(fmt::format("{} ${} in #{} (", e.op == Expr::Op::exists ? "exists" : "forall", e.slot, e.quantifier_domain));
                 seq.push_back({child(0), 0});
                 text(")");
                 break;
             default:  // binary; `and`/`or` have n children
                 text("(");
                 for (int k = 0; k < e.child_count; ++k) {
-                    if (k) text(std::string(" ") + op_text(e.op) + " ");
+                    if (k) text(fmt::format(" {} ", op_text(e.op)));
                     seq.push_back({child(k), 0});
                 }
                 text(")");
@@ -141,151 +143,141 @@ private:
 } // namespace
 
 std::string dump(const Domain& d) {
-    std::ostringstream out;
+    std::string text;
+    auto out = std::back_inserter(text);
     ExprPrinter ep(d);
-    out << "domain " << d.name << "\n";
-    out << "base types:\n";
+    fmt::format_to(out, "domain {}\nbase types:\n", d.name);
     for (std::size_t b = 0; b < d.base_types.size(); ++b) {
-        out << "  #" << b << " " << d.base_types[b].name;
-        if (!d.base_types[b].constants.empty()) {
-            out << " {";
-            for (std::size_t k = 0; k < d.base_types[b].constants.size(); ++k)
-                out << (k ? ", " : " ") << d.constants[static_cast<std::size_t>(d.base_types[b].constants[k])].name << "=" << d.base_types[b].constants[k];
-            out << " }";
-        }
-        out << "\n";
+        fmt::format_to(out, "  #{} {}", b, d.base_types[b].name);
+        std::vector<std::string> constants;
+        for (const ConstId c : d.base_types[b].constants) constants.push_back(fmt::format("{}={}", d.constants[static_cast<std::size_t>(c)].name, c));
+        if (!constants.empty()) fmt::format_to(out, " {{ {} }}", fmt::join(constants, ", "));
+        text += "\n";
     }
-    out << "agents: robot=" << d.constants[static_cast<std::size_t>(d.agent_constant[robot])].name
-        << " human=" << d.constants[static_cast<std::size_t>(d.agent_constant[human])].name << "\n";
+    fmt::format_to(out, "agents: robot={} human={}\n", d.constants[static_cast<std::size_t>(d.agent_constant[robot])].name,
+                   d.constants[static_cast<std::size_t>(d.agent_constant[human])].name);
     auto type_text = [&](const Type& t) {
         std::string s;
         for (std::size_t k = 0; k < t.bases.size(); ++k)
             s += (k ? " | " : "") + d.base_types[static_cast<std::size_t>(t.bases[k])].name;
         return s;
     };
-    out << "instances (" << d.instances.size() << "):\n";
+    fmt::format_to(out, "instances ({}):\n", d.instances.size());
     for (std::size_t i = 0; i < d.instances.size(); ++i) {
         const Instance& inst = d.instances[i];
         const Attribute& a = d.attributes[static_cast<std::size_t>(inst.attribute)];
-        out << "  [" << i << "] " << inst.text << " : " << type_text(a.type) << " " << observability_text(a.observability);
-        if (inst.location != no_expr) out << " at " << ep.print(inst.location);
-        if (a.refutable) out << " refutable";
-        out << (d.channel.exists && d.channel.about_instance[i] ? "" : " (not communicable)") << "\n";
+        fmt::format_to(out, "  [{}] {} : {} {}{}{}{}\n", i, inst.text, type_text(a.type), observability_text(a.observability),
+                       inst.location != no_expr ? fmt::format(" at {}", ep.print(inst.location)) : std::string(),
+                       a.refutable ? " refutable" : "", d.channel.exists && d.channel.about_instance[i] ? "" : " (not communicable)");
     }
-    out << "position attribute: " << d.attributes[static_cast<std::size_t>(d.position_attribute)].name << "\n";
+    fmt::format_to(out, "position attribute: {}\n", d.attributes[static_cast<std::size_t>(d.position_attribute)].name);
+    auto print_args = [&](const std::vector<ExprId>& args) {
+        std::vector<std::string> printed;
+        for (const ExprId arg : args) printed.push_back(ep.print(arg));
+        return fmt::format("{}", fmt::join(printed, ", "));
+    };
     auto print_body = [&](const std::vector<Subtask>& body) {
-        std::string s;
-        for (std::size_t k = 0; k < body.size(); ++k) {
-            const Subtask& st = body[k];
-            s += (k ? "; " : "");
-            s += st.is_action ? "action " + d.actions[static_cast<std::size_t>(st.target)].name
-                              : "task " + d.tasks[static_cast<std::size_t>(st.target)].name;
-            s += "(";
-            for (std::size_t j = 0; j < st.args.size(); ++j) s += (j ? ", " : "") + ep.print(st.args[j]);
-            s += ")";
-        }
-        return "{ " + s + (body.empty() ? "}" : " }");
+        std::vector<std::string> calls;
+        for (const Subtask& st : body)
+            calls.push_back(fmt::format("{} {}({})", st.is_action ? "action" : "task",
+                                        st.is_action ? d.actions[static_cast<std::size_t>(st.target)].name : d.tasks[static_cast<std::size_t>(st.target)].name,
+                                        print_args(st.args)));
+        return body.empty() ? std::string("{ }") : fmt::format("{{ {} }}", fmt::join(calls, "; "));
     };
     const char* role_name[2] = {"robot", "human"};
     std::vector<std::string> effect_lines;
     auto print_effects = [&](auto&& self, const std::vector<std::int32_t>& list, int indent) -> void {
         for (auto idx : list) {
             const Effect& e = d.effects[static_cast<std::size_t>(idx)];
-            std::string pad(static_cast<std::size_t>(indent), ' ');
+            const std::string pad(static_cast<std::size_t>(indent), ' ');
             switch (e.kind) {
             case Effect::Kind::assign:
             case Effect::Kind::add:
-            case Effect::Kind::subtract: {
-                std::string s = pad + d.attributes[static_cast<std::size_t>(e.attribute)].name;
-                if (!e.args.empty()) {
-                    s += "(";
-                    for (std::size_t j = 0; j < e.args.size(); ++j) s += (j ? ", " : "") + ep.print(e.args[j]);
-                    s += ")";
-                }
-                s += e.kind == Effect::Kind::assign ? " = " : e.kind == Effect::Kind::add ? " += " : " -= ";
-                effect_lines.push_back(s + ep.print(e.value));
+            case Effect::Kind::subtract:
+                effect_lines.push_back(fmt::format("{}{}{} {} {}", pad, d.attributes[static_cast<std::size_t>(e.attribute)].name,
+                                                   e.args.empty() ? std::string() : fmt::format("({})", print_args(e.args)),
+                                                   e.kind == Effect::Kind::assign ? "=" : e.kind == Effect::Kind::add ? "+=" : "-=",
+                                                   ep.print(e.value)));
                 break;
-            }
             case Effect::Kind::if_else:
-                effect_lines.push_back(pad + "if " + ep.print(e.condition));
+                effect_lines.push_back(fmt::format("{}if {}", pad, ep.print(e.condition)));
                 self(self, e.then_effects, indent + 2);
                 if (!e.else_effects.empty()) {
-                    effect_lines.push_back(pad + "else");
+                    effect_lines.push_back(fmt::format("{}else", pad));
                     self(self, e.else_effects, indent + 2);
                 }
                 break;
             case Effect::Kind::forall:
-                effect_lines.push_back(pad + "forall $" + std::to_string(e.slot) + " in #" + std::to_string(e.quantifier_domain));
+                effect_lines.push_back(fmt::format("{}forall ${} in #{}", pad, e.slot, e.quantifier_domain));
                 self(self, e.then_effects, indent + 2);
                 break;
             }
         }
     };
     auto print_params = [&](const std::vector<Param>& params) {
-        std::string s = "(";
-        for (std::size_t k = 0; k < params.size(); ++k)
-            s += (k ? ", " : "") + std::string("$") + std::to_string(k) + " " + params[k].name + ": " + type_text(params[k].type);
-        return s + ")";
+        std::vector<std::string> printed;
+        for (std::size_t k = 0; k < params.size(); ++k) printed.push_back(fmt::format("${} {}: {}", k, params[k].name, type_text(params[k].type)));
+        return fmt::format("({})", fmt::join(printed, ", "));
     };
-    out << "actions:\n";
+    text += "actions:\n";
     for (std::size_t i = 0; i < d.actions.size(); ++i) {
         const Action& a = d.actions[i];
-        out << "  [" << i << "] " << role_name[a.agent] << " " << a.name << print_params(a.params) << " cost "
-            << (a.cost_expr != no_expr ? ep.print(a.cost_expr) : std::to_string(a.cost)) << "\n";
-        out << "      pre " << ep.print(a.pre) << "\n";
-        if (a.done != no_expr) out << "      done " << ep.print(a.done) << "\n";
+        fmt::format_to(out, "  [{}] {} {}{} cost {}\n      pre {}\n", i, role_name[a.agent], a.name, print_params(a.params),
+                       a.cost_expr != no_expr ? ep.print(a.cost_expr) : std::to_string(a.cost), ep.print(a.pre));
+        if (a.done != no_expr) fmt::format_to(out, "      done {}\n", ep.print(a.done));
         effect_lines.clear();
         print_effects(print_effects, a.effects, 8);
-        for (auto& l : effect_lines) out << l << "\n";
+        for (auto& l : effect_lines) fmt::format_to(out, "{}\n", l);
     }
-    out << "tasks:\n";
+    text += "tasks:\n";
     for (std::size_t i = 0; i < d.tasks.size(); ++i) {
         const Task& t = d.tasks[i];
-        out << "  [" << i << "] " << role_name[t.agent] << " " << t.name << print_params(t.params) << "\n";
-        if (t.done != no_expr) out << "      done " << ep.print(t.done) << "\n";
+        fmt::format_to(out, "  [{}] {} {}{}\n", i, role_name[t.agent], t.name, print_params(t.params));
+        if (t.done != no_expr) fmt::format_to(out, "      done {}\n", ep.print(t.done));
         for (const Method& m : t.methods)
-            out << "      method " << m.name << (m.weight != 1 ? " weight " + std::to_string(m.weight) : std::string()) << " when " << ep.print(m.guard) << " " << print_body(m.body) << "\n";
+            fmt::format_to(out, "      method {}{} when {} {}\n", m.name, m.weight != 1 ? fmt::format(" weight {}", m.weight) : std::string(),
+                           ep.print(m.guard), print_body(m.body));
     }
-    if (!d.triggers.empty()) out << "triggers:\n";
+    if (!d.triggers.empty()) text += "triggers:\n";
     for (const Trigger& t : d.triggers)
-        out << "  " << role_name[t.agent] << " " << t.name << " when " << ep.print(t.condition) << " " << print_body(t.body) << "\n";
+        fmt::format_to(out, "  {} {} when {} {}\n", role_name[t.agent], t.name, ep.print(t.condition), print_body(t.body));
     for (std::size_t q = 0; q < d.domains.size(); ++q) {
-        out << "quantifier domain #" << q << ":";
-        for (auto c : d.domains[q]) out << " " << d.constants[static_cast<std::size_t>(c)].name;
-        out << "\n";
+        fmt::format_to(out, "quantifier domain #{}:", q);
+        for (auto c : d.domains[q]) fmt::format_to(out, " {}", d.constants[static_cast<std::size_t>(c)].name);
+        text += "\n";
     }
-    for (const ExternFunction& f : d.functions) out << "extern function " << f.name << print_params(f.params) << " : " << type_text(f.result) << "\n";
-    out << "communication: " << (d.channel.exists ? "robot -> human, cost " + std::to_string(d.channel.cost) : std::string("none")) << "\n";
-    out << "costs: wait robot " << d.wait_cost[robot] << ", human " << d.wait_cost[human] << "; idle robot "
-        << d.idle_cost[robot] << ", human " << d.idle_cost[human];
-    if (d.delay_cost != 0) out << "; delay robot " << d.delay_cost;  // shown only when set, so older dumps stay as they were
-    out << "\n";
+    for (const ExternFunction& f : d.functions)
+        fmt::format_to(out, "extern function {}{} : {}\n", f.name, print_params(f.params), type_text(f.result));
+    fmt::format_to(out, "communication: {}\n", d.channel.exists ? fmt::format("robot -> human, cost {}", d.channel.cost) : std::string("none"));
+    fmt::format_to(out, "costs: wait robot {}, human {}; idle robot {}, human {}", d.wait_cost[robot], d.wait_cost[human], d.idle_cost[robot],
+                   d.idle_cost[human]);
+    if (d.delay_cost != 0) fmt::format_to(out, "; delay robot {}", d.delay_cost);  // shown only when set, so older dumps stay as they were
+    text += "\n";
     for (const Problem& p : d.problems) {
-        out << "problem " << p.name << " (first " << role_name[p.first] << ")\n    truth:";
-        for (std::size_t i = 0; i < p.truth.size(); ++i) out << " " << d.instances[i].text << "=" << d.value_text(static_cast<InstanceId>(i), p.truth[i]);
-        out << "\n    human belief overrides:";
-        for (auto& [i, v] : p.human_belief) out << " " << d.instances[static_cast<std::size_t>(i)].text << "=" << d.value_text(i, v);
+        fmt::format_to(out, "problem {} (first {})\n    truth:", p.name, role_name[p.first]);
+        for (std::size_t i = 0; i < p.truth.size(); ++i)
+            fmt::format_to(out, " {}={}", d.instances[i].text, d.value_text(static_cast<InstanceId>(i), p.truth[i]));
+        text += "\n    human belief overrides:";
+        for (auto& [i, v] : p.human_belief) fmt::format_to(out, " {}={}", d.instances[static_cast<std::size_t>(i)].text, d.value_text(i, v));
         for (int r = 0; r < 2; ++r) {
-            out << "\n    agenda " << role_name[r] << ":";
+            fmt::format_to(out, "\n    agenda {}:", role_name[r]);
             for (const GroundCall& c : p.agenda[r]) {
-                out << " " << (c.is_action ? d.actions[static_cast<std::size_t>(c.target)].name : d.tasks[static_cast<std::size_t>(c.target)].name) << "(";
                 const auto& params = c.is_action ? d.actions[static_cast<std::size_t>(c.target)].params : d.tasks[static_cast<std::size_t>(c.target)].params;
-                for (std::size_t j = 0; j < c.args.size(); ++j) out << (j ? "," : "") << d.value_text(params[j].type, c.args[j]);
-                out << ")";
+                std::vector<std::string> args;
+                for (std::size_t j = 0; j < c.args.size(); ++j) args.push_back(d.value_text(params[j].type, c.args[j]));
+                fmt::format_to(out, " {}({})",
+                               c.is_action ? d.actions[static_cast<std::size_t>(c.target)].name : d.tasks[static_cast<std::size_t>(c.target)].name,
+                               fmt::join(args, ","));
             }
         }
-        if (p.goal != no_expr) out << "\n    goal " << ep.print(p.goal);
-        out << "\n";
+        if (p.goal != no_expr) fmt::format_to(out, "\n    goal {}", ep.print(p.goal));
+        text += "\n";
     }
     for (const Sweep& s : d.sweeps) {
-        out << "sweep " << s.name << " of " << d.problems[static_cast<std::size_t>(s.base_problem)].name << " (" << s.problem_count() << " problems)\n";
-        for (const Dimension& dim : s.dimensions) {
-            out << "    " << dim.header << ":";
-            for (auto& t : dim.value_texts) out << " " << t;
-            out << "\n";
-        }
+        fmt::format_to(out, "sweep {} of {} ({} problems)\n", s.name, d.problems[static_cast<std::size_t>(s.base_problem)].name, s.problem_count());
+        for (const Dimension& dim : s.dimensions) fmt::format_to(out, "    {}:{}{}\n", dim.header, dim.value_texts.empty() ? "" : " ", fmt::join(dim.value_texts, " "));
     }
-    return out.str();
+    return text;
 }
 
 } // namespace hatp::ir
