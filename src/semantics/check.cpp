@@ -32,6 +32,7 @@ namespace detail {
 
 CompileResult Checker::run() {
     collect();
+    lower_functions();
     lower_attributes();
     lower_actions();
     lower_tasks();

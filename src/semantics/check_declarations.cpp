@@ -1,5 +1,7 @@
-// Stage 3 of the checker (see checker.hpp): attributes, actions, tasks and triggers, checked and
-// lowered to IR.
+// Stage 3 of the checker (see checker.hpp): extern functions, attributes, actions, tasks and
+// triggers, checked and lowered to IR. An action or a task both agents share is checked once,
+// emitting the first agent's IR; the second agent's is a copy of that stretch of the IR pools
+// (copy_pools), with its subtask calls resolved to its own actions and tasks.
 #include "semantics/checker.hpp"
 
 #include "parser/expr_text.hpp"
@@ -169,20 +171,24 @@ void Checker::lower_attributes() {
     }
 }
 
-void Checker::lower_actions() {
-    // Actions and tasks with an agent that is not declared (`by humna`): that agent is reported
-    // once, where it is written; calls to them are not reported again as belonging to another
-    // agent (the agent list is what is wrong, not the call).
-    for (const auto& decl : module_.decls) {
-        const std::vector<syntax::Name>* agents = nullptr;
-        const syntax::Name* name = nullptr;
-        if (const auto* a = std::get_if<syntax::ActionDecl>(&decl.body)) agents = &a->agents, name = &a->name;
-        if (const auto* t = std::get_if<syntax::TaskDecl>(&decl.body)) agents = &t->agents, name = &t->name;
-        if (!agents) continue;
-        for (const auto& agent : *agents)
-            if (std::none_of(agents_.begin(), agents_.end(), [&](const auto& known) { return known.first == agent.text; }))
-                owned_by_unknown_agent_.insert(name->text);
+void Checker::lower_functions() {
+    std::vector<const FunctionInfo*> ordered(functions_.size());
+    for (const auto& [_, f] : functions_) ordered[static_cast<std::size_t>(f.index)] = &f;
+    for (const FunctionInfo* f : ordered) {
+        ir::ExternFunction fn;
+        fn.name = f->decl->name.text;
+        Scope scope;
+        fn.params = resolve_params(f->decl->params, "extern function", scope, true);
+        fn.result = resolve_type(f->decl->result, true);
+        std::vector<std::string> params;
+        for (const auto& p : fn.params) params.push_back(fmt::format("{}: {}", p.name, type_text(p.type)));
+        index_.symbols[static_cast<std::size_t>(f->symbol)].detail =
+            fmt::format("extern function {}({}) : {}", fn.name, fmt::join(params, ", "), type_text(fn.result));
+        ir_->functions.push_back(std::move(fn));
     }
+}
+
+void Checker::lower_actions() {
     std::vector<ActionInfo*> ordered;
     for (auto& [_, a] : actions_) ordered.push_back(&a);
     std::sort(ordered.begin(), ordered.end(), [](auto* a, auto* b) { return a->decl->name.span.begin < b->decl->name.span.begin; });

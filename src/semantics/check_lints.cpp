@@ -1,6 +1,6 @@
-// Stage 5 of the checker (see checker.hpp): the warnings (unused declarations, recursion without
-// an action, triggers whose condition cannot become false again, robot actions that will need narrating),
-// read from the IR and the symbol tables.
+// Stage 5 of the checker (see checker.hpp): the warnings (unused declarations, locations nobody
+// can see, recursion without an action, triggers whose condition cannot become false again,
+// robot actions that will need narrating), read from the IR and the symbol tables only.
 #include "semantics/checker.hpp"
 
 #include "semantics/components.hpp"

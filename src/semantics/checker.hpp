@@ -9,9 +9,13 @@
 //                           emitting their IR
 //   check_folding.cpp       constant folding and constant evaluation (problem values, the
 //                           partial evaluation the lints use)
-//   check_declarations.cpp  attributes, actions, tasks and triggers: checked and lowered to IR
+//   check_declarations.cpp  extern functions, attributes, actions, tasks and triggers: each
+//                           checked once and lowered to IR; a declaration both agents share is
+//                           lowered for the second by copying what checking it emitted
 //   check_problems.cpp      communication, costs, problems and sweeps
-//   check_lints.cpp         warnings, read from the IR and the symbol tables
+//   check_lints.cpp         warnings, read from the IR and the symbol tables only (W0005, a
+//                           `communicate human -> robot` the IR does not keep, is reported
+//                           where that declaration is checked)
 //   check.cpp               the order of the stages
 // Errors never stop a stage: an expression that fails to type gets the empty "error type", which
 // is compatible with everything, so one mistake yields one diagnostic.
@@ -322,6 +326,7 @@ private:
     void enter_quantifier(Scope& scope, std::int32_t domain, Span span);
 
     // ---- pass 2 and 3 --------------------------------------------------------------------
+    void lower_functions();
     void lower_attributes();
     void lower_actions();
     void lower_tasks();
