@@ -111,7 +111,10 @@ void Checker::lower_attributes() {
             inst.text = attr.name;
             if (!inst.args.empty()) {
                 inst.text += "(";
-                for (std::size_t k = 0; k < inst.args.size(); ++k) inst.text += (k ? "," : "") + ir_->constants[static_cast<std::size_t>(inst.args[k])].name;
+                for (std::size_t k = 0; k < inst.args.size(); ++k) {
+                    if (k) inst.text += ',';
+                    inst.text += ir_->constants[static_cast<std::size_t>(inst.args[k])].name;
+                }
                 inst.text += ")";
             }
             ir_->instances.push_back(std::move(inst));

@@ -153,8 +153,9 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
     case K::integer: return constant(e.int_value, single(ir::type_int));
     case K::self: {
         if (scope.self_role < 0) {
-            error(code::self_outside, std::string("`self` is only meaningful inside an action, a task or a trigger") +
-                               (scope.self_context ? std::string(", not in ") + scope.self_context : std::string()),
+            error(code::self_outside,
+                  fmt::format("`self` is only meaningful inside an action, a task or a trigger{}",
+                              scope.self_context ? fmt::format(", not in {}", scope.self_context) : std::string()),
                   e.span);
             return error_result();
         }
