@@ -213,35 +213,39 @@ void Checker::lower_actions() {
         index_.symbols[static_cast<std::size_t>(info->symbol)].detail =
             fmt::format("action {}{}", written_signature(decl.name, decl.params, decl.agents),
                         decl.cost_expression ? fmt::format(", cost {}", syntax::expr_text(*decl.cost_expression)) : std::string());  // X6
-        if (roles.empty()) continue;  // no agent of the action is declared: reported above
-        // Checked once, emitting the first role's IR; the other role's is a copy.
-        const PoolMark begin = pool_mark();
-        ir::Action checked;
-        checked.name = decl.name.text;
-        checked.cost = cost;
-        Scope scope;
-        scope.self_role = roles.front();
-        checked.params = resolve_params(decl.params, "action", scope, false);
-        if (!decl.pre.empty()) checked.pre = expect_bool(decl.pre[0], scope, "a precondition").id;
-        if (!decl.done.empty()) checked.done = expect_bool(decl.done[0], scope, "a `done` condition").id;
-        for (const auto& block : decl.effects) {
-            auto ids = compile_effects(block, scope);
-            checked.effects.insert(checked.effects.end(), ids.begin(), ids.end());
-        }
-        if (decl.cost_expression) checked.cost_expr = lower_cost_expression(*decl.cost_expression, scope);
-        checked.slot_count = scope.max_slot;
-        const PoolMark end = pool_mark();
-        for (std::size_t k = 0; k < roles.size(); ++k) {
-            const PoolShift shift = k == 0 ? PoolShift{} : copy_pools(begin, end);
-            ir::Action action = checked;
-            action.agent = roles[k];
-            action.pre = shift.expr(checked.pre);
-            action.done = shift.expr(checked.done);
-            for (auto& e : action.effects) e = shift.effect(e);
-            action.cost_expr = shift.expr(checked.cost_expr);
-            info->index[roles[k]] = static_cast<std::int32_t>(ir_->actions.size());
-            ir_->actions.push_back(std::move(action));
-        }
+        if (!roles.empty()) lower_action_declaration(*info, roles, cost);  // else no agent of it is declared: reported above
+    }
+}
+
+// Checked once, emitting the first role's IR; the other role's is a copy.
+void Checker::lower_action_declaration(ActionInfo& info, const std::vector<int>& roles, std::int64_t cost) {
+    const syntax::ActionDecl& decl = *info.decl;
+    const PoolMark begin = pool_mark();
+    ir::Action checked;
+    checked.name = decl.name.text;
+    checked.cost = cost;
+    Scope scope;
+    scope.self_role = roles.front();
+    checked.params = resolve_params(decl.params, "action", scope, false);
+    if (!decl.pre.empty()) checked.pre = expect_bool(decl.pre[0], scope, "a precondition").id;
+    if (!decl.done.empty()) checked.done = expect_bool(decl.done[0], scope, "a `done` condition").id;
+    for (const auto& block : decl.effects) {
+        auto ids = compile_effects(block, scope);
+        checked.effects.insert(checked.effects.end(), ids.begin(), ids.end());
+    }
+    if (decl.cost_expression) checked.cost_expr = lower_cost_expression(*decl.cost_expression, scope);
+    checked.slot_count = scope.max_slot;
+    const PoolMark end = pool_mark();
+    for (std::size_t k = 0; k < roles.size(); ++k) {
+        const PoolShift shift = k == 0 ? PoolShift{} : copy_pools(begin, end);
+        ir::Action action = checked;
+        action.agent = roles[k];
+        action.pre = shift.expr(checked.pre);
+        action.done = shift.expr(checked.done);
+        for (auto& e : action.effects) e = shift.effect(e);
+        action.cost_expr = shift.expr(checked.cost_expr);
+        info.index[roles[k]] = static_cast<std::int32_t>(ir_->actions.size());
+        ir_->actions.push_back(std::move(action));
     }
 }
 
@@ -347,43 +351,45 @@ void Checker::lower_tasks() {
                         return it == tasks_.end() || it->second.decl != task;
                     }),
                     roles.end());
-        if (roles.empty()) continue;
-        // Checked once, emitting the first role's IR; each subtask call is resolved per role.
-        struct CheckedMethod {
-            ir::ExprId guard = ir::no_expr;
-            std::int64_t weight = 1;
-            std::vector<CheckedCall> body;
-        };
-        const PoolMark begin = pool_mark();
-        Scope scope = parameters.at(task).scope;
-        scope.self_role = roles.front();
-        ir::ExprId done = ir::no_expr;
-        if (!task->done.empty()) done = expect_bool(task->done[0], scope, "a `done` condition").id;
-        std::vector<CheckedMethod> methods;
-        for (const auto& m : task->methods) {
-            CheckedMethod method;
-            method.weight = method_weight(m);
-            if (m.guard) method.guard = expect_bool(*m.guard, scope, "a method guard").id;
-            for (const auto& call : m.body) method.body.push_back(check_call(call, roles, scope, "this method"));
-            methods.push_back(std::move(method));
+        if (!roles.empty()) lower_task_declaration(*task, roles, parameters.at(task).scope);
+    }
+}
+
+// Checked once, emitting the first role's IR, each subtask call resolved for every role; then
+// lowered per agent, the second role's IR a copy of the first's.
+void Checker::lower_task_declaration(const syntax::TaskDecl& task, const std::vector<int>& roles, Scope scope) {
+    struct CheckedMethod {
+        ir::ExprId guard = ir::no_expr;
+        std::int64_t weight = 1;
+        std::vector<CheckedCall> body;
+    };
+    const PoolMark begin = pool_mark();
+    scope.self_role = roles.front();
+    ir::ExprId done = ir::no_expr;
+    if (!task.done.empty()) done = expect_bool(task.done[0], scope, "a `done` condition").id;
+    std::vector<CheckedMethod> methods;
+    for (const auto& m : task.methods) {
+        CheckedMethod method;
+        method.weight = method_weight(m);
+        if (m.guard) method.guard = expect_bool(*m.guard, scope, "a method guard").id;
+        for (const auto& call : m.body) method.body.push_back(check_call(call, roles, scope, "this method"));
+        methods.push_back(std::move(method));
+    }
+    const PoolMark end = pool_mark();
+    for (std::size_t k = 0; k < roles.size(); ++k) {
+        const PoolShift shift = k == 0 ? PoolShift{} : copy_pools(begin, end);
+        ir::Task& target = ir_->tasks[static_cast<std::size_t>(task_index_.at({task.name.text, roles[k]}))];
+        target.done = shift.expr(done);
+        for (std::size_t n = 0; n < methods.size(); ++n) {
+            ir::Method method;
+            method.name = task.methods[n].name.text;
+            method.weight = methods[n].weight;
+            method.guard = shift.expr(methods[n].guard);
+            for (const auto& call : methods[n].body)
+                if (auto st = lower_call(call, roles[k], shift)) method.body.push_back(std::move(*st));
+            target.methods.push_back(std::move(method));
         }
-        const PoolMark end = pool_mark();
-        // Lowered per agent: the other role's IR is a copy of the first's.
-        for (std::size_t k = 0; k < roles.size(); ++k) {
-            const PoolShift shift = k == 0 ? PoolShift{} : copy_pools(begin, end);
-            ir::Task& target = ir_->tasks[static_cast<std::size_t>(task_index_.at({task->name.text, roles[k]}))];
-            target.done = shift.expr(done);
-            for (std::size_t n = 0; n < methods.size(); ++n) {
-                ir::Method method;
-                method.name = task->methods[n].name.text;
-                method.weight = methods[n].weight;
-                method.guard = shift.expr(methods[n].guard);
-                for (const auto& call : methods[n].body)
-                    if (auto st = lower_call(call, roles[k], shift)) method.body.push_back(std::move(*st));
-                target.methods.push_back(std::move(method));
-            }
-            target.slot_count = scope.max_slot;
-        }
+        target.slot_count = scope.max_slot;
     }
 }
 

@@ -329,7 +329,9 @@ private:
     void lower_functions();
     void lower_attributes();
     void lower_actions();
+    void lower_action_declaration(ActionInfo& info, const std::vector<int>& roles, std::int64_t cost);
     void lower_tasks();
+    void lower_task_declaration(const syntax::TaskDecl& task, const std::vector<int>& roles, Scope scope);
     void lower_triggers();
     void lower_problems();
     void lower_sweeps();
