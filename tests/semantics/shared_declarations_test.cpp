@@ -78,6 +78,16 @@ TEST_CASE("a shared call whose target has other parameters for the second agent 
         if (d.code == "E0301") CHECK(d.message == "argument 1 of `u` must be `agent`, found `place`");
 }
 
+TEST_CASE("a shared call whose target takes other arguments for the second agent names that agent", "[semantics][shared]") {
+    const std::string text = prelude + "task u(x: place) by robot { method m { } }\n"
+                                       "task u(x: place, y: place) by human { method m { } }\n"
+                                       "task t() by robot, human { method m { u(kitchen); } }\n" + problem;
+    const auto r = hatp::load_string(text);
+    REQUIRE(count_code(r.diagnostics, "E0302") == 1);
+    for (const auto& d : r.diagnostics)
+        if (d.code == "E0302") CHECK(d.message == "`u` of agent `human` takes 2 arguments, 1 given");
+}
+
 TEST_CASE("a shared declaration's parameters have one symbol, which every use refers to", "[semantics][shared]") {
     const std::string text = prelude + "action move(p: place) by robot, human { pre at(self) != p; effect at(self) = p; }\n"
                                        "task go(q: place) by robot, human { method m when q != kitchen { move(q); } }\n"
