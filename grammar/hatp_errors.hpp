@@ -11,6 +11,9 @@
 
 #include "common/diagnostic_codes.hpp"
 
+#include <array>
+#include <string_view>
+
 namespace hatp::grammar {
 
 namespace code = diag::code;
@@ -49,8 +52,8 @@ template<> inline constexpr error_entry error_info< problem_name > = { code::exp
 template<> inline constexpr error_entry error_info< sweep_name > = { code::expected_name, "expected the sweep's name after `sweep`" };
 template<> inline constexpr error_entry error_info< agent_ref > = { code::expected_name, "expected an agent name" };
 template<> inline constexpr error_entry error_info< attribute_ref > = { code::expected_name, "expected an attribute name" };
-template<> inline constexpr error_entry error_info< problem_ref > = { code::expected_name, "expected the name of the base problem" };
-template<> inline constexpr error_entry error_info< bound_variable > = { code::expected_name, "expected a variable name" };
+template<> inline constexpr error_entry error_info< problem_ref > = { code::expected_name, "expected the name of the base problem after `of`" };
+template<> inline constexpr error_entry error_info< bound_variable > = { code::expected_name, "expected the variable's name after `exists` or `forall`" };
 template<> inline constexpr error_entry error_info< param > = { code::expected_name, "expected a parameter `NAME : TYPE`" };
 template<> inline constexpr error_entry error_info< agent_list > = { code::expected_name, "expected the agents' names after `by`" };
 template<> inline constexpr error_entry error_info< lvalue > = { code::expected_name, "expected an attribute instance (`name` or `name(args)`)" };
@@ -105,14 +108,14 @@ template<> inline constexpr error_entry error_info< argument_list_end > = { code
 template<> inline constexpr error_entry error_info< parenthesis_end > = { code::expected_parenthesis, "expected `)` to close the parenthesis" };
 template<> inline constexpr error_entry error_info< quantifier_open > = { code::expected_parenthesis, "expected `(` and the quantified condition" };
 template<> inline constexpr error_entry error_info< subtask_open > = { code::expected_parenthesis, "expected `(` after the subtask's name (write `name()` when there are no arguments)" };
-template<> inline constexpr error_entry error_info< cost_open > = { code::expected_parenthesis, "expected `(` and the agent" };
+template<> inline constexpr error_entry error_info< cost_open > = { code::expected_parenthesis, "expected `(` and the agent whose cost this is" };
 template<> inline constexpr error_entry error_info< cost_close > = { code::expected_parenthesis, "expected `)` after the agent" };
 
 // E0105: an expression is missing
 template<> inline constexpr error_entry error_info< expr > = { code::expected_expression, "expected an expression" };
 template<> inline constexpr error_entry error_info< unary > = { code::expected_expression, "expected an operand" };
 template<> inline constexpr error_entry error_info< product > = { code::expected_expression, "expected an operand after the operator" };
-template<> inline constexpr error_entry error_info< sum > = { code::expected_expression, "expected an operand after the comparison" };
+template<> inline constexpr error_entry error_info< sum > = { code::expected_expression, "expected an operand after the comparison operator" };
 template<> inline constexpr error_entry error_info< comparison > = { code::expected_expression, "expected an operand after `and`" };
 template<> inline constexpr error_entry error_info< conjunction > = { code::expected_expression, "expected an operand after `or`" };
 template<> inline constexpr error_entry error_info< pre_condition > = { code::expected_expression, "expected a condition after `pre`" };
@@ -124,13 +127,13 @@ template<> inline constexpr error_entry error_info< effect_value > = { code::exp
 template<> inline constexpr error_entry error_info< assignment_value > = { code::expected_expression, "expected the value to assign" };
 template<> inline constexpr error_entry error_info< default_value > = { code::expected_expression, "expected the default value after `=`" };
 template<> inline constexpr error_entry error_info< location > = { code::expected_expression, "expected the attribute's location after `at`" };
-template<> inline constexpr error_entry error_info< vary_value > = { code::expected_expression, "expected a value" };
+template<> inline constexpr error_entry error_info< vary_value > = { code::expected_expression, "expected a value to vary over" };
 template<> inline constexpr error_entry error_info< goal_condition > = { code::expected_expression, "expected a condition after `goal`" };
 
 // E0106: a type is missing
 template<> inline constexpr error_entry error_info< type_name > = { code::expected_type, "expected a type (`bool`, `int`, `place`, `agent`, a user type or an enumeration)" };
 template<> inline constexpr error_entry error_info< type_ref > = { code::expected_type, "expected a type (`bool`, `int`, `place`, `agent`, a user type, an enumeration, or a union `A | B`)" };
-template<> inline constexpr error_entry error_info< object_type > = { code::expected_type, "expected the objects' type" };
+template<> inline constexpr error_entry error_info< object_type > = { code::expected_type, "expected the objects' type after `:`" };
 template<> inline constexpr error_entry error_info< forall_type > = { code::expected_type, "expected the type to range over" };
 
 // E0113: agent kind
@@ -176,6 +179,27 @@ template<> inline constexpr error_entry error_info< cost_value > = { code::expec
 template<> inline constexpr error_entry error_info< method_weight_value > = { code::expected_integer, "expected a positive integer weight after `weight`" };
 template<> inline constexpr error_entry error_info< communicate_cost_value > = { code::expected_integer, "expected an integer cost after `cost`" };
 template<> inline constexpr error_entry error_info< cost_decl_value > = { code::expected_integer, "expected an integer cost after `)`" };
+
+// The keywords that fit where a rule failed, for "did you mean" on a misspelt one (a word found
+// where the rule wanted one of these). Rules without an entry get no keyword suggestion.
+template< typename Rule > inline constexpr std::array< std::string_view, 0 > keyword_info = {};
+template< typename Rule > inline constexpr auto keyword_info< p< Rule > > = keyword_info< Rule >;
+template<> inline constexpr auto keyword_info< declaration > = declaration_words;
+template<> inline constexpr std::array< std::string_view, 4 > keyword_info< action_clause > = { "pre", "done", "effect", "cost" };
+template<> inline constexpr std::array< std::string_view, 2 > keyword_info< task_item > = { "method", "done" };
+template<> inline constexpr std::array< std::string_view, 5 > keyword_info< problem_clause > = { "init", "belief", "agenda", "first", "goal" };
+template<> inline constexpr std::array< std::string_view, 2 > keyword_info< communicate_clause > = { "cost", "about" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< vary > = { "vary" };
+template<> inline constexpr std::array< std::string_view, 2 > keyword_info< agent_kind > = { "controllable", "uncontrollable" };
+template<> inline constexpr std::array< std::string_view, 3 > keyword_info< observability > = { "observable", "inferable", "hidden" };
+template<> inline constexpr std::array< std::string_view, 2 > keyword_info< observable_target > = { "at", "position" };
+template<> inline constexpr std::array< std::string_view, 3 > keyword_info< cost_kind > = { "wait", "idle", "delay" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< extern_function > = { "function" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< sweep_of > = { "of" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< action_by > = { "by" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< task_by > = { "by" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< trigger_by > = { "by" };
+template<> inline constexpr std::array< std::string_view, 1 > keyword_info< trigger_when > = { "when" };
 
 // Constructs named in messages: "in action `move`" once the name is known, else the fallback.
 struct context_entry {

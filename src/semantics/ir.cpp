@@ -1,6 +1,8 @@
 // IR helpers used by printers, and the readable IR dump (`hatp dump --stage ir`).
 #include "semantics/ir.hpp"
 
+#include "common/plural.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -274,7 +276,8 @@ std::string dump(const Domain& d) {
         text += "\n";
     }
     for (const Sweep& s : d.sweeps) {
-        fmt::format_to(out, "sweep {} of {} ({} problems)\n", s.name, d.problems[static_cast<std::size_t>(s.base_problem)].name, s.problem_count());
+        fmt::format_to(out, "sweep {} of {} ({})\n", s.name, d.problems[static_cast<std::size_t>(s.base_problem)].name,
+                       counted(s.problem_count(), "problem"));
         for (const Dimension& dim : s.dimensions) fmt::format_to(out, "    {}:{}{}\n", dim.header, dim.value_texts.empty() ? "" : " ", fmt::join(dim.value_texts, " "));
     }
     return text;
