@@ -186,7 +186,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
             if (!attr.params.empty()) {
                 error(code::wrong_argument_count,
-                      fmt::format("attribute `{}` takes {}, written here without any", e.name.text, arguments_text(attr.params.size())),
+                      fmt::format("attribute `{}` takes {}, written here without any", e.name.text, counted(attr.params.size(), "argument")),
                       e.span);
                 return error_result();
             }
@@ -213,7 +213,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             reference(e.name.span, a->second.symbol);
             const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
             if (attr.params.size() != kids.size()) {
-                error(code::wrong_argument_count, fmt::format("attribute `{}` takes {}, {} given", e.name.text, arguments_text(attr.params.size()), kids.size()),
+                error(code::wrong_argument_count, fmt::format("attribute `{}` takes {}, {} given", e.name.text, counted(attr.params.size(), "argument"), kids.size()),
                       e.span);
                 return error_result();
             }
@@ -258,7 +258,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             reference(e.name.span, f->second.symbol);
             const ir::ExternFunction& fn = ir_->functions[static_cast<std::size_t>(f->second.index)];
             if (fn.params.size() != kids.size()) {
-                error(code::wrong_argument_count, fmt::format("function `{}` takes {}, {} given", e.name.text, arguments_text(fn.params.size()), kids.size()),
+                error(code::wrong_argument_count, fmt::format("function `{}` takes {}, {} given", e.name.text, counted(fn.params.size(), "argument"), kids.size()),
                       e.span);
                 return error_result();
             }
@@ -405,7 +405,7 @@ const AttributeInfo* Checker::target_attribute(const syntax::LValue& lv) {
     const ir::Attribute& attr = ir_->attributes[static_cast<std::size_t>(a->second.id)];
     if (attr.params.size() != lv.args.size()) {
         error(code::wrong_argument_count,
-              fmt::format("attribute `{}` takes {}, {} given", lv.attribute.text, arguments_text(attr.params.size()), lv.args.size()), lv.span);
+              fmt::format("attribute `{}` takes {}, {} given", lv.attribute.text, counted(attr.params.size(), "argument"), lv.args.size()), lv.span);
         return nullptr;
     }
     return &a->second;
@@ -540,7 +540,7 @@ CheckedCall Checker::check_call(const syntax::SubtaskCall& call, const std::vect
         reference(call.name.span, first->symbol);
         if (first->params->size() != call.args.size()) {
             error(code::wrong_argument_count,
-                  fmt::format("`{}` takes {}, {} given", call.name.text, arguments_text(first->params->size()), call.args.size()), call.span);
+                  fmt::format("`{}` takes {}, {} given", call.name.text, counted(first->params->size(), "argument"), call.args.size()), call.span);
             return checked;
         }
     }
@@ -575,7 +575,7 @@ CheckedCall Checker::check_call(const syntax::SubtaskCall& call, const std::vect
         if (!first || target->symbol != first->symbol) reference(call.name.span, target->symbol);
         if (target->params->size() != call.args.size()) {
             error(code::wrong_argument_count,
-                  fmt::format("`{}` of agent `{}` takes {}, {} given", call.name.text, agent_name(role), arguments_text(target->params->size()),
+                  fmt::format("`{}` of agent `{}` takes {}, {} given", call.name.text, agent_name(role), counted(target->params->size(), "argument"),
                               call.args.size()),
                   call.span);
             continue;

@@ -22,6 +22,7 @@
 #pragma once
 
 #include "common/diagnostic_codes.hpp"
+#include "common/plural.hpp"
 #include "semantics/check.hpp"
 #include "semantics/suggest.hpp"
 
@@ -254,8 +255,6 @@ private:
         bool vowel = !text.empty() && std::string_view("aeiou").find(text[0]) != std::string_view::npos;
         return fmt::format("{} `{}`", vowel ? "an" : "a", text);
     }
-    // "1 argument", "2 arguments".
-    static std::string arguments_text(std::size_t count) { return fmt::format("{} argument{}", count, count == 1 ? "" : "s"); }
     // The message for argument `k` (from 0) of `name` whose type does not fit its parameter's.
     std::string argument_mismatch(std::size_t k, const std::string& name, const ir::Type& expected, const ir::Type& found) const {
         return fmt::format("argument {} of `{}` must be `{}`, found `{}`", k + 1, name, type_text(expected), type_text(found));
