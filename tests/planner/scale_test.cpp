@@ -229,3 +229,32 @@ TEST_CASE("the plans rendering streamed branch by branch is the plans text", "[p
     CHECK(policy.plans().size() == 16);
     CHECK(policy.plans().front() == "H:left() R:IDLE H:left() R:IDLE H:left() R:IDLE H:left()");
 }
+
+TEST_CASE("a method body is cached only when its arguments read no state", "[planner][scale]") {
+    // `loop(x)`'s body reads only its parameter: refined four times, it gives the same calls each
+    // time (from the cache after the first). `chase()`'s body reads `target`, which the first
+    // tick changes: a cached body would tick k2 four times.
+    const auto domain = load(domain_with(R"(
+        type key;
+        object k1, k2 : key;
+        attribute count : int observable at here = 0;
+        attribute target : key observable at here = k2;
+        action tick(x: key) by robot { pre count < 4; effect { count += 1; target = k1; } }
+        task loop(x: key) by robot {
+          method again when count < 4 { tick(x); loop(x); }
+          method stop when count >= 4 { }
+        }
+        task chase() by robot {
+          method go when count < 4 { tick(target); chase(); }
+          method stop when count >= 4 { }
+        }
+        problem pure { init { at(robot) = here; at(human) = here; } agenda robot { loop(k2); } }
+        problem reading { init { at(robot) = here; at(human) = here; } agenda robot { chase(); } }
+    )"));
+    const hatp::Policy pure = domain->plan("pure");
+    REQUIRE(pure.plans().size() == 1);
+    CHECK(pure.plans()[0] == "R:tick(k2) H:IDLE R:tick(k2) H:IDLE R:tick(k2) H:IDLE R:tick(k2) H:IDLE");
+    const hatp::Policy reading = domain->plan("reading");
+    REQUIRE(reading.plans().size() == 1);
+    CHECK(reading.plans()[0] == "R:tick(k2) H:IDLE R:tick(k1) H:IDLE R:tick(k1) H:IDLE R:tick(k1) H:IDLE");
+}
