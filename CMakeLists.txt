@@ -74,6 +74,7 @@ if(HATP_SANITIZE)
 endif()
 
 # One object library per pipeline stage, so a stage and its tests build without the others.
+# Only the parser sees grammar/ and PEGTL (below): the other stages work on the AST and the IR.
 function(hatp_stage name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   if(NOT sources)
@@ -82,11 +83,11 @@ function(hatp_stage name)
   add_library(hatp_${name} OBJECT ${sources})
   target_include_directories(hatp_${name}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/include>
-    PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar)
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(hatp_${name} PRIVATE ${HATP_WARNINGS})
   target_compile_definitions(hatp_${name} PRIVATE HATP_VERSION="${PROJECT_VERSION}")
   set_target_properties(hatp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(hatp_${name} PRIVATE fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json Threads::Threads)
+  target_link_libraries(hatp_${name} PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 endfunction()
 add_library(hatp)
 add_library(hatp::hatp ALIAS hatp)
@@ -96,6 +97,8 @@ foreach(stage common parser semantics planner api)
     target_sources(hatp PRIVATE $<TARGET_OBJECTS:hatp_${stage}>)
   endif()
 endforeach()
+target_include_directories(hatp_parser PRIVATE ${PROJECT_SOURCE_DIR}/grammar)
+target_link_libraries(hatp_parser PRIVATE taocpp::pegtl)
 target_include_directories(hatp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hatp PRIVATE fmt::fmt Threads::Threads)
@@ -103,19 +106,31 @@ target_compile_features(hatp PUBLIC cxx_std_20)
 
 # The language server's protocol logic (cli/lsp_*.cpp): an internal library, so that the program,
 # the benchmarks and the fuzzers link the same code instead of compiling its sources again. It
-# uses only the public header.
+# uses the public header, and from src/ only the header-only lexical tables (common/keywords.hpp,
+# common/lexical.hpp, common/utf8.hpp) that it shares with the parser.
 file(GLOB lsp_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/lsp_*.cpp)
 add_library(hatp_lsp STATIC ${lsp_sources})
 target_compile_options(hatp_lsp PRIVATE ${HATP_WARNINGS})
-target_include_directories(hatp_lsp PUBLIC ${PROJECT_SOURCE_DIR}/cli)
+target_include_directories(hatp_lsp PUBLIC ${PROJECT_SOURCE_DIR}/cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hatp_lsp PUBLIC hatp::hatp nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 
+# What the subcommands share (cli.cpp) and the REPL's session logic (repl_session.cpp, without
+# the libedit terminal): internal libraries, so that tests and benchmarks can drive a session
+# in-process by linking them instead of compiling CLI sources again.
+add_library(hatp_cli_support STATIC ${PROJECT_SOURCE_DIR}/cli/cli.cpp)
+target_compile_options(hatp_cli_support PRIVATE ${HATP_WARNINGS})
+target_include_directories(hatp_cli_support PUBLIC ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(hatp_cli_support PUBLIC hatp::hatp CLI11::CLI11 PRIVATE fmt::fmt)
+add_library(hatp_repl STATIC ${PROJECT_SOURCE_DIR}/cli/repl_session.cpp)
+target_compile_options(hatp_repl PRIVATE ${HATP_WARNINGS})
+target_link_libraries(hatp_repl PUBLIC hatp_cli_support PRIVATE fmt::fmt)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
-list(FILTER cli_sources EXCLUDE REGEX "/lsp_[^/]*\\.cpp$")
+list(FILTER cli_sources EXCLUDE REGEX "/(lsp_[^/]*|cli|repl_session)\\.cpp$")
 add_executable(hatp_cli ${cli_sources})
 set_target_properties(hatp_cli PROPERTIES OUTPUT_NAME hatp)
 target_compile_options(hatp_cli PRIVATE ${HATP_WARNINGS})
-target_link_libraries(hatp_cli PRIVATE hatp_lsp hatp::hatp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hatp_cli PRIVATE hatp_repl hatp_cli_support hatp_lsp hatp::hatp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 if(LIBEDIT_FOUND)
   target_link_libraries(hatp_cli PRIVATE PkgConfig::LIBEDIT)
   # Only the terminal front end needs to know (so the other sources do not rebuild).

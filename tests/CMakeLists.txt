@@ -9,8 +9,8 @@ function(hatp_test_program name)
   endif()
   add_executable(test_${name} ${sources})
   target_compile_options(test_${name} PRIVATE ${HATP_WARNINGS})
-  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_${name} PRIVATE hatp::hatp fmt::fmt taocpp::pegtl nlohmann_json::nlohmann_json Catch2::Catch2WithMain Threads::Threads)
+  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${name} PRIVATE hatp::hatp fmt::fmt nlohmann_json::nlohmann_json Catch2::Catch2WithMain Threads::Threads)
   target_compile_definitions(test_${name} PRIVATE
     HATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HATP_BINARY="$<TARGET_FILE:hatp_cli>")
   add_dependencies(test_${name} hatp_cli)
@@ -22,6 +22,10 @@ foreach(group parser semantics planner sweep cli repl lsp differential)
 endforeach()
 # The server's protocol logic is tested in-process as well as through the program.
 target_link_libraries(test_lsp PRIVATE hatp_lsp)
+# The grammar's own tests (grammar_test.cpp, the error-table coverage) read grammar/ with PEGTL;
+# every other test goes through the parser's API.
+target_include_directories(test_parser PRIVATE ${PROJECT_SOURCE_DIR}/grammar)
+target_link_libraries(test_parser PRIVATE taocpp::pegtl)
 
 # The JSON outputs of `plan` and `sweep` on the examples validate against docs/schema/.
 if(NOT Python_EXECUTABLE)
