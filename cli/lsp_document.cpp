@@ -3,6 +3,8 @@
 
 #include "lsp_completion.hpp"
 
+#include "common/utf8.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <string_view>
@@ -130,10 +132,9 @@ std::uint32_t Document::offset_of(std::uint64_t line, std::uint64_t character) c
     std::size_t i = line_starts_[line];
     // Walk the line in UTF-16 code units, stopping at its end whatever the client asked.
     for (std::uint64_t units = 0; i < text_.size() && text_[i] != '\n' && units < character;) {
-        const auto c = static_cast<unsigned char>(text_[i]);
-        const std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
-        units += length == 4 ? 2 : 1;
-        i = std::min(i + length, text_.size());
+        const std::uint32_t length = utf8::sequence_length(static_cast<unsigned char>(text_[i]));
+        units += utf8::utf16_units(length);
+        i = std::min<std::size_t>(i + length, text_.size());
     }
     return static_cast<std::uint32_t>(i);
 }

@@ -8,6 +8,8 @@
 // matcher parse. `json` is for other programs. Lines are 1-based and columns count bytes
 // everywhere (LineColumn in hatp.hpp); only the human style, which draws a caret, needs to know
 // how wide characters are on screen, so it alone decodes UTF-8 and expands tabs.
+#include "common/utf8.hpp"
+
 #include <hatp/hatp.hpp>
 
 #include <algorithm>
@@ -74,29 +76,12 @@ SourceLine line_at(std::string_view text, std::uint32_t offset) {
     return line;
 }
 
-// Length of the UTF-8 sequence that starts with `lead`; a stray byte counts as one.
-std::uint32_t sequence_length(unsigned char lead) {
-    if (lead < 0x80) return 1;
-    if ((lead >> 5) == 0x6) return 2;
-    if ((lead >> 4) == 0xE) return 3;
-    if ((lead >> 3) == 0x1E) return 4;
-    return 1;
-}
-
+// A sequence whose lead byte's announced length is all there (continuation bytes included).
 bool well_formed(std::string_view sequence) {
     const auto lead = static_cast<unsigned char>(sequence[0]);
     if (lead < 0x80) return true;
-    if (sequence.size() != sequence_length(lead) || sequence.size() == 1) return false;
-    return std::all_of(sequence.begin() + 1, sequence.end(),
-                       [](char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; });
-}
-
-char32_t decode(std::string_view bytes) {
-    const auto lead = static_cast<unsigned char>(bytes[0]);
-    if (bytes.size() == 1) return lead;
-    char32_t cp = lead & (0x7F >> bytes.size());
-    for (std::size_t i = 1; i < bytes.size(); ++i) cp = (cp << 6) | (static_cast<unsigned char>(bytes[i]) & 0x3F);
-    return cp;
+    if (sequence.size() != utf8::sequence_length(lead) || sequence.size() == 1) return false;
+    return std::all_of(sequence.begin() + 1, sequence.end(), utf8::is_continuation);
 }
 
 // Terminal cells taken by a code point: East Asian wide and fullwidth characters (and emoji)
@@ -126,7 +111,7 @@ DrawnLine draw(std::string_view line) {
     unsigned column = 0;
     for (std::size_t i = 0; i < line.size();) {
         const auto lead = static_cast<unsigned char>(line[i]);
-        std::size_t length = std::min<std::size_t>(sequence_length(lead), line.size() - i);
+        std::size_t length = std::min<std::size_t>(utf8::sequence_length(lead), line.size() - i);
         for (std::size_t k = 0; k < length; ++k) drawn.column_of_byte.push_back(column);
         if (lead == '\t') {
             const unsigned spaces = tab_width - column % tab_width;
@@ -138,7 +123,7 @@ DrawnLine draw(std::string_view line) {
             column += 1;
         } else {
             drawn.text.append(line.substr(i, length));
-            column += length == 1 ? 1 : cell_width(decode(line.substr(i, length)));
+            column += length == 1 ? 1 : cell_width(utf8::decode(line.substr(i, length)));
         }
         i += length;
     }

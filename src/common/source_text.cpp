@@ -1,4 +1,6 @@
 // Byte offsets to the line/column pairs that users and editors read.
+#include "common/utf8.hpp"
+
 #include <hatp/hatp.hpp>
 
 namespace hatp {
@@ -23,9 +25,8 @@ std::uint32_t utf16_column(std::string_view text, std::uint32_t byte_offset) {
     while (line_start > 0 && text[line_start - 1] != '\n') --line_start;
     std::uint32_t units = 0;
     for (std::uint32_t i = line_start; i < byte_offset;) {
-        auto c = static_cast<unsigned char>(text[i]);
-        std::uint32_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
-        units += len == 4 ? 2 : 1;  // a 4-byte sequence is a surrogate pair in UTF-16
+        const std::uint32_t len = utf8::sequence_length(static_cast<unsigned char>(text[i]));
+        units += utf8::utf16_units(len);
         i += len;
     }
     return units;
