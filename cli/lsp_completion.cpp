@@ -3,6 +3,9 @@
 
 #include "lsp_document.hpp"
 
+#include "common/keywords.hpp"
+#include "common/lexical.hpp"
+
 #include <algorithm>
 #include <set>
 #include <string>
@@ -12,51 +15,26 @@
 namespace hatp::lsp {
 namespace {
 
-bool is_word_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool is_word_char(char c) { return is_word_start(c) || (c >= '0' && c <= '9'); }
+using lexical::is_word_char;
+using lexical::is_word_start;
+using lexical::Token;
 
-struct Token {
-    std::string_view text;
-    std::uint32_t offset;
-};
-
-// The tokens of `text` (words, numbers, punctuation; `->` kept whole), comments skipped.
-// `in_comment` tells whether the text ends inside a comment.
+// The tokens of `text` (words, numbers, punctuation, two-character operators such as `->` kept
+// whole), comments skipped; `in_comment` tells whether the text ends inside a comment.
 std::vector<Token> lex(std::string_view text, bool* in_comment = nullptr) {
-    std::vector<Token> tokens;
-    bool ends_in_comment = false;
-    for (std::size_t i = 0; i < text.size();) {
-        const char c = text[i];
-        if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
-            const std::size_t end = text.find('\n', i);
-            if (end == std::string_view::npos) {
-                ends_in_comment = true;
-                break;
-            }
-            i = end + 1;
-        } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
-            const std::size_t end = text.find("*/", i + 2);
-            if (end == std::string_view::npos) {
-                ends_in_comment = true;
-                break;
-            }
-            i = end + 2;
-        } else if (is_word_char(c)) {
-            std::size_t end = i;
-            while (end < text.size() && is_word_char(text[end])) ++end;
-            tokens.push_back({text.substr(i, end - i), static_cast<std::uint32_t>(i)});
-            i = end;
-        } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-            ++i;
-        } else {
-            const std::size_t length = (c == '-' && i + 1 < text.size() && text[i + 1] == '>') ? 2 : 1;
-            tokens.push_back({text.substr(i, length), static_cast<std::uint32_t>(i)});
-            i += length;
-        }
-    }
-    if (in_comment) *in_comment = ends_in_comment;
-    return tokens;
+    lexical::Tokens scanned = lexical::tokenize(text);
+    if (in_comment) *in_comment = scanned.ends_in_comment;
+    return std::move(scanned.tokens);
 }
+
+// A keyword that completion offers: a word of the language's table (src/common/keywords.hpp),
+// checked when this file compiles.
+struct Keyword {
+    std::string_view word;
+    consteval Keyword(const char* text) : word(text) {  // NOLINT: implicit, for `{"pre", "done"}`
+        if (!lexicon::is_keyword(word)) throw "completion offers a word that is not a keyword";
+    }
+};
 
 // A `{` block still open at the cursor, with the statement that opened it (`action move(p:
 // place) by robot, human`, `agenda human`, `effect`, …).
@@ -123,7 +101,9 @@ class ItemList {
 public:
     explicit ItemList(const Analysis& analysis) : analysis_(analysis) {}
 
-    void keyword(std::string_view word) {
+    void keyword(Keyword keyword) { table_word(keyword.word); }
+    // A word known to be in the table.
+    void table_word(std::string_view word) {
         if (!seen_.insert(std::string(word) + "\x01keyword").second) return;
         items_.push_back({{"label", word}, {"kind", 14}});  // Keyword
     }
@@ -132,8 +112,8 @@ public:
         if (!seen_.insert(std::string(name) + "\x01parameter").second) return;
         items_.push_back({{"label", name}, {"kind", lsp_completion_kind("parameter")}});
     }
-    void keywords(std::initializer_list<std::string_view> words) {
-        for (std::string_view word : words) keyword(word);
+    void keywords(std::initializer_list<Keyword> words) {
+        for (Keyword word : words) keyword(word);
     }
     // Every symbol of one of `kinds` that `accept` (when given) admits.
     template <typename Filter>
@@ -185,8 +165,7 @@ private:
     void statement_start() {
         const std::string_view block = context_.innermost();
         if (context_.blocks.empty()) {
-            items_.keywords({"domain", "place", "type", "object", "enum", "agent", "attribute", "action", "task",
-                             "trigger", "communicate", "cost", "extern", "problem", "sweep"});
+            for (std::string_view word : lexicon::declaration_words) items_.table_word(word);
         } else if (block == "action") {
             items_.keywords({"pre", "done", "effect", "cost"});
         } else if (block == "task") {

@@ -19,112 +19,55 @@
 //    cannot make PEGTL recurse deeply.
 #pragma once
 
+#include "common/keywords.hpp"
+#include "common/lexical.hpp"
+
 #include <tao/pegtl.hpp>
 #include <tao/pegtl/contrib/analyze_traits.hpp>
 
 #include <array>
 #include <cstddef>
 #include <string_view>
+#include <utility>
 
 namespace hatp::grammar {
 
 namespace pegtl = tao::pegtl;
 
-// ---------------------------------------------------------------------------------------------
-// The words of the language, as plain strings for the hand-written sync scanners below (the
-// PEGTL keyword rules further down must list the same words; a parser test checks that).
-
-inline constexpr std::array<std::string_view, 46> reserved_words = {
-    "domain", "place", "type", "object", "enum", "agent", "controllable", "uncontrollable",
-    "attribute", "observable", "inferable", "hidden", "action", "task", "method", "trigger",
-    "by", "when", "pre", "done", "effect", "cost", "if", "else", "and", "or", "not", "true",
-    "false", "bool", "int", "self", "problem", "init", "belief", "agenda", "first", "sweep", "of",
-    "vary", "communicate", "about", "extern", "function", "exists", "forall"};
-
-// Keywords that open a top-level declaration (`cost` only when followed by `wait`/`idle`/`delay`).
-inline constexpr std::array<std::string_view, 15> declaration_words = {
-    "domain", "place", "type", "object", "enum", "agent", "attribute", "action", "task",
-    "trigger", "communicate", "cost", "extern", "problem", "sweep"};
-
-// Keywords that open a statement inside a block.
-inline constexpr std::array<std::string_view, 13> statement_words = {
-    "pre", "done", "effect", "cost", "method", "init", "belief", "agenda", "first", "vary",
-    "about", "if", "goal"};
+// The words of the language live in one table (src/common/keywords.hpp); the keyword rules
+// below are generated from it, and the sync rules read them through the shared lexical scanner
+// (src/common/lexical.hpp).
+using lexicon::reserved_words;
 
 // ---------------------------------------------------------------------------------------------
-// A tiny scanner over raw text, used only by the sync rules (which must skip whole tokens,
-// comments and balanced braces without recursion) and by the parser to find where an error's
-// offending token starts.
+// The recovery scanner over raw text, used only by the sync rules (which must skip whole tokens,
+// comments and balanced braces without recursion), built on the shared lexical scanner.
 namespace scan {
 
-inline bool is_word_start(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
-inline bool is_word_char(char c) { return is_word_start(c) || (c >= '0' && c <= '9'); }
-inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
-
-template <std::size_t N>
-inline bool contains(const std::array<std::string_view, N>& words, std::string_view word) {
-    for (auto w : words)
-        if (w == word) return true;
-    return false;
-}
-
-// Skips whitespace and comments from `p`; an unterminated block comment runs to `end`.
-inline const char* skip_separators(const char* p, const char* end) {
-    while (p < end) {
-        if (is_blank(*p)) {
-            ++p;
-        } else if (*p == '/' && p + 1 < end && p[1] == '/') {
-            while (p < end && *p != '\n') ++p;
-        } else if (*p == '/' && p + 1 < end && p[1] == '*') {
-            p += 2;
-            while (p < end && !(*p == '*' && p + 1 < end && p[1] == '/')) ++p;
-            p = p < end ? p + 2 : end;
-        } else {
-            break;
-        }
-    }
-    return p;
-}
-
-// The end of the token starting at `p` (a word, a number, or one other byte).
-inline const char* token_end(const char* p, const char* end) {
-    if (p >= end) return p;
-    if (is_word_char(*p)) {
-        while (p < end && is_word_char(*p)) ++p;
-        return p;
-    }
-    return p + 1;
-}
-
-// True when only spaces and tabs separate `p` from the start of its line.
-inline bool first_on_line(const char* begin, const char* p) {
-    while (p > begin && (p[-1] == ' ' || p[-1] == '\t' || p[-1] == '\r')) --p;
-    return p == begin || p[-1] == '\n' || (p - begin == 3 && static_cast<unsigned char>(begin[0]) == 0xEF);
-}
+using lexical::first_on_line;
+using lexical::is_word_start;
+using lexical::skip_separators;
+using lexical::token_end;
 
 // Whether the word at `p` opens a top-level declaration.
 inline bool declaration_at(const char* p, const char* end) {
-    const char* e = token_end(p, end);
-    std::string_view word(p, static_cast<std::size_t>(e - p));
-    if (!is_word_start(*p) || !contains(declaration_words, word)) return false;
+    const std::string_view word = lexical::word_at(p, end);
+    if (!lexicon::contains(lexicon::declaration_words, word)) return false;
     if (word != "cost") return true;
-    const char* next = skip_separators(e, end);
-    std::string_view after(next, static_cast<std::size_t>(token_end(next, end) - next));
+    const char* next = skip_separators(p + word.size(), end);
+    const std::string_view after = lexical::word_at(next, end);
     return after == "wait" || after == "idle" || after == "delay";
 }
 
 // Declaration keywords that cannot also be a type name inside a declaration (`place`, `agent`
 // and `type` can), so meeting one at brace depth 0 means a new declaration started.
 inline bool unambiguous_declaration_at(const char* p, const char* end) {
-    std::string_view word(p, static_cast<std::size_t>(token_end(p, end) - p));
+    const std::string_view word = lexical::word_at(p, end);
     return declaration_at(p, end) && word != "place" && word != "agent" && word != "type";
 }
 
 inline bool statement_at(const char* p, const char* end) {
-    std::string_view word(p, static_cast<std::size_t>(token_end(p, end) - p));
-    return is_word_start(*p) && contains(statement_words, word);
+    return lexicon::contains(lexicon::statement_words, lexical::word_at(p, end));
 }
 
 enum class sync_level { declaration, statement };
@@ -242,78 +185,100 @@ struct sep : pegtl::star< pegtl::sor< pegtl::space, line_comment, block_comment 
 // `p< R >`: R preceded by optional whitespace and comments.
 template< typename Rule > struct p : pegtl::seq< sep, Rule > {};
 
-struct kw_domain : TAO_PEGTL_KEYWORD( "domain" ) {};
-struct kw_place : TAO_PEGTL_KEYWORD( "place" ) {};
-struct kw_type : TAO_PEGTL_KEYWORD( "type" ) {};
-struct kw_object : TAO_PEGTL_KEYWORD( "object" ) {};
-struct kw_enum : TAO_PEGTL_KEYWORD( "enum" ) {};
-struct kw_agent : TAO_PEGTL_KEYWORD( "agent" ) {};
-struct kw_controllable : TAO_PEGTL_KEYWORD( "controllable" ) {};
-struct kw_uncontrollable : TAO_PEGTL_KEYWORD( "uncontrollable" ) {};
-struct kw_attribute : TAO_PEGTL_KEYWORD( "attribute" ) {};
-struct kw_observable : TAO_PEGTL_KEYWORD( "observable" ) {};
-struct kw_inferable : TAO_PEGTL_KEYWORD( "inferable" ) {};
-struct kw_hidden : TAO_PEGTL_KEYWORD( "hidden" ) {};
-struct kw_action : TAO_PEGTL_KEYWORD( "action" ) {};
-struct kw_task : TAO_PEGTL_KEYWORD( "task" ) {};
-struct kw_method : TAO_PEGTL_KEYWORD( "method" ) {};
-struct kw_trigger : TAO_PEGTL_KEYWORD( "trigger" ) {};
-struct kw_by : TAO_PEGTL_KEYWORD( "by" ) {};
-struct kw_when : TAO_PEGTL_KEYWORD( "when" ) {};
-struct kw_pre : TAO_PEGTL_KEYWORD( "pre" ) {};
-struct kw_done : TAO_PEGTL_KEYWORD( "done" ) {};
-struct kw_effect : TAO_PEGTL_KEYWORD( "effect" ) {};
-struct kw_cost : TAO_PEGTL_KEYWORD( "cost" ) {};
-struct kw_if : TAO_PEGTL_KEYWORD( "if" ) {};
-struct kw_else : TAO_PEGTL_KEYWORD( "else" ) {};
-struct kw_and : TAO_PEGTL_KEYWORD( "and" ) {};
-struct kw_or : TAO_PEGTL_KEYWORD( "or" ) {};
-struct kw_not : TAO_PEGTL_KEYWORD( "not" ) {};
-struct kw_true : TAO_PEGTL_KEYWORD( "true" ) {};
-struct kw_false : TAO_PEGTL_KEYWORD( "false" ) {};
-struct kw_bool : TAO_PEGTL_KEYWORD( "bool" ) {};
-struct kw_int : TAO_PEGTL_KEYWORD( "int" ) {};
-struct kw_self : TAO_PEGTL_KEYWORD( "self" ) {};
-struct kw_problem : TAO_PEGTL_KEYWORD( "problem" ) {};
-struct kw_init : TAO_PEGTL_KEYWORD( "init" ) {};
-struct kw_belief : TAO_PEGTL_KEYWORD( "belief" ) {};
-struct kw_agenda : TAO_PEGTL_KEYWORD( "agenda" ) {};
-struct kw_first : TAO_PEGTL_KEYWORD( "first" ) {};
-struct kw_sweep : TAO_PEGTL_KEYWORD( "sweep" ) {};
-struct kw_of : TAO_PEGTL_KEYWORD( "of" ) {};
-struct kw_vary : TAO_PEGTL_KEYWORD( "vary" ) {};
-struct kw_communicate : TAO_PEGTL_KEYWORD( "communicate" ) {};
-struct kw_about : TAO_PEGTL_KEYWORD( "about" ) {};
-struct kw_extern : TAO_PEGTL_KEYWORD( "extern" ) {};
-struct kw_function : TAO_PEGTL_KEYWORD( "function" ) {};
-struct kw_exists : TAO_PEGTL_KEYWORD( "exists" ) {};
-struct kw_forall : TAO_PEGTL_KEYWORD( "forall" ) {};
+// `keyword< "word" >`: the PEGTL keyword rule (the word, not followed by a letter, digit or `_`)
+// spelt by the entry of the table (src/common/keywords.hpp) that holds that word; a word that is
+// in neither table does not compile, so the rules and the table cannot drift apart.
+template< std::size_t N >
+struct word_literal {
+    char text[ N ];
+    consteval word_literal( const char( &s )[ N ] ) {
+        for( std::size_t i = 0; i < N; ++i ) text[ i ] = s[ i ];
+    }
+    constexpr std::string_view view() const { return { text, N - 1 }; }
+};
+template< word_literal Word >
+consteval std::string_view table_word() {
+    for( std::string_view w : lexicon::reserved_words )
+        if( w == Word.view() ) return w;
+    for( std::string_view w : lexicon::contextual_words )
+        if( w == Word.view() ) return w;
+    throw "a keyword rule for a word that is not in src/common/keywords.hpp";
+}
+template< word_literal Word, std::size_t... I >
+auto keyword_rule( std::index_sequence< I... > ) -> pegtl::ascii::keyword< table_word< Word >()[ I ]... >;
+template< word_literal Word >
+using keyword = decltype( keyword_rule< Word >( std::make_index_sequence< table_word< Word >().size() >() ) );
+
+struct kw_domain : keyword< "domain" > {};
+struct kw_place : keyword< "place" > {};
+struct kw_type : keyword< "type" > {};
+struct kw_object : keyword< "object" > {};
+struct kw_enum : keyword< "enum" > {};
+struct kw_agent : keyword< "agent" > {};
+struct kw_controllable : keyword< "controllable" > {};
+struct kw_uncontrollable : keyword< "uncontrollable" > {};
+struct kw_attribute : keyword< "attribute" > {};
+struct kw_observable : keyword< "observable" > {};
+struct kw_inferable : keyword< "inferable" > {};
+struct kw_hidden : keyword< "hidden" > {};
+struct kw_action : keyword< "action" > {};
+struct kw_task : keyword< "task" > {};
+struct kw_method : keyword< "method" > {};
+struct kw_trigger : keyword< "trigger" > {};
+struct kw_by : keyword< "by" > {};
+struct kw_when : keyword< "when" > {};
+struct kw_pre : keyword< "pre" > {};
+struct kw_done : keyword< "done" > {};
+struct kw_effect : keyword< "effect" > {};
+struct kw_cost : keyword< "cost" > {};
+struct kw_if : keyword< "if" > {};
+struct kw_else : keyword< "else" > {};
+struct kw_and : keyword< "and" > {};
+struct kw_or : keyword< "or" > {};
+struct kw_not : keyword< "not" > {};
+struct kw_true : keyword< "true" > {};
+struct kw_false : keyword< "false" > {};
+struct kw_bool : keyword< "bool" > {};
+struct kw_int : keyword< "int" > {};
+struct kw_self : keyword< "self" > {};
+struct kw_problem : keyword< "problem" > {};
+struct kw_init : keyword< "init" > {};
+struct kw_belief : keyword< "belief" > {};
+struct kw_agenda : keyword< "agenda" > {};
+struct kw_first : keyword< "first" > {};
+struct kw_sweep : keyword< "sweep" > {};
+struct kw_of : keyword< "of" > {};
+struct kw_vary : keyword< "vary" > {};
+struct kw_communicate : keyword< "communicate" > {};
+struct kw_about : keyword< "about" > {};
+struct kw_extern : keyword< "extern" > {};
+struct kw_function : keyword< "function" > {};
+struct kw_exists : keyword< "exists" > {};
+struct kw_forall : keyword< "forall" > {};
 
 // Contextual words: keywords only where the grammar asks for them, identifiers elsewhere.
-struct kw_at : TAO_PEGTL_KEYWORD( "at" ) {};
-struct kw_position : TAO_PEGTL_KEYWORD( "position" ) {};
-struct kw_wait : TAO_PEGTL_KEYWORD( "wait" ) {};
-struct kw_idle : TAO_PEGTL_KEYWORD( "idle" ) {};
-struct kw_delay : TAO_PEGTL_KEYWORD( "delay" ) {};
+struct kw_at : keyword< "at" > {};
+struct kw_position : keyword< "position" > {};
+struct kw_wait : keyword< "wait" > {};
+struct kw_idle : keyword< "idle" > {};
+struct kw_delay : keyword< "delay" > {};
 // The modelling clauses (extensions X3–X5) are contextual too, so older domains that use these
 // words as names keep working: `goal` opens a problem clause, `refutable` follows an observable
 // attribute's location, `weight` follows a method's name.
-struct kw_goal : TAO_PEGTL_KEYWORD( "goal" ) {};
-struct kw_refutable : TAO_PEGTL_KEYWORD( "refutable" ) {};
-struct kw_weight : TAO_PEGTL_KEYWORD( "weight" ) {};
+struct kw_goal : keyword< "goal" > {};
+struct kw_refutable : keyword< "refutable" > {};
+struct kw_weight : keyword< "weight" > {};
 
-// A reserved word as a whole word (the keyword rules above spell each of `reserved_words`; a
-// parser test checks that the two agree). One table lookup instead of trying 46 keyword rules
+// A reserved word as a whole word (the keyword rules above are generated from the same table; a
+// parser test checks that every reserved word has its rule). One table lookup instead of trying 46 keyword rules
 // before every identifier.
 struct reserved_word {
     using rule_t = reserved_word;
     using subs_t = pegtl::type_list<>;
     template< typename ParseInput >
     [[nodiscard]] static bool match( ParseInput& in ) {
-        if( in.empty() || !scan::is_word_start( *in.current() ) ) return false;
-        const char* end = scan::token_end( in.current(), in.end() );
-        const std::string_view word( in.current(), static_cast< std::size_t >( end - in.current() ) );
-        if( !scan::contains( reserved_words, word ) ) return false;
+        const std::string_view word = lexical::word_at( in.current(), in.end() );
+        if( !lexicon::is_reserved( word ) ) return false;
         in.bump( word.size() );
         return true;
     }

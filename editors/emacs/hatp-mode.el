@@ -42,6 +42,8 @@
     ("\\_<\\(refutable\\)\\s-*;" 1 font-lock-type-face)
     ("\\_<method\\s-+[A-Za-z_][A-Za-z0-9_]*\\s-+\\(weight\\)\\_>" 1 font-lock-builtin-face)
     ("^\\s-*\\(goal\\)\\s-+[^= \t]" 1 font-lock-builtin-face)
+    ;; After a top-level `cost': `wait', `idle' and `delay'.
+    ("\\_<cost\\s-+\\(wait\\|idle\\|delay\\)\\_>" 1 font-lock-builtin-face)
     (,(regexp-opt '("bool" "int") 'symbols) . font-lock-type-face)
     (,(regexp-opt '("true" "false" "self") 'symbols) . font-lock-constant-face)
     ("\\_<\\(?:action\\|task\\|trigger\\|method\\|function\\)\\s-+\\([A-Za-z_][A-Za-z0-9_]*\\)"

@@ -1,5 +1,6 @@
 // `hatp::analyze`: the checker's diagnostics and symbol index for editors, without building a Domain.
 #include "api/pipeline.hpp"
+#include "common/keywords.hpp"
 
 namespace hatp {
 
@@ -24,12 +25,12 @@ Analysis analyze(std::string_view text) {
 }
 
 const std::vector<std::string>& keywords() {
-    static const std::vector<std::string> words = {
-        "domain", "place", "type", "object", "enum", "agent", "controllable", "uncontrollable", "attribute",
-        "observable", "inferable", "hidden", "action", "task", "method", "trigger", "by", "when", "pre", "done",
-        "effect", "cost", "if", "else", "and", "or", "not", "true", "false", "bool", "int", "self", "problem",
-        "init", "belief", "agenda", "first", "sweep", "of", "vary", "communicate", "about", "extern", "function",
-        "exists", "forall", "at", "position", "wait", "idle", "delay", "goal", "refutable", "weight"};
+    // The reserved words, then the contextual ones (src/common/keywords.hpp).
+    static const std::vector<std::string> words = [] {
+        std::vector<std::string> all(lexicon::reserved_words.begin(), lexicon::reserved_words.end());
+        all.insert(all.end(), lexicon::contextual_words.begin(), lexicon::contextual_words.end());
+        return all;
+    }();
     return words;
 }
 

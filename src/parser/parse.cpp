@@ -13,6 +13,10 @@
 #include "hatp_errors.hpp"
 #include "hatp_grammar.hpp"
 
+#include "common/keywords.hpp"
+#include "common/lexical.hpp"
+#include "common/utf8.hpp"
+
 #include <parser/ast.hpp>
 
 #include <fmt/format.h>
@@ -222,8 +226,8 @@ struct State {
         Scanned s{from, {}, {}};
         const char* p = text.data() + from;
         const char* stop = text.data() + to;
-        while ((p = g::scan::skip_separators(p, stop)) < stop) {
-            const char* e = g::scan::token_end(p, stop);
+        while ((p = lexical::skip_separators(p, stop)) < stop) {
+            const char* e = lexical::token_end(p, stop);
             const std::uint32_t here = offset(p);
             if (*p == '{') s.open_braces.push_back(here);
             if (*p == '(') s.open_parens.push_back(here);
@@ -242,9 +246,9 @@ struct State {
         s.declaration = declaration;
         const char* p = text.data() + begin;
         const char* stop = text.data() + end;
-        while ((p = g::scan::skip_separators(p, stop)) < stop) {
-            const char* e = g::scan::token_end(p, stop);
-            if (g::scan::is_word_start(*p)) s.words.emplace_back(p, static_cast<std::size_t>(e - p));
+        while ((p = lexical::skip_separators(p, stop)) < stop) {
+            const char* e = lexical::token_end(p, stop);
+            if (lexical::is_word_start(*p)) s.words.emplace_back(p, static_cast<std::size_t>(e - p));
             p = e;
         }
         skipped.push_back(std::move(s));
@@ -379,20 +383,14 @@ struct control : pegtl::normal<Rule> {
         } else {
             constexpr g::error_entry entry = g::error_info<Rule>;
             static_assert(entry.message != nullptr, "every rule that can raise needs an error_info entry");
-            const char* at = g::scan::skip_separators(in.current(), in.end());
-            const char* token_end = g::scan::token_end(at, in.end());
-            if (at < in.end() && static_cast<unsigned char>(*at) >= 0x80)  // the whole UTF-8 character
-                while (token_end < in.end() && (static_cast<unsigned char>(*token_end) & 0xC0) == 0x80) ++token_end;
-            if (in.end() - at >= 2) {  // a two-character operator, ours or another language's
-                const std::string_view pair(at, 2);
-                for (std::string_view op : {"&&", "||", "==", "!=", "<=", ">=", "+=", "-=", "->"})
-                    if (pair == op) token_end = at + 2;
-            }
+            // the offending token: a word, a two-character operator (ours or another
+            // language's), a whole UTF-8 character
+            const char* at = lexical::skip_separators(in.current(), in.end());
+            const char* token_end = lexical::token_end(at, in.end());
             std::string message = entry.message;
             if constexpr (std::is_base_of_v<g::name, Target>) {
-                std::string_view word(at, static_cast<std::size_t>(token_end - at));
-                if (at < in.end() && g::scan::is_word_start(*at) && g::scan::contains(g::reserved_words, word))
-                    message += ", found the reserved word `" + std::string(word) + "`";
+                const std::string_view word = lexical::word_at(at, in.end());
+                if (lexicon::is_reserved(word)) message += fmt::format(", found the reserved word `{}`", word);
             }
             const std::string_view found(at, static_cast<std::size_t>(token_end - at));
             std::uint32_t begin = st.offset(at), end = st.offset(token_end);
@@ -435,19 +433,8 @@ void check_utf8(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     std::size_t bad = 0;
     std::uint32_t first_bad = 0;
     for (std::size_t i = 0; i < text.size();) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-        bool ok = len != 0 && i + len <= text.size();
-        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-        if (ok && len == 2) ok = c >= 0xC2;  // overlong
-        if (ok && len == 3) {
-            const auto c1 = static_cast<unsigned char>(text[i + 1]);
-            ok = !(c == 0xE0 && c1 < 0xA0) && !(c == 0xED && c1 >= 0xA0);  // overlong, surrogates
-        }
-        if (ok && len == 4) {
-            const auto c1 = static_cast<unsigned char>(text[i + 1]);
-            ok = !(c == 0xF0 && c1 < 0x90) && !(c == 0xF4 && c1 >= 0x90) && c <= 0xF4;
-        }
+        const std::size_t len = utf8::valid_sequence_length(text, i);
+        const bool ok = len != 0;
         if (ok) {
             i += len;
         } else {
