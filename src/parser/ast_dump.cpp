@@ -6,6 +6,7 @@
 // source-like form with the tree's grouping made explicit by the operators' precedence
 // (parentheses are added where the tree needs them and kept where the author wrote them).
 #include "expr_text.hpp"
+#include "operators.hpp"
 
 #include <parser/ast.hpp>
 
@@ -16,42 +17,15 @@
 
 namespace hatp::syntax {
 
-const char* binary_op_text(BinaryOp op) {
-    switch (op) {
-    case BinaryOp::logical_or: return "or";
-    case BinaryOp::logical_and: return "and";
-    case BinaryOp::eq: return "==";
-    case BinaryOp::ne: return "!=";
-    case BinaryOp::lt: return "<";
-    case BinaryOp::le: return "<=";
-    case BinaryOp::gt: return ">";
-    case BinaryOp::ge: return ">=";
-    case BinaryOp::add: return "+";
-    case BinaryOp::sub: return "-";
-    case BinaryOp::mul: return "*";
-    }
-    return "?";
-}
-
 namespace {
 
-// Binding strength, higher binds tighter (the grammar's precedence levels).
-int binary_precedence(BinaryOp op) {
-    switch (op) {
-    case BinaryOp::logical_or: return 1;
-    case BinaryOp::logical_and: return 2;
-    case BinaryOp::add:
-    case BinaryOp::sub: return 4;
-    case BinaryOp::mul: return 5;
-    default: return 3;
-    }
-}
+// Binding strength, higher binds tighter (operators.hpp).
 int precedence(const Expr& e) {
-    if (e.parenthesised) return 7;
+    if (e.parenthesised) return primary_precedence;
     switch (e.kind) {
-    case Expr::Kind::binary: return binary_precedence(e.binary_op);
-    case Expr::Kind::unary: return 6;
-    default: return 7;
+    case Expr::Kind::binary: return syntax::precedence(e.binary_op);
+    case Expr::Kind::unary: return unary_precedence;
+    default: return primary_precedence;
     }
 }
 
@@ -89,17 +63,17 @@ void append_expr(std::string& out, const Expr& e) {
         append_args(out, e.args);
         break;
     case Expr::Kind::unary:
-        out += e.unary_op == UnaryOp::logical_not ? "not " : "-";
-        if (!e.args.empty()) append_operand(out, e.args[0], 6);
+        out += operator_row(e.unary_op).printed;
+        if (!e.args.empty()) append_operand(out, e.args[0], unary_precedence);
         break;
     case Expr::Kind::binary: {
-        const int p = binary_precedence(e.binary_op);
+        const int p = syntax::precedence(e.binary_op);
         // Left-associative: a right operand of equal rank needs parentheses (a flat `and`/`or`
         // chain has n operands, each after the first a right operand).
         for (std::size_t k = 0; k < e.args.size() && e.args.size() >= 2; ++k) {
             if (k > 0) {
                 out += ' ';
-                out += binary_op_text(e.binary_op);
+                out += spelling(e.binary_op);
                 out += ' ';
             }
             append_operand(out, e.args[k], k == 0 ? p : p + 1);

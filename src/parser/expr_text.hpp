@@ -16,6 +16,5 @@ std::string expr_text(const Expr& expr);
 std::string lvalue_text(const LValue& lvalue);
 // `place | agent`
 std::string type_text(const TypeRef& type);
-const char* binary_op_text(BinaryOp op);
 
 } // namespace hatp::syntax

@@ -8,6 +8,7 @@
 #include "cst.hpp"
 
 #include "expr_text.hpp"
+#include "operators.hpp"
 
 #include <parser/ast.hpp>
 
@@ -101,17 +102,8 @@ private:
     // --- expressions --------------------------------------------------------------------------
 
     static BinaryOp binary_op(std::string_view op) {
-        if (op == "or") return BinaryOp::logical_or;
-        if (op == "and") return BinaryOp::logical_and;
-        if (op == "==" || op == "=") return BinaryOp::eq;  // `=`: the error production, reported
-        if (op == "!=") return BinaryOp::ne;
-        if (op == "<") return BinaryOp::lt;
-        if (op == "<=") return BinaryOp::le;
-        if (op == ">") return BinaryOp::gt;
-        if (op == ">=") return BinaryOp::ge;
-        if (op == "+") return BinaryOp::add;
-        if (op == "-") return BinaryOp::sub;
-        return BinaryOp::mul;
+        if (op == "=") return BinaryOp::eq;  // the error production, reported
+        return binary_operator_spelt(op).value_or(BinaryOp::mul);  // the grammar admits no other
     }
 
     std::vector<Expr> arguments(std::uint32_t argument_list, int& depth) {
@@ -173,7 +165,7 @@ private:
         case NodeKind::negated: {
             auto c = children(i);
             e.kind = Expr::Kind::unary;
-            e.unary_op = text(c[0]) == "-" ? UnaryOp::negate : UnaryOp::logical_not;
+            e.unary_op = unary_operator_spelt(text(c[0])).value_or(UnaryOp::logical_not);
             int d = 0;
             e.args.push_back(expr(c[1], d));
             depth = d + 1;

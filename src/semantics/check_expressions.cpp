@@ -3,6 +3,7 @@
 #include "semantics/checker.hpp"
 
 #include "semantics/limits.hpp"
+#include "semantics/operators.hpp"
 
 #include <algorithm>
 
@@ -311,8 +312,8 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
                                    type_text(t.type) + "`", e.args[k].span);
             return ok;
         };
-        static const char* op_names[] = {"or", "and", "==", "!=", "<", "<=", ">", ">=", "+", "-", "*"};
-        const char* op = op_names[static_cast<int>(e.binary_op)];
+        const std::string op_spelling(syntax::spelling(e.binary_op));
+        const char* op = op_spelling.c_str();
         bool foldable = false;  // both operands constant and well typed
         switch (e.binary_op) {
         case BinaryOp::logical_or:
@@ -337,7 +338,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
             if (!foldable) {
                 error(code::not_comparable, "cannot compare `" + type_text(a.type) + "` with `" + type_text(b.type) + "`", e.span);
             }
-            node.op = e.binary_op == BinaryOp::eq ? Op::eq : Op::ne;
+            node.op = ir::ir_op(e.binary_op);
             out.type = single(ir::type_bool);
             break;
         }
@@ -346,7 +347,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         case BinaryOp::gt:
         case BinaryOp::ge: {
             bool ok = need(a, 0, true, op) & need(b, 1, true, op);
-            node.op = e.binary_op == BinaryOp::lt ? Op::lt : e.binary_op == BinaryOp::le ? Op::le : e.binary_op == BinaryOp::gt ? Op::gt : Op::ge;
+            node.op = ir::ir_op(e.binary_op);
             out.type = single(ir::type_bool);
             foldable = ok;
             break;
@@ -355,7 +356,7 @@ Typed Checker::compile_expr_node(const syntax::Expr& e, Scope& scope, const std:
         case BinaryOp::sub:
         case BinaryOp::mul: {
             bool ok = need(a, 0, true, op) & need(b, 1, true, op);
-            node.op = e.binary_op == BinaryOp::add ? Op::add : e.binary_op == BinaryOp::sub ? Op::sub : Op::mul;
+            node.op = ir::ir_op(e.binary_op);
             out.type = single(ir::type_int);
             foldable = ok;
             break;

@@ -1,6 +1,10 @@
 // IR helpers used by printers, and the readable IR dump (`hatp dump --stage ir`).
 #include "semantics/ir.hpp"
 
+#include "semantics/operators.hpp"
+
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -21,6 +25,15 @@ std::string Domain::value_text(const Type& type, Value v) const {
     return "<" + std::to_string(v) + ">";
 }
 
+std::string Domain::type_text(const Type& type) const {
+    std::string text;
+    for (const BaseTypeId base : type.bases) {
+        if (!text.empty()) text += " | ";
+        text += base_types[static_cast<std::size_t>(base)].name;
+    }
+    return text;
+}
+
 std::string Domain::value_text(InstanceId instance, Value v) const {
     return value_text(instance_type(instance), v);
 }
@@ -33,24 +46,8 @@ int Domain::role_of_constant(ConstId c) const {
 
 namespace {
 
-const char* op_text(Expr::Op op) {
-    switch (op) {
-    case Expr::Op::logical_not: return "not";
-    case Expr::Op::negate: return "-";
-    case Expr::Op::add: return "+";
-    case Expr::Op::sub: return "-";
-    case Expr::Op::mul: return "*";
-    case Expr::Op::eq: return "==";
-    case Expr::Op::ne: return "!=";
-    case Expr::Op::lt: return "<";
-    case Expr::Op::le: return "<=";
-    case Expr::Op::gt: return ">";
-    case Expr::Op::ge: return ">=";
-    case Expr::Op::logical_and: return "and";
-    case Expr::Op::logical_or: return "or";
-    default: return "?";
-    }
-}
+// `+`, `not`: the spelling of an operator (semantics/operators.hpp), `?` for other nodes.
+std::string_view op_text(Expr::Op op) { return spelling(op).value_or("?"); }
 
 const char* observability_text(Observability o) {
     switch (o) {
@@ -108,7 +105,7 @@ public:
             }
             case Expr::Op::logical_not:
             case Expr::Op::negate:
-                text(std::string("(") + op_text(e.op) + (e.op == Expr::Op::logical_not ? " " : ""));
+                text(fmt::format("({}{}", op_text(e.op), e.op == Expr::Op::logical_not ? " " : ""));
                 seq.push_back({child(0), 0});
                 text(")");
                 break;
@@ -122,7 +119,7 @@ public:
             default:  // binary; `and`/`or` have n children
                 text("(");
                 for (int k = 0; k < e.child_count; ++k) {
-                    if (k) text(std::string(" ") + op_text(e.op) + " ");
+                    if (k) text(fmt::format(" {} ", op_text(e.op)));
                     seq.push_back({child(k), 0});
                 }
                 text(")");
@@ -157,12 +154,7 @@ std::string dump(const Domain& d) {
     }
     out << "agents: robot=" << d.constants[static_cast<std::size_t>(d.agent_constant[robot])].name
         << " human=" << d.constants[static_cast<std::size_t>(d.agent_constant[human])].name << "\n";
-    auto type_text = [&](const Type& t) {
-        std::string s;
-        for (std::size_t k = 0; k < t.bases.size(); ++k)
-            s += (k ? " | " : "") + d.base_types[static_cast<std::size_t>(t.bases[k])].name;
-        return s;
-    };
+    auto type_text = [&](const Type& t) { return d.type_text(t); };
     out << "instances (" << d.instances.size() << "):\n";
     for (std::size_t i = 0; i < d.instances.size(); ++i) {
         const Instance& inst = d.instances[i];
