@@ -11,6 +11,8 @@
 #include "semantics/check.hpp"
 #include "semantics/consequences.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -140,7 +142,7 @@ std::string Domain::register_function(std::string_view name, HostFunction functi
             return {};
         }
     }
-    return "no `extern function " + std::string(name) + "` is declared in domain `" + impl_->ir->name + "`";
+    return fmt::format("no `extern function {}` is declared in domain `{}`", name, impl_->ir->name);
 }
 
 namespace {
@@ -169,12 +171,6 @@ std::optional<std::vector<ir::BaseTypeId>> parse_type_text(const ir::Domain& d, 
     return bases;
 }
 
-std::string type_text(const ir::Domain& d, const ir::Type& t) {
-    std::string s;
-    for (std::size_t k = 0; k < t.bases.size(); ++k) s += (k ? " | " : "") + d.base_types[static_cast<std::size_t>(t.bases[k])].name;
-    return s;
-}
-
 } // namespace
 
 std::string Domain::register_function(std::string_view name, const std::vector<std::string>& parameter_types,
@@ -182,25 +178,26 @@ std::string Domain::register_function(std::string_view name, const std::vector<s
     const ir::Domain& d = *impl_->ir;
     for (const auto& f : d.functions) {
         if (f.name != name) continue;
-        std::string declared = "extern function " + f.name + "(";
-        for (std::size_t k = 0; k < f.params.size(); ++k) declared += (k ? ", " : "") + type_text(d, f.params[k].type);
-        declared += ") : " + type_text(d, f.result);
+        std::vector<std::string> declared_params;
+        for (const auto& param : f.params) declared_params.push_back(d.type_text(param.type));
+        const std::string declared =
+            fmt::format("extern function {}({}) : {}", f.name, fmt::join(declared_params, ", "), d.type_text(f.result));
         if (parameter_types.size() != f.params.size())
-            return "`" + std::string(name) + "` is declared with " + std::to_string(f.params.size()) + " parameters (" + declared +
-                   "), the host function has " + std::to_string(parameter_types.size());
+            return fmt::format("`{}` is declared with {} parameters ({}), the host function has {}", name, f.params.size(),
+                               declared, parameter_types.size());
         for (std::size_t k = 0; k < parameter_types.size(); ++k) {
             auto bases = parse_type_text(d, parameter_types[k]);
             if (!bases || *bases != f.params[k].type.bases)
-                return "parameter " + std::to_string(k + 1) + " of `" + std::string(name) + "` is `" + type_text(d, f.params[k].type) +
-                       "` in the declaration (" + declared + "), the host function says `" + parameter_types[k] + "`";
+                return fmt::format("parameter {} of `{}` is `{}` in the declaration ({}), the host function says `{}`", k + 1,
+                                   name, d.type_text(f.params[k].type), declared, parameter_types[k]);
         }
         auto result = parse_type_text(d, result_type);
         if (!result || *result != f.result.bases)
-            return "`" + std::string(name) + "` returns `" + type_text(d, f.result) + "` in the declaration (" + declared +
-                   "), the host function says `" + std::string(result_type) + "`";
+            return fmt::format("`{}` returns `{}` in the declaration ({}), the host function says `{}`", name,
+                               d.type_text(f.result), declared, result_type);
         return register_function(name, std::move(function));
     }
-    return "no `extern function " + std::string(name) + "` is declared in domain `" + d.name + "`";
+    return fmt::format("no `extern function {}` is declared in domain `{}`", name, d.name);
 }
 
 std::optional<std::int64_t> Domain::constant_id(std::string_view name) const {
@@ -224,9 +221,9 @@ std::vector<FunctionSignature> Domain::extern_functions() const {
         signature.name = f.name;
         for (const auto& param : f.params) {
             signature.parameter_names.push_back(param.name);
-            signature.parameter_types.push_back(type_text(d, param.type));
+            signature.parameter_types.push_back(d.type_text(param.type));
         }
-        signature.result_type = type_text(d, f.result);
+        signature.result_type = d.type_text(f.result);
         signatures.push_back(std::move(signature));
     }
     return signatures;

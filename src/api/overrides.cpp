@@ -22,15 +22,6 @@ std::string trimmed(std::string_view text) {
     return std::string(text.substr(begin, end - begin + 1));
 }
 
-std::string type_text(const ir::Domain& domain, const ir::Type& type) {
-    std::string text;
-    for (const ir::BaseTypeId base : type.bases) {
-        if (!text.empty()) text += " | ";
-        text += domain.base_types[static_cast<std::size_t>(base)].name;
-    }
-    return text;
-}
-
 std::vector<std::string> value_names(const ir::Domain& domain, const ir::Type& type) {
     if (type.is_bool()) return {"false", "true"};
     std::vector<std::string> names;
@@ -62,7 +53,7 @@ std::optional<ir::Value> parse_typed(const ir::Domain& domain, const ir::Type& t
             if (domain.constants[static_cast<std::size_t>(c)].name == text) return c;
     std::string choices;
     for (const auto& v : value_names(domain, type)) choices += (choices.empty() ? "`" : ", `") + v + "`";
-    error = "`" + std::string(text) + "` is not a value of " + what + " (" + type_text(domain, type) + ": " + choices + ")";
+    error = "`" + std::string(text) + "` is not a value of " + what + " (" + domain.type_text(type) + ": " + choices + ")";
     return std::nullopt;
 }
 

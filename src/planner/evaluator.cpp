@@ -26,14 +26,7 @@ bool Evaluator::value_in_type(const ir::Type& type, Value value) const {
     return type.contains(domain_.constants[static_cast<std::size_t>(value)].type);
 }
 
-std::string Evaluator::type_text(const ir::Type& type) const {
-    std::string text;
-    for (auto base : type.bases) {
-        if (!text.empty()) text += " | ";
-        text += domain_.base_types[static_cast<std::size_t>(base)].name;
-    }
-    return text;
-}
+std::string Evaluator::type_text(const ir::Type& type) const { return domain_.type_text(type); }
 
 std::string Evaluator::value_text(Value value) const {
     if (value >= 0 && value < static_cast<Value>(domain_.constants.size()))

@@ -210,9 +210,7 @@ private:
     }
 
     std::string type_text(const ir::Type& t) const {
-        std::string s;
-        for (std::size_t k = 0; k < t.bases.size(); ++k)
-            s += (k ? " | " : "") + ir_->base_types[static_cast<std::size_t>(t.bases[k])].name;
+        std::string s = ir_->type_text(t);
         return s.empty() ? "?" : s;
     }
     // "a `place`", "an `int`": the type with its article, for messages.

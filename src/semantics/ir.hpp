@@ -255,6 +255,7 @@ struct Domain {
 
     // Printing helpers.
     std::string value_text(const Type& type, Value v) const;   // `true`, `3`, `kitchen`
+    std::string type_text(const Type& type) const;              // `place | agent` (empty: ``)
     std::string value_text(InstanceId instance, Value v) const;
     int role_of_constant(ConstId c) const;  // 0/1 for the two agents, -1 otherwise
     const Type& instance_type(InstanceId i) const { return attributes[instances[i].attribute].type; }
