@@ -59,27 +59,40 @@ action go(p: place) by robot { pre at(self) != p /* → é 😀 */ and nowhere; 
 problem start { init { at(robot) = hall; at(human) = hall; } agenda robot { go(kitchen); } }
 )";
 
-} // namespace
+// Whether Neovim is there to test with (a test without it says so and passes).
+bool neovim_installed() {
+    if (on_path("nvim")) return true;
+    WARN("skipped: nvim is not installed (apt-get install neovim)");
+    return false;
+}
 
-TEST_CASE("Neovim's built-in LSP client receives the diagnostics of hatp lsp") {
-    if (!on_path("nvim")) {
-        WARN("skipped: nvim is not installed (apt-get install neovim)");
-        return;
-    }
-    ScratchDirectory scratch;
-    const std::string file = scratch.write("editors.hatp", domain_with_error);
+// Opens `file` in headless Neovim, whose built-in LSP client talks to `hatp lsp`, and runs
+// tests/lsp/nvim_diagnostics.lua there; `request` (`HATP_NVIM_HOVER=line:column`,
+// `HATP_NVIM_ACTION=line:column`) says what the script asks at which position besides the
+// diagnostics. Returns what the script wrote.
+Json run_neovim(const ScratchDirectory& scratch, const std::string& file, const std::string& request) {
     const fs::path out = scratch.path / "nvim.json";
-    // Hover and complete on the `at` of `at(self)` in the action (line 6, 0-based).
-    const std::string line = "action go(p: place) by robot { pre at(self)";
     const CommandResult run = run_command(
-        {"env", "HATP_LSP_PROGRAM=" HATP_BINARY, "HATP_NVIM_FILE=" + file, "HATP_NVIM_OUT=" + out.string(),
-         "HATP_NVIM_HOVER=6:" + std::to_string(line.find("at(self)")), "nvim", "--headless", "--clean", "-u", "NONE",
-         "-i", "NONE", "-c", "luafile " HATP_SOURCE_DIR "/tests/lsp/nvim_diagnostics.lua"},
+        {"env", "HATP_LSP_PROGRAM=" HATP_BINARY, "HATP_NVIM_FILE=" + file, "HATP_NVIM_OUT=" + out.string(), request,
+         "nvim", "--headless", "--clean", "-u", "NONE", "-i", "NONE", "-c",
+         "luafile " HATP_SOURCE_DIR "/tests/lsp/nvim_diagnostics.lua"},
         scratch.path.string(), std::chrono::seconds(60));
     INFO(run.output);
     REQUIRE_FALSE(run.timed_out);
-    const Json result = read_json(out);
+    Json result = read_json(out);
     REQUIRE(result.is_object());
+    return result;
+}
+
+} // namespace
+
+TEST_CASE("Neovim's built-in LSP client receives the diagnostics of hatp lsp") {
+    if (!neovim_installed()) return;
+    ScratchDirectory scratch;
+    const std::string file = scratch.write("editors.hatp", domain_with_error);
+    // Hover and complete on the `at` of `at(self)` in the action (line 6, 0-based).
+    const std::string line = "action go(p: place) by robot { pre at(self)";
+    const Json result = run_neovim(scratch, file, "HATP_NVIM_HOVER=6:" + std::to_string(line.find("at(self)")));
     INFO(result.dump(2));
     CHECK(result["errors"].empty());
     CHECK(result["started"] == true);
@@ -105,10 +118,7 @@ TEST_CASE("Neovim's built-in LSP client receives the diagnostics of hatp lsp") {
 }
 
 TEST_CASE("Neovim applies the quick fixes of hatp lsp (code actions from help notes)") {
-    if (!on_path("nvim")) {
-        WARN("skipped: nvim is not installed (apt-get install neovim)");
-        return;
-    }
+    if (!neovim_installed()) return;
     struct Case {
         std::string line;       // line 6 of the file, with one mistake
         std::string at;         // where the cursor is (the start of this text on the line)
@@ -132,21 +142,12 @@ TEST_CASE("Neovim applies the quick fixes of hatp lsp (code actions from help no
                                  "attribute at(a: agent) : place observable position;\n" +
                                  c.line + "\nproblem start { init { at(robot) = hall; at(human) = hall; } agenda robot { go(kitchen); } }\n";
         const std::string file = scratch.write("fix.hatp", text);
-        const fs::path out = scratch.path / "nvim.json";
         // LSP columns are UTF-16 units: the arrow and the accent before the mistake take one each.
         std::size_t column = 0;
         const std::string prefix = c.line.substr(0, c.line.find(c.at));
         for (std::size_t i = 0; i < prefix.size(); ++i)
             if ((static_cast<unsigned char>(prefix[i]) & 0xC0) != 0x80) ++column;
-        const CommandResult run = run_command(
-            {"env", "HATP_LSP_PROGRAM=" HATP_BINARY, "HATP_NVIM_FILE=" + file, "HATP_NVIM_OUT=" + out.string(),
-             "HATP_NVIM_ACTION=6:" + std::to_string(column), "nvim", "--headless", "--clean", "-u", "NONE", "-i", "NONE",
-             "-c", "luafile " HATP_SOURCE_DIR "/tests/lsp/nvim_diagnostics.lua"},
-            scratch.path.string(), std::chrono::seconds(60));
-        INFO(run.output);
-        REQUIRE_FALSE(run.timed_out);
-        const Json result = read_json(out);
-        REQUIRE(result.is_object());
+        const Json result = run_neovim(scratch, file, "HATP_NVIM_ACTION=6:" + std::to_string(column));
         INFO(result.dump(2));
         CHECK(result["errors"].empty());
         REQUIRE(result["received"] == true);
