@@ -22,6 +22,8 @@ foreach(group parser semantics planner sweep cli repl lsp differential)
 endforeach()
 # The server's protocol logic is tested in-process as well as through the program.
 target_link_libraries(test_lsp PRIVATE hatp_lsp)
+# The REPL's session is tested in-process as well as through the program.
+target_link_libraries(test_repl PRIVATE hatp_repl)
 # The grammar's own tests (grammar_test.cpp, the error-table coverage) read grammar/ with PEGTL;
 # every other test goes through the parser's API.
 target_include_directories(test_parser PRIVATE ${PROJECT_SOURCE_DIR}/grammar)
