@@ -2,6 +2,8 @@
 #include "api/pipeline.hpp"
 #include "common/keywords.hpp"
 
+#include <fmt/format.h>
+
 namespace hatp {
 
 Analysis analyze(std::string_view text) {
@@ -15,7 +17,7 @@ Analysis analyze(std::string_view text) {
         info.decl_span = s.decl_span;
         info.detail = s.detail;
         if (s.location_span.end > s.location_span.begin && s.location_span.end <= text.size())
-            info.detail += " at " + std::string(text.substr(s.location_span.begin, s.location_span.end - s.location_span.begin));
+            info.detail += fmt::format(" at {}", text.substr(s.location_span.begin, s.location_span.end - s.location_span.begin));
         info.doc = s.doc;
         analysis.symbols.push_back(std::move(info));
     }

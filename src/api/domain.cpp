@@ -81,14 +81,14 @@ LoadResult load_file(const std::string& path) {
     if (std::filesystem::is_directory(path, ec)) {
         LoadResult result;
         result.unreadable = true;
-        result.io_error = "cannot read `" + path + "`: it is a directory";
+        result.io_error = fmt::format("cannot read `{}`: it is a directory", path);
         return result;
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         LoadResult result;
         result.unreadable = true;
-        result.io_error = "cannot read `" + path + "`: no such file or not readable";
+        result.io_error = fmt::format("cannot read `{}`: no such file or not readable", path);
         return result;
     }
     std::ostringstream buffer;
@@ -96,7 +96,7 @@ LoadResult load_file(const std::string& path) {
     if (in.bad()) {
         LoadResult result;
         result.unreadable = true;
-        result.io_error = "cannot read `" + path + "`: read error";
+        result.io_error = fmt::format("cannot read `{}`: read error", path);
         return result;
     }
     return load_string(std::move(buffer).str());
@@ -231,7 +231,7 @@ std::vector<FunctionSignature> Domain::extern_functions() const {
 
 std::string Domain::check_overrides(std::string_view problem, const ProblemOverrides& overrides) const {
     const int index = impl_->problem_index(problem);
-    if (index < 0) return "no problem named `" + std::string(problem) + "`";
+    if (index < 0) return fmt::format("no problem named `{}`", problem);
     std::string error;
     overrides::apply(*impl_->ir, impl_->ir->problems[static_cast<std::size_t>(index)], overrides, error);
     return error;
@@ -245,7 +245,7 @@ Policy Domain::plan(std::string_view problem, const PlanOptions& options) const 
         return policy;
     };
     int index = impl_->problem_index(problem);
-    if (index < 0) return error_policy("no problem named `" + std::string(problem) + "`");
+    if (index < 0) return error_policy(fmt::format("no problem named `{}`", problem));
     const ir::Problem& base = impl_->ir->problems[static_cast<std::size_t>(index)];
     std::optional<ir::Problem> changed;
     if (!options.overrides.empty()) {

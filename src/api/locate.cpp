@@ -1,6 +1,8 @@
 // See locate.hpp.
 #include "api/locate.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdint>
 
 namespace hatp::locate {
@@ -20,8 +22,7 @@ std::string message(std::string message, std::string_view text) {
             continue;
         }
         const LineColumn where = line_column(text, static_cast<std::uint32_t>(offset));
-        const std::string replacement =
-            "(at line " + std::to_string(where.line) + ", column " + std::to_string(where.column) + ")";
+        const std::string replacement = fmt::format("(at line {}, column {})", where.line, where.column);
         message.replace(at, end + 1 - at, replacement);
         from = at + replacement.size();
     }

@@ -1,6 +1,8 @@
 // Applying `ProblemOverrides` to a problem (api/overrides.hpp).
 #include "api/overrides.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <charconv>
 
@@ -38,22 +40,22 @@ std::optional<ir::Value> parse_typed(const ir::Domain& domain, const ir::Type& t
     if (type.is_bool()) {
         if (text == "true") return 1;
         if (text == "false") return 0;
-        error = "`" + std::string(text) + "` is not a value of " + what + " (bool: `true` or `false`)";
+        error = fmt::format("`{}` is not a value of {} (bool: `true` or `false`)", text, what);
         return std::nullopt;
     }
     if (type.is_int()) {
         ir::Value value = 0;
         const auto [end, code] = std::from_chars(text.data(), text.data() + text.size(), value);
         if (code == std::errc{} && end == text.data() + text.size() && !text.empty()) return value;
-        error = "`" + std::string(text) + "` is not a value of " + what + " (int: a whole number)";
+        error = fmt::format("`{}` is not a value of {} (int: a whole number)", text, what);
         return std::nullopt;
     }
     for (const ir::BaseTypeId base : type.bases)
         for (const ir::ConstId c : domain.base_types[static_cast<std::size_t>(base)].constants)
             if (domain.constants[static_cast<std::size_t>(c)].name == text) return c;
-    std::string choices;
-    for (const auto& v : value_names(domain, type)) choices += (choices.empty() ? "`" : ", `") + v + "`";
-    error = "`" + std::string(text) + "` is not a value of " + what + " (" + domain.type_text(type) + ": " + choices + ")";
+    const std::vector<std::string> names = value_names(domain, type);
+    const std::string choices = names.empty() ? std::string() : fmt::format("`{}`", fmt::join(names, "`, `"));
+    error = fmt::format("`{}` is not a value of {} ({}: {})", text, what, domain.type_text(type), choices);
     return std::nullopt;
 }
 
@@ -65,7 +67,7 @@ std::optional<ir::GroundCall> parse_call(const ir::Domain& domain, int role, std
     std::vector<std::string> args;
     if (open != std::string::npos) {
         if (call.back() != ')') {
-            error = "agenda entry `" + call + "` is not a call `NAME(ARG, …)`";
+            error = fmt::format("agenda entry `{}` is not a call `NAME(ARG, …)`", call);
             return std::nullopt;
         }
         const std::string inner = trimmed(std::string_view(call).substr(open + 1, call.size() - open - 2));
@@ -92,20 +94,20 @@ std::optional<ir::GroundCall> parse_call(const ir::Domain& domain, int role, std
             params = &domain.actions[a].params;
         }
     if (!params) {
-        error = "the " + std::string(agent) + " has no task or action `" + name + "`";
+        error = fmt::format("the {} has no task or action `{}`", agent, name);
         return std::nullopt;
     }
     if (args.size() != params->size()) {
-        error = "`" + name + "` takes " + std::to_string(params->size()) + " arguments, agenda entry `" + call + "` gives " +
-                std::to_string(args.size());
+        error = fmt::format("`{}` takes {} arguments, agenda entry `{}` gives {}", name, params->size(), call, args.size());
         return std::nullopt;
     }
     for (std::size_t k = 0; k < args.size(); ++k) {
         const ir::Param& param = (*params)[k];
-        const auto value = parse_typed(domain, param.type, args[k], "parameter `" + param.name + "` of `" + name + "`", error);
+        const auto value =
+            parse_typed(domain, param.type, args[k], fmt::format("parameter `{}` of `{}`", param.name, name), error);
         if (!value) return std::nullopt;
         if (!param.domain.empty() && std::find(param.domain.begin(), param.domain.end(), *value) == param.domain.end()) {
-            error = "`" + args[k] + "` is not a value of parameter `" + param.name + "` of `" + name + "`";
+            error = fmt::format("`{}` is not a value of parameter `{}` of `{}`", args[k], param.name, name);
             return std::nullopt;
         }
         ground.args.push_back(*value);
@@ -125,7 +127,7 @@ std::optional<ir::InstanceId> find_instance(const ir::Domain& domain, std::strin
 std::optional<ir::Value> parse_value(const ir::Domain& domain, ir::InstanceId instance, std::string_view text,
                                      std::string& error) {
     return parse_typed(domain, domain.instance_type(instance), text,
-                       "`" + domain.instances[static_cast<std::size_t>(instance)].text + "`", error);
+                       fmt::format("`{}`", domain.instances[static_cast<std::size_t>(instance)].text), error);
 }
 
 std::optional<ir::Problem> apply(const ir::Domain& domain, const ir::Problem& base, const ProblemOverrides& changes,
@@ -134,12 +136,12 @@ std::optional<ir::Problem> apply(const ir::Domain& domain, const ir::Problem& ba
     auto resolve = [&](const InstanceValue& entry, const char* where) -> std::optional<std::pair<ir::InstanceId, ir::Value>> {
         const auto instance = find_instance(domain, entry.instance);
         if (!instance) {
-            error = std::string(where) + ": there is no attribute instance `" + without_spaces(entry.instance) + "`";
+            error = fmt::format("{}: there is no attribute instance `{}`", where, without_spaces(entry.instance));
             return std::nullopt;
         }
         const auto value = parse_value(domain, *instance, trimmed(entry.value), error);
         if (!value) {
-            error = std::string(where) + ": " + error;
+            error = fmt::format("{}: {}", where, error);
             return std::nullopt;
         }
         return std::pair{*instance, *value};
@@ -166,7 +168,7 @@ std::optional<ir::Problem> apply(const ir::Domain& domain, const ir::Problem& ba
         for (const std::string& text : **agendas[role]) {
             auto call = parse_call(domain, role, text, error);
             if (!call) {
-                error = std::string(role == ir::robot ? "robot" : "human") + " agenda: " + error;
+                error = fmt::format("{} agenda: {}", role == ir::robot ? "robot" : "human", error);
                 return std::nullopt;
             }
             calls.push_back(std::move(*call));

@@ -14,6 +14,8 @@
 
 #include <hatp/hatp.hpp>
 
+#include <fmt/format.h>
+
 #include <new>
 #include <unordered_set>
 
@@ -131,10 +133,10 @@ struct Stepper::Impl {
         if (here().kind != Position::Kind::state) return {"the branch has ended: there is no next step (`back` goes back)"};
         const Search::ExploreTurn* t = current_turn();
         if (!t) return {turn_error};
-        if (t->failure) return {"this turn fails before any alternative (FAIL:" + std::string(to_string(t->failure->kind)) + ")"};
+        if (t->failure) return {fmt::format("this turn fails before any alternative (FAIL:{})", to_string(t->failure->kind))};
         if (index >= t->alternatives.size())
-            return {"there is no alternative " + std::to_string(index + 1) + " (there " +
-                    (t->alternatives.size() == 1 ? "is 1" : "are " + std::to_string(t->alternatives.size())) + ")"};
+            return {fmt::format("there is no alternative {} (there {} {})", index + 1,
+                                t->alternatives.size() == 1 ? "is" : "are", t->alternatives.size())};
         const Search::ExploreAlternative& alternative = t->alternatives[index];
         Position next;
         next.state = here().state;
@@ -164,7 +166,7 @@ struct Stepper::Impl {
     StepperStatus set(std::string_view instance_text, std::string_view value_text, bool in_belief) {
         // An invalid instance or value is named wherever the stepper stands, the end of a branch too.
         const auto instance = find_instance(instance_text);
-        if (!instance) return {"there is no attribute instance `" + without_spaces(instance_text) + "`"};
+        if (!instance) return {fmt::format("there is no attribute instance `{}`", without_spaces(instance_text))};
         std::string error;
         const auto value = parse_value(*instance, value_text, error);
         if (!value) return {error};
@@ -177,7 +179,7 @@ struct Stepper::Impl {
         // belief is exactly what was asked.
         std::optional<Failure> assessment_error;
         next.state = search->explore_replace(here().state, truth, belief, !in_belief, assessment_error);
-        if (assessment_error) return {"the human's observation of the change fails: " + assessment_error->message};
+        if (assessment_error) return {fmt::format("the human's observation of the change fails: {}", assessment_error->message)};
         next.truth = search->explore_truth(next.state);
         next.belief = search->explore_belief(next.state);
         next.step_number = here().step_number;
@@ -202,7 +204,7 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
     }
     const int index = impl_of(*domain).problem_index(problem);
     if (index < 0) {
-        error = "there is no problem `" + std::string(problem) + "`";
+        error = fmt::format("there is no problem `{}`", problem);
         return nullptr;
     }
     if (const std::string invalid = planner::invalid_options(options); !invalid.empty()) {
@@ -226,7 +228,7 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
         impl->push(std::move(start));
         return std::unique_ptr<Stepper>(new Stepper(std::move(impl)));
     } catch (const std::bad_alloc&) {
-        error = out_of_memory_message("starting problem `" + std::string(problem) + "`");
+        error = out_of_memory_message(fmt::format("starting problem `{}`", problem));
         return nullptr;
     }
 }
@@ -347,7 +349,7 @@ StepperStatus Stepper::run(std::vector<Step>& taken) {
         if (position.kind == Impl::Position::Kind::state) visited.insert(position.state);
     for (std::size_t count = 0; !at_end(); ++count) {
         if (count == max_run_alternatives)
-            return {"stopped after " + std::to_string(max_run_alternatives) + " turns (the branch goes on)"};
+            return {fmt::format("stopped after {} turns (the branch goes on)", max_run_alternatives)};
         const auto choice = impl_->default_alternative();
         if (!choice) {
             const Search::ExploreTurn* turn = impl_->current_turn();
@@ -459,7 +461,7 @@ StepperStatus Stepper::set(std::string_view instance, std::string_view value, bo
     try {
         return impl_->set(instance, value, in_belief);
     } catch (const std::bad_alloc&) {
-        return {out_of_memory_message("setting `" + std::string(instance) + "`")};
+        return {out_of_memory_message(fmt::format("setting `{}`", instance))};
     }
 }
 

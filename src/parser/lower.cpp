@@ -14,6 +14,8 @@
 
 #include "common/diagnostic_codes.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <charconv>
 #include <limits>
@@ -72,7 +74,9 @@ private:
         std::int64_t value = 0;
         const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
         if (ec != std::errc() || ptr != t.data() + t.size()) {
-            error(diag::code::integer_out_of_range, "integer `" + std::string(t) + "` is outside the 64-bit range (-9223372036854775808 to 9223372036854775807)", span(i));
+            error(diag::code::integer_out_of_range,
+                  fmt::format("integer `{}` is outside the 64-bit range (-9223372036854775808 to 9223372036854775807)", t),
+                  span(i));
             return 0;
         }
         return value;
@@ -206,8 +210,9 @@ private:
                 if (std::max(depth, rd) + 1 > max_expression_depth) {
                     if (chain_cut_) break;  // reported once per expression
                     chain_cut_ = true;
-                    error(diag::code::nesting_too_deep, "expression too long: its operator chain is deeper than " +
-                                       std::to_string(max_expression_depth) + " levels; split it up",
+                    error(diag::code::nesting_too_deep,
+                          fmt::format("expression too long: its operator chain is deeper than {} levels; split it up",
+                                      max_expression_depth),
                           span(c[k]));
                     break;
                 }

@@ -259,15 +259,12 @@ struct State {
         if (contexts.empty()) return {};
         const Context& inner = contexts.back();
         if (inner.entry->named != nullptr && inner.name.empty()) return {};  // the name is what is missing
-        std::string out = ", in ";
         auto describe = [](const Context& c) {
-            if (c.entry->named != nullptr && !c.name.empty())
-                return std::string(c.entry->named) + " `" + std::string(c.name) + "`";
+            if (c.entry->named != nullptr && !c.name.empty()) return fmt::format("{} `{}`", c.entry->named, c.name);
             return std::string(c.entry->unnamed);
         };
-        out += describe(inner);
-        if (contexts.size() >= 2) out += " of " + describe(contexts[contexts.size() - 2]);
-        return out;
+        if (contexts.size() >= 2) return fmt::format(", in {} of {}", describe(inner), describe(contexts[contexts.size() - 2]));
+        return fmt::format(", in {}", describe(inner));
     }
 };
 
@@ -286,12 +283,14 @@ struct record_node {
                 st.contexts.back().name = st.text.substr(begin, end - begin);
         }
         if constexpr (std::is_same_v<Rule, g::misused_assign_in_condition>) {
-            if (Diagnostic* d = st.report(diag::code::assign_in_condition, "expected `==` to compare, found `=`" + st.context_suffix(), begin, end))
+            if (Diagnostic* d = st.report(diag::code::assign_in_condition,
+                                          fmt::format("expected `==` to compare, found `=`{}", st.context_suffix()), begin, end))
                 d->notes.push_back({"write `==` to compare", std::nullopt, NoteKind::help, Replacement{{begin, end}, "=="}});
         }
         if constexpr (std::is_same_v<Rule, g::effect_operator> || std::is_same_v<Rule, g::init_operator>) {
             if (in.string_view() == "==")
-                if (Diagnostic* d = st.report(diag::code::compare_in_assignment, "use `=` to assign, `==` compares" + st.context_suffix(), begin, end))
+                if (Diagnostic* d = st.report(diag::code::compare_in_assignment,
+                                              fmt::format("use `=` to assign, `==` compares{}", st.context_suffix()), begin, end))
                     d->notes.push_back({"write `=` to assign", std::nullopt, NoteKind::help, Replacement{{begin, end}, "="}});
         }
         if constexpr (std::is_same_v<Rule, g::unterminated_block_comment>) {
@@ -350,8 +349,8 @@ struct control : pegtl::normal<Rule> {
             if (st.nesting >= max_nesting) {
                 const auto at = st.offset(in.current());
                 st.report(diag::code::nesting_too_deep,
-                          "nesting too deep: more than " + std::to_string(max_nesting) +
-                              " levels of parentheses, operators or effects",
+                          fmt::format("nesting too deep: more than {} levels of parentheses, operators or effects",
+                                      max_nesting),
                           at, at + 1);
                 throw pegtl::parse_error("nesting too deep", pegtl::position(at, 1, 1, std::string()));
             }
@@ -445,8 +444,8 @@ void check_utf8(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     if (bad == 0) return;
     Diagnostic d;
     d.code = std::string(diag::code::invalid_utf8.text());
-    d.message = "the file is not valid UTF-8: " + std::to_string(bad) + (bad == 1 ? " byte" : " bytes") +
-                " cannot be decoded, the first one here";
+    d.message = fmt::format("the file is not valid UTF-8: {} {} cannot be decoded, the first one here", bad,
+                            bad == 1 ? "byte" : "bytes");
     d.span = {first_bad, first_bad + 1};
     diagnostics.push_back(std::move(d));
 }
