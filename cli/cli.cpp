@@ -37,7 +37,6 @@ std::vector<Subcommand> subcommands() {
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
-bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }
 
 bool colour_on_stderr() {
     const char* no_colour = std::getenv("NO_COLOR");

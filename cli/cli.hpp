@@ -51,7 +51,6 @@ bool add_subcommand(Subcommand subcommand);
 std::vector<Subcommand> subcommands();
 
 bool stderr_is_terminal();
-bool stdout_is_terminal();
 // Colour on stderr: a terminal, and NO_COLOR unset or empty (https://no-color.org).
 bool colour_on_stderr();
 // The diagnostic style used when none is asked for: human on a terminal, gnu otherwise (so

@@ -31,7 +31,8 @@ std::vector<Token> lex(std::string_view text, bool* in_comment = nullptr) {
 // checked when this file compiles.
 struct Keyword {
     std::string_view word;
-    consteval Keyword(const char* text) : word(text) {  // NOLINT: implicit, for `{"pre", "done"}`
+    // implicit, so that a list of string literals `{"pre", "done"}` is a list of keywords
+    consteval Keyword(const char* text) : word(text) {
         if (!lexicon::is_keyword(word)) throw "completion offers a word that is not a keyword";
     }
 };
