@@ -8,6 +8,8 @@
 
 #include <hatp/hatp.hpp>
 
+#include "support/source_files.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -18,17 +20,12 @@
 
 namespace {
 
-std::string read(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using hatp_test::read_text;
 
 // rule name → message, from the lines `error_info< RULE > = { code::NAME, "MESSAGE" };`.
 std::map<std::string, std::string> error_table() {
     std::map<std::string, std::string> table;
-    std::istringstream lines(read(HATP_SOURCE_DIR "/grammar/hatp_errors.hpp"));
+    std::istringstream lines(read_text(HATP_SOURCE_DIR "/grammar/hatp_errors.hpp"));
     std::string line;
     const std::string opening = "error_info< ";
     while (std::getline(lines, line)) {
@@ -53,7 +50,7 @@ TEST_CASE("every entry of the grammar's error table is reached by a file in test
     std::vector<std::string> messages;
     for (const auto& entry : std::filesystem::directory_iterator(HATP_SOURCE_DIR "/tests/diagnostics")) {
         if (entry.path().extension() != ".hatp") continue;
-        for (const auto& d : hatp::load_string(read(entry.path())).diagnostics) messages.push_back(d.message);
+        for (const auto& d : hatp::load_string(read_text(entry.path())).diagnostics) messages.push_back(d.message);
     }
     std::vector<std::string> unreached;
     for (const auto& [rule, message] : table) {
@@ -62,7 +59,7 @@ TEST_CASE("every entry of the grammar's error table is reached by a file in test
         if (!reached) unreached.push_back(rule);
     }
     std::vector<std::string> listed;
-    std::istringstream list_file(read(HATP_SOURCE_DIR "/tests/diagnostics/unreached_error_entries.txt"));
+    std::istringstream list_file(read_text(HATP_SOURCE_DIR "/tests/diagnostics/unreached_error_entries.txt"));
     for (std::string line; std::getline(list_file, line);)
         if (!line.empty() && line[0] != '#') listed.push_back(line);
     std::sort(listed.begin(), listed.end());

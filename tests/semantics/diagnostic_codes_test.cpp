@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "common/diagnostic_codes.hpp"
+#include "support/source_files.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,45 +18,14 @@
 
 namespace {
 
-std::string read(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-bool is_code(std::string_view text) {
-    return text.size() == 5 && (text[0] == 'E' || text[0] == 'W') &&
-           std::all_of(text.begin() + 1, text.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
-struct Heading {
-    std::string code;
-    std::string title;
-};
-
-// The `### CODE — title` headings, in the order of the document.
-std::vector<Heading> documented() {
-    std::vector<Heading> out;
-    std::istringstream lines(read(HATP_SOURCE_DIR "/docs/diagnostics.md"));
-    std::string line;
-    const std::string dash = " \xE2\x80\x94 "; // an em dash between spaces
-    while (std::getline(lines, line)) {
-        if (line.rfind("### ", 0) != 0) continue;
-        const std::string code = line.substr(4, 5);
-        if (!is_code(code)) continue;
-        std::string title;
-        if (line.compare(9, dash.size(), dash) == 0) title = line.substr(9 + dash.size());
-        out.push_back({code, title});
-    }
-    return out;
-}
+using hatp_test::is_diagnostic_code;
+using hatp_test::read_text;
 
 // Codes written as string literals ("E0201") in a text.
 std::set<std::string> literal_codes(const std::string& text) {
     std::set<std::string> codes;
     for (std::size_t at = text.find('"'); at != std::string::npos; at = text.find('"', at + 1)) {
-        if (at + 6 < text.size() && text[at + 6] == '"' && is_code(std::string_view(text).substr(at + 1, 5)))
+        if (at + 6 < text.size() && text[at + 6] == '"' && is_diagnostic_code(std::string_view(text).substr(at + 1, 5)))
             codes.insert(text.substr(at + 1, 5));
     }
     return codes;
@@ -64,7 +34,7 @@ std::set<std::string> literal_codes(const std::string& text) {
 } // namespace
 
 TEST_CASE("the registry and docs/diagnostics.md list the same codes, titles and order", "[semantics][docs]") {
-    const auto docs = documented();
+    const auto docs = hatp_test::documented_codes();
     REQUIRE(docs.size() > 40);
     std::size_t k = 0;
     for (const auto& entry : hatp::diag::registry) {
@@ -84,7 +54,7 @@ TEST_CASE("registry entries are well formed and unique", "[semantics][docs]") {
     std::set<std::string_view> codes, names;
     for (const auto& entry : hatp::diag::registry) {
         INFO(entry.code);
-        CHECK(is_code(entry.code));
+        CHECK(is_diagnostic_code(entry.code));
         CHECK(codes.insert(entry.code).second);
         CHECK(names.insert(entry.name).second);
         // the stage follows from the code's group (docs/diagnostics.md's table)
@@ -107,7 +77,7 @@ TEST_CASE("every code the sources spell as a literal is registered", "[semantics
     for (const char* dir : {"/src", "/grammar", "/cli"}) {
         for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(HATP_SOURCE_DIR) + dir)) {
             if (!entry.is_regular_file() || entry.path().filename() == "diagnostic_codes.hpp") continue;
-            auto codes = literal_codes(read(entry.path()));
+            auto codes = literal_codes(read_text(entry.path()));
             in_sources.insert(codes.begin(), codes.end());
         }
     }
