@@ -14,27 +14,27 @@
 namespace hatp::lexicon {
 
 inline constexpr std::array<std::string_view, 46> reserved_words = {
-    "domain", "place", "type", "object", "enum", "agent", "controllable", "uncontrollable",
-    "attribute", "observable", "inferable", "hidden", "action", "task", "method", "trigger",
-    "by", "when", "pre", "done", "effect", "cost", "if", "else", "and", "or", "not", "true",
-    "false", "bool", "int", "self", "problem", "init", "belief", "agenda", "first", "sweep", "of",
-    "vary", "communicate", "about", "extern", "function", "exists", "forall"};
+    "domain",      "place",      "type",      "object",   "enum",   "agent", "controllable", "uncontrollable",
+    "attribute",   "observable", "inferable", "hidden",   "action", "task",  "method",       "trigger",
+    "by",          "when",       "pre",       "done",     "effect", "cost",  "if",           "else",
+    "and",         "or",         "not",       "true",     "false",  "bool",  "int",          "self",
+    "problem",     "init",       "belief",    "agenda",   "first",  "sweep", "of",           "vary",
+    "communicate", "about",      "extern",    "function", "exists", "forall"};
 
 // `at`/`position` after an observability word, `wait`/`idle`/`delay` after `cost`; the modelling
 // clauses of extensions X3–X5: `goal` opens a problem clause, `refutable` follows an observable
 // attribute's location, `weight` follows a method's name.
-inline constexpr std::array<std::string_view, 8> contextual_words = {
-    "at", "position", "wait", "idle", "delay", "goal", "refutable", "weight"};
+inline constexpr std::array<std::string_view, 8> contextual_words = {"at",    "position", "wait",      "idle",
+                                                                     "delay", "goal",     "refutable", "weight"};
 
 // Keywords that open a top-level declaration (`cost` only when followed by `wait`/`idle`/`delay`).
 inline constexpr std::array<std::string_view, 15> declaration_words = {
-    "domain", "place", "type", "object", "enum", "agent", "attribute", "action", "task",
-    "trigger", "communicate", "cost", "extern", "problem", "sweep"};
+    "domain", "place",   "type",        "object", "enum",   "agent",   "attribute", "action",
+    "task",   "trigger", "communicate", "cost",   "extern", "problem", "sweep"};
 
 // Keywords that open a statement inside a block.
 inline constexpr std::array<std::string_view, 13> statement_words = {
-    "pre", "done", "effect", "cost", "method", "init", "belief", "agenda", "first", "vary",
-    "about", "if", "goal"};
+    "pre", "done", "effect", "cost", "method", "init", "belief", "agenda", "first", "vary", "about", "if", "goal"};
 
 template <std::size_t N>
 constexpr bool contains(const std::array<std::string_view, N>& words, std::string_view word) {
@@ -43,8 +43,12 @@ constexpr bool contains(const std::array<std::string_view, N>& words, std::strin
     return false;
 }
 
-constexpr bool is_reserved(std::string_view word) { return contains(reserved_words, word); }
-constexpr bool is_keyword(std::string_view word) { return is_reserved(word) || contains(contextual_words, word); }
+constexpr bool is_reserved(std::string_view word) {
+    return contains(reserved_words, word);
+}
+constexpr bool is_keyword(std::string_view word) {
+    return is_reserved(word) || contains(contextual_words, word);
+}
 
 // Every declaration and statement word is a keyword of one kind or the other.
 static_assert([] {

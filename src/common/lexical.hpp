@@ -19,16 +19,22 @@
 
 namespace hatp::lexical {
 
-constexpr bool is_word_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-constexpr bool is_digit(char c) { return c >= '0' && c <= '9'; }
-constexpr bool is_word_char(char c) { return is_word_start(c) || is_digit(c); }
+constexpr bool is_word_start(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+constexpr bool is_digit(char c) {
+    return c >= '0' && c <= '9';
+}
+constexpr bool is_word_char(char c) {
+    return is_word_start(c) || is_digit(c);
+}
 constexpr bool is_blank(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
 
 // The two-character operators: the language's, and C's `&&`/`||` that the parser hints about.
-inline constexpr std::array<std::string_view, 9> two_character_operators = {"&&", "||", "==", "!=", "<=",
-                                                                            ">=", "+=", "-=", "->"};
+inline constexpr std::array<std::string_view, 9> two_character_operators = {
+    "&&", "||", "==", "!=", "<=", ">=", "+=", "-=", "->"};
 
 // The end of the comment starting at `p` (which holds `//` or `/*`); `unterminated` tells whether
 // it runs to `end` without its `*/` (or, for a line comment, without a line break).
@@ -106,12 +112,12 @@ enum class TokenKind : std::uint8_t { word, number, punctuation, comment, other 
 struct Token {
     TokenKind kind;
     std::string_view text;
-    std::uint32_t offset;  // from the start of the scanned text
+    std::uint32_t offset; // from the start of the scanned text
 };
 
 struct Tokens {
     std::vector<Token> tokens;
-    bool ends_in_comment = false;  // the text ends inside a comment (an editor's cursor there)
+    bool ends_in_comment = false; // the text ends inside a comment (an editor's cursor there)
 };
 
 // The tokens of `text`, comments included only when `keep_comments`.
@@ -133,8 +139,8 @@ inline Tokens tokenize(std::string_view text, bool keep_comments = false) {
             p = e;
         } else {
             const char* e = token_end(p, end);
-            const TokenKind kind = is_word_start(*p) ? TokenKind::word
-                                   : is_digit(*p)    ? TokenKind::number
+            const TokenKind kind = is_word_start(*p)                        ? TokenKind::word
+                                   : is_digit(*p)                           ? TokenKind::number
                                    : static_cast<unsigned char>(*p) >= 0x80 ? TokenKind::other
                                                                             : TokenKind::punctuation;
             add(kind, p, e);

@@ -8,7 +8,9 @@
 
 namespace hatp::utf8 {
 
-constexpr bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+constexpr bool is_continuation(char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
 
 // The length announced by the lead byte `lead`, or 0 when it cannot start a sequence.
 constexpr std::uint32_t announced_length(unsigned char lead) {
@@ -27,7 +29,9 @@ constexpr std::uint32_t sequence_length(unsigned char lead) {
 }
 
 // The UTF-16 code units of a sequence of `length` bytes (a 4-byte one is a surrogate pair).
-constexpr std::uint32_t utf16_units(std::uint32_t length) { return length == 4 ? 2 : 1; }
+constexpr std::uint32_t utf16_units(std::uint32_t length) {
+    return length == 4 ? 2 : 1;
+}
 
 // The length of the well-formed sequence at `text[i]`, or 0 when the bytes there are not UTF-8
 // (a bad lead byte, a missing continuation byte, an overlong form, a surrogate, past U+10FFFF).
@@ -37,10 +41,10 @@ constexpr std::size_t valid_sequence_length(std::string_view text, std::size_t i
     if (len == 0 || i + len > text.size()) return 0;
     for (std::size_t k = 1; k < len; ++k)
         if (!is_continuation(text[i + k])) return 0;
-    if (len == 2 && c < 0xC2) return 0;  // overlong
+    if (len == 2 && c < 0xC2) return 0; // overlong
     if (len == 3) {
         const auto c1 = static_cast<unsigned char>(text[i + 1]);
-        if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 >= 0xA0)) return 0;  // overlong, surrogates
+        if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 >= 0xA0)) return 0; // overlong, surrogates
     }
     if (len == 4) {
         const auto c1 = static_cast<unsigned char>(text[i + 1]);

@@ -40,7 +40,7 @@ inline constexpr std::array<BinaryOperator, 11> binary_operators = {{
 
 struct UnaryOperator {
     UnaryOp op;
-    std::string_view spelling;  // as printed: `not` is followed by a space, `-` is not
+    std::string_view spelling; // as printed: `not` is followed by a space, `-` is not
     std::string_view printed;
 };
 
@@ -50,21 +50,33 @@ inline constexpr std::array<UnaryOperator, 2> unary_operators = {{
 }};
 
 inline constexpr int unary_precedence = 6;
-inline constexpr int primary_precedence = 7;  // names, literals, calls, parenthesised expressions
+inline constexpr int primary_precedence = 7; // names, literals, calls, parenthesised expressions
 
-static_assert([] {
-    for (std::size_t i = 0; i < binary_operators.size(); ++i)
-        if (static_cast<std::size_t>(binary_operators[i].op) != i) return false;
-    for (std::size_t i = 0; i < unary_operators.size(); ++i)
-        if (static_cast<std::size_t>(unary_operators[i].op) != i) return false;
-    return true;
-}(), "the operator tables list the operators in the order of their enums");
+static_assert(
+    [] {
+        for (std::size_t i = 0; i < binary_operators.size(); ++i)
+            if (static_cast<std::size_t>(binary_operators[i].op) != i) return false;
+        for (std::size_t i = 0; i < unary_operators.size(); ++i)
+            if (static_cast<std::size_t>(unary_operators[i].op) != i) return false;
+        return true;
+    }(),
+    "the operator tables list the operators in the order of their enums");
 
-constexpr const BinaryOperator& operator_row(BinaryOp op) { return binary_operators[static_cast<std::size_t>(op)]; }
-constexpr const UnaryOperator& operator_row(UnaryOp op) { return unary_operators[static_cast<std::size_t>(op)]; }
-constexpr std::string_view spelling(BinaryOp op) { return operator_row(op).spelling; }
-constexpr std::string_view spelling(UnaryOp op) { return operator_row(op).spelling; }
-constexpr int precedence(BinaryOp op) { return operator_row(op).precedence; }
+constexpr const BinaryOperator& operator_row(BinaryOp op) {
+    return binary_operators[static_cast<std::size_t>(op)];
+}
+constexpr const UnaryOperator& operator_row(UnaryOp op) {
+    return unary_operators[static_cast<std::size_t>(op)];
+}
+constexpr std::string_view spelling(BinaryOp op) {
+    return operator_row(op).spelling;
+}
+constexpr std::string_view spelling(UnaryOp op) {
+    return operator_row(op).spelling;
+}
+constexpr int precedence(BinaryOp op) {
+    return operator_row(op).precedence;
+}
 
 // The binary operator spelt `text`, if any.
 constexpr std::optional<BinaryOp> binary_operator_spelt(std::string_view text) {

@@ -16,14 +16,18 @@ namespace hatp::ir {
 
 // Indexed like syntax::binary_operators and syntax::unary_operators.
 inline constexpr std::array<Expr::Op, 11> binary_ir_ops = {
-    Expr::Op::logical_or, Expr::Op::logical_and, Expr::Op::eq, Expr::Op::ne, Expr::Op::lt, Expr::Op::le,
+    Expr::Op::logical_or, Expr::Op::logical_and, Expr::Op::eq,  Expr::Op::ne,  Expr::Op::lt, Expr::Op::le,
     Expr::Op::gt,         Expr::Op::ge,          Expr::Op::add, Expr::Op::sub, Expr::Op::mul};
 inline constexpr std::array<Expr::Op, 2> unary_ir_ops = {Expr::Op::logical_not, Expr::Op::negate};
 static_assert(binary_ir_ops.size() == syntax::binary_operators.size() &&
               unary_ir_ops.size() == syntax::unary_operators.size());
 
-constexpr Expr::Op ir_op(syntax::BinaryOp op) { return binary_ir_ops[static_cast<std::size_t>(op)]; }
-constexpr Expr::Op ir_op(syntax::UnaryOp op) { return unary_ir_ops[static_cast<std::size_t>(op)]; }
+constexpr Expr::Op ir_op(syntax::BinaryOp op) {
+    return binary_ir_ops[static_cast<std::size_t>(op)];
+}
+constexpr Expr::Op ir_op(syntax::UnaryOp op) {
+    return unary_ir_ops[static_cast<std::size_t>(op)];
+}
 
 // The source spelling of an IR operator; none for the nodes that are not operators.
 constexpr std::optional<std::string_view> spelling(Expr::Op op) {

@@ -32,7 +32,8 @@ std::set<std::string> words_in(const std::string& text) {
 }
 
 const std::set<std::string>& reserved() {
-    static const std::set<std::string> words(hatp::lexicon::reserved_words.begin(), hatp::lexicon::reserved_words.end());
+    static const std::set<std::string> words(hatp::lexicon::reserved_words.begin(),
+                                             hatp::lexicon::reserved_words.end());
     return words;
 }
 

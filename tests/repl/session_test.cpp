@@ -43,11 +43,16 @@ Started start(const std::vector<std::string>& args) {
     for (std::size_t i = 2; i < args.size(); ++i) {
         const std::string& option = args[i];
         const std::string value = i + 1 < args.size() ? args[i + 1] : std::string();
-        if (option == "--problem") problem = value, ++i;
-        else if (option == "--semantics") rules_2023 = value == "2023", ++i;
-        else if (option == "--delay") options.delay = true;
-        else if (option == "--max-nodes") options.max_nodes = std::stoull(value), ++i;
-        else FAIL("an option this test does not know: " << option);
+        if (option == "--problem")
+            problem = value, ++i;
+        else if (option == "--semantics")
+            rules_2023 = value == "2023", ++i;
+        else if (option == "--delay")
+            options.delay = true;
+        else if (option == "--max-nodes")
+            options.max_nodes = std::stoull(value), ++i;
+        else
+            FAIL("an option this test does not know: " << option);
     }
     if (rules_2023) options.semantics = hatp::Semantics::v2023;
     hatp::LoadResult loaded = hatp::load_file(args[1]);
@@ -115,6 +120,6 @@ TEST_CASE("the session completes commands, problem names and instances") {
     CHECK_FALSE(has(problems, "base"));
     const auto set = session.completions("set ", "");
     CHECK(has(set, "belief"));
-    CHECK(set.size() > 1);  // the instances after `belief`
+    CHECK(set.size() > 1); // the instances after `belief`
     CHECK(session.completions("frobnicate ", "").empty());
 }
