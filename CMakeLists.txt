@@ -74,7 +74,8 @@ if(HATP_SANITIZE)
 endif()
 
 # One object library per pipeline stage, so a stage and its tests build without the others.
-# Only the parser sees grammar/ and PEGTL (below): the other stages work on the AST and the IR.
+# Only the parser sees grammar/ and PEGTL (below the loop): the other stages work on the AST and
+# the IR.
 function(hatp_stage name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   if(NOT sources)
@@ -87,7 +88,7 @@ function(hatp_stage name)
   target_compile_options(hatp_${name} PRIVATE ${HATP_WARNINGS})
   target_compile_definitions(hatp_${name} PRIVATE HATP_VERSION="${PROJECT_VERSION}")
   set_target_properties(hatp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(hatp_${name} PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+  target_link_libraries(hatp_${name} PRIVATE fmt::fmt)
 endfunction()
 add_library(hatp)
 add_library(hatp::hatp ALIAS hatp)
@@ -97,8 +98,13 @@ foreach(stage common parser semantics planner api)
     target_sources(hatp PRIVATE $<TARGET_OBJECTS:hatp_${stage}>)
   endif()
 endforeach()
+# What each stage uses beyond fmt: the parser alone reads grammar/ with PEGTL; JSON is written by
+# the diagnostics renderer, the planner's JSON output and the sweeps; only the sweeps run threads.
 target_include_directories(hatp_parser PRIVATE ${PROJECT_SOURCE_DIR}/grammar)
 target_link_libraries(hatp_parser PRIVATE taocpp::pegtl)
+target_link_libraries(hatp_common PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hatp_planner PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hatp_api PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(hatp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hatp PRIVATE fmt::fmt Threads::Threads)
