@@ -6,6 +6,9 @@
 #include "hatp_errors.hpp"
 #include "hatp_grammar.hpp"
 
+#include "common/lexical.hpp"
+#include "parser/operators.hpp"
+
 #include <tao/pegtl/contrib/analyze.hpp>
 
 #include <string>
@@ -77,6 +80,23 @@ TEST_CASE("the reserved-word table agrees with the keyword rules", "[grammar]") 
         CHECK(match<g::reserved_word>(word) == no);
         CHECK(match<keyword_rules>(word) == no);
     }
+}
+
+TEST_CASE("the operator table agrees with the grammar's operator rules and the scanner", "[grammar]") {
+    using binary_rules = pegtl::sor<g::or_operator, g::and_operator, g::comparison_operator, g::additive_operator,
+                                    g::multiplicative_operator>;
+    for (const auto& row : hatp::syntax::binary_operators) {
+        INFO(row.spelling);
+        CHECK(match<binary_rules>(std::string(row.spelling)) == ok);
+        // the scanner keeps an operator whole, so an error names all of it
+        const char* p = row.spelling.data();
+        CHECK(hatp::lexical::token_end(p, p + row.spelling.size()) == p + row.spelling.size());
+    }
+    for (const auto& row : hatp::syntax::unary_operators) {
+        INFO(row.spelling);
+        CHECK(match<g::unary_operator>(std::string(row.spelling)) == ok);
+    }
+    CHECK(match<binary_rules>("=") == no);  // the error production is not an operator of the table
 }
 
 TEST_CASE("names: keywords are reserved, but only whole words", "[grammar]") {
