@@ -3,10 +3,10 @@
 
 #include "lsp_completion.hpp"
 
+#include "common/lexical.hpp"
 #include "common/utf8.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <string_view>
 #include <utility>
 
@@ -295,8 +295,6 @@ const char* clause_markdown(std::string_view word) {
     return nullptr;
 }
 
-bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
-
 } // namespace
 
 Json Document::hover(std::uint32_t offset) const {
@@ -305,8 +303,8 @@ Json Document::hover(std::uint32_t offset) const {
         // A modelling clause's word (not a declared name: it can be one elsewhere).
         std::uint32_t begin = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
         std::uint32_t end = begin;
-        while (begin > 0 && word_char(text_[begin - 1])) --begin;
-        while (end < text_.size() && word_char(text_[end])) ++end;
+        while (begin > 0 && lexical::is_word_char(text_[begin - 1])) --begin;
+        while (end < text_.size() && lexical::is_word_char(text_[end])) ++end;
         const char* markdown = clause_markdown(std::string_view(text_).substr(begin, end - begin));
         if (!markdown) return nullptr;
         return Json{{"contents", {{"kind", "markdown"}, {"value", markdown}}}, {"range", range_of(Span{begin, end})}};
