@@ -43,6 +43,10 @@ string(REPLACE ";" "|" test_programs "${test_programs}")
 add_test(NAME "tests: every test name survives ctest"
   COMMAND ${CMAKE_COMMAND} -DPROGRAMS=${test_programs} -P ${PROJECT_SOURCE_DIR}/cmake/check_test_names.cmake)
 
+# Only the parser sees the grammar and PEGTL, and no source includes a .cpp file.
+add_test(NAME "build: only the parser includes the grammar and PEGTL, no source includes a .cpp"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_boundaries.cmake)
+
 # The installed package: `cmake --install` and a separate project using find_package(hatp).
 add_test(NAME "install: find_package(hatp) consumer"
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
