@@ -36,6 +36,10 @@ inline constexpr std::array<std::string_view, 15> declaration_words = {
 inline constexpr std::array<std::string_view, 13> statement_words = {
     "pre", "done", "effect", "cost", "method", "init", "belief", "agenda", "first", "vary", "about", "if", "goal"};
 
+// The built-in types, in the order of their ids in the IR (ir::type_bool, type_int, type_place,
+// type_agent); all four are reserved words.
+inline constexpr std::array<std::string_view, 4> builtin_types = {"bool", "int", "place", "agent"};
+
 template <std::size_t N>
 constexpr bool contains(const std::array<std::string_view, N>& words, std::string_view word) {
     for (std::string_view w : words)
@@ -50,12 +54,15 @@ constexpr bool is_keyword(std::string_view word) {
     return is_reserved(word) || contains(contextual_words, word);
 }
 
-// Every declaration and statement word is a keyword of one kind or the other.
+// Every declaration and statement word is a keyword of one kind or the other, and the built-in
+// types are reserved.
 static_assert([] {
     for (std::string_view w : declaration_words)
         if (!is_keyword(w)) return false;
     for (std::string_view w : statement_words)
         if (!is_keyword(w)) return false;
+    for (std::string_view w : builtin_types)
+        if (!is_reserved(w)) return false;
     return true;
 }());
 

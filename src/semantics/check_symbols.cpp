@@ -3,6 +3,8 @@
 // names.
 #include "semantics/checker.hpp"
 
+#include "common/keywords.hpp"
+
 #include "parser/expr_text.hpp"
 
 #include "semantics/limits.hpp"
@@ -38,7 +40,7 @@ std::optional<ir::BaseTypeId> Checker::resolve_base_type(const syntax::Name& nam
         reference(name.span, type_symbol_[static_cast<std::size_t>(it->second)]);
         return it->second;
     }
-    std::vector<std::string> candidates = {"bool", "int", "place", "agent"};
+    std::vector<std::string> candidates(lexicon::builtin_types.begin(), lexicon::builtin_types.end());
     for (auto& [n, _] : types_) candidates.push_back(n);
     auto& d = error(code::unknown_type, "unknown type `" + name.text + "`", name.span);
     suggest(d, name.text, candidates);
@@ -121,7 +123,8 @@ std::vector<int> Checker::resolve_agents(const std::vector<syntax::Name>& names)
 }
 
 void Checker::collect() {
-    ir_->base_types = {{"bool", {}}, {"int", {}}, {"place", {}}, {"agent", {}}};
+    ir_->base_types.clear();
+    for (std::string_view builtin : lexicon::builtin_types) ir_->base_types.push_back({std::string(builtin), {}});
     type_symbol_ = {-1, -1, -1, -1};
     bool seen_domain = false;
     bool first_decl = true;

@@ -3,12 +3,18 @@
 
 #include "semantics/operators.hpp"
 
+#include "common/keywords.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <sstream>
 
 namespace hatp::ir {
+
+static_assert(lexicon::builtin_types[type_bool] == "bool" && lexicon::builtin_types[type_int] == "int" &&
+                  lexicon::builtin_types[type_place] == "place" && lexicon::builtin_types[type_agent] == "agent",
+              "the IR's built-in type ids index the table of built-in types");
 
 bool Type::contains(BaseTypeId b) const { return std::binary_search(bases.begin(), bases.end(), b); }
 
