@@ -11,9 +11,10 @@
 //  - Recovery happens only at declaration and statement boundaries: `recover< R, Sync >` tries
 //    `must< R >` inside `try_catch` and, on a syntax error, skips ahead with a sync rule that
 //    always consumes at least one character (see `declaration_sync` and `statement_sync`).
-//  - Two error productions accept the most common slip and let the parse continue:
-//    `misused_assign_in_condition` (a single `=` where `==` was meant) and
-//    `misused_compare_in_assignment` (`==` where `=` was meant). The parser reports them.
+//  - Error productions accept the most common slips and let the parse continue:
+//    `misused_assign_in_condition` (a single `=` where `==` was meant),
+//    `misused_compare_in_assignment` (`==` where `=` was meant) and `refutable_after_inferable`
+//    / `refutable_after_hidden`. The parser reports them.
 //  - Recursion (parentheses, `not`/`-`, nested `if`/`forall` effects) goes through the
 //    `nesting_guarded` rules, whose depth the parser's control class bounds, so hostile input
 //    cannot make PEGTL recurse deeply.
@@ -37,7 +38,9 @@ namespace pegtl = tao::pegtl;
 // The words of the language live in one table (src/common/keywords.hpp); the keyword rules
 // below are generated from it, and the sync rules read them through the shared lexical scanner
 // (src/common/lexical.hpp).
+using lexicon::declaration_words;
 using lexicon::reserved_words;
+using lexicon::statement_words;
 
 // ---------------------------------------------------------------------------------------------
 // The recovery scanner over raw text, used only by the sync rules (which must skip whole tokens,
@@ -85,6 +88,13 @@ inline const char* sync(const char* begin, const char* p, const char* end, sync_
     while (true) {
         p = skip_separators(p, end);
         if (p >= end) return end;
+        if (*p == '#') {
+            // a comment as other languages write it (reported with a hint): skip its whole line,
+            // so a keyword in it does not look like the next declaration
+            while (p < end && *p != '\n') ++p;
+            consumed = true;
+            continue;
+        }
         if (consumed && is_word_start(*p)) {
             const bool line_start = first_on_line(begin, p);
             if (line_start && declaration_at(p, end)) return p;
@@ -119,6 +129,9 @@ inline const char* sync(const char* begin, const char* p, const char* end, sync_
                     const char* q = skip_separators(p, end);
                     return q < end && *q == ';' ? q + 1 : p;
                 }
+                // `if C { … } else …` is one statement: skip its `else` branch too
+                const char* q = skip_separators(p, end);
+                if (lexical::word_at(q, end) == "else") continue;
                 return p;
             }
         }
@@ -457,8 +470,12 @@ struct position_word : kw_position {};
 struct observable_target : pegtl::sor< position_word, location_clause > {};
 struct refutable_word : kw_refutable {};
 struct observable_clause : pegtl::if_must< kw_observable, p< observable_target >, pegtl::opt< p< refutable_word > > > {};
-struct inferable_clause : pegtl::seq< kw_inferable, pegtl::opt< p< location_clause > > > {};
-struct hidden_clause : kw_hidden {};
+// Error productions: `refutable` after `inferable` or `hidden` (it belongs to observable
+// attributes only); reported, then ignored.
+struct refutable_after_inferable : kw_refutable {};
+struct refutable_after_hidden : kw_refutable {};
+struct inferable_clause : pegtl::seq< kw_inferable, pegtl::opt< p< location_clause > >, pegtl::opt< p< refutable_after_inferable > > > {};
+struct hidden_clause : pegtl::seq< kw_hidden, pegtl::opt< p< refutable_after_hidden > > > {};
 struct observability : pegtl::sor< observable_clause, inferable_clause, hidden_clause > {};
 struct default_value : expr {};
 struct default_clause : pegtl::if_must< assign_sign, p< default_value > > {};

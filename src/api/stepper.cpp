@@ -204,7 +204,7 @@ std::unique_ptr<Stepper> Stepper::create(std::shared_ptr<const Domain> domain, s
     }
     const int index = impl_of(*domain).problem_index(problem);
     if (index < 0) {
-        error = fmt::format("there is no problem `{}`", problem);
+        error = fmt::format("there is no problem `{}`{}", problem, impl_of(*domain).problem_suggestion(problem));
         return nullptr;
     }
     if (const std::string invalid = planner::invalid_options(options); !invalid.empty()) {

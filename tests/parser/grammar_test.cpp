@@ -82,6 +82,24 @@ TEST_CASE("the reserved-word table agrees with the keyword rules", "[grammar]") 
     }
 }
 
+// The keywords the error table suggests for a misspelt word (hatp_errors.hpp) are words of the table.
+template <typename... Rules>
+void check_keyword_suggestions() {
+    for (const auto& words : {std::vector<std::string_view>(g::keyword_info<Rules>.begin(), g::keyword_info<Rules>.end())...})
+        for (std::string_view word : words) {
+            INFO(word);
+            CHECK(hatp::lexicon::is_keyword(word));
+        }
+}
+
+TEST_CASE("the error table's keyword suggestions are words of the language's table", "[grammar]") {
+    check_keyword_suggestions<g::declaration, g::action_clause, g::task_item, g::problem_clause, g::communicate_clause,
+                              g::vary, g::agent_kind, g::observability, g::observable_target, g::cost_kind,
+                              g::extern_function, g::sweep_of, g::action_by, g::task_by, g::trigger_by,
+                              g::trigger_when>();
+    CHECK(g::keyword_info<g::declaration>.size() == hatp::lexicon::declaration_words.size());
+}
+
 TEST_CASE("the operator table agrees with the grammar's operator rules and the scanner", "[grammar]") {
     using binary_rules = pegtl::sor<g::or_operator, g::and_operator, g::comparison_operator, g::additive_operator,
                                     g::multiplicative_operator>;
