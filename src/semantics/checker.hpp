@@ -9,17 +9,24 @@
 //                           emitting their IR
 //   check_folding.cpp       constant folding and constant evaluation (problem values, the
 //                           partial evaluation the lints use)
-//   check_declarations.cpp  attributes, actions, tasks and triggers: checked and lowered to IR
+//   check_declarations.cpp  extern functions, attributes, actions, tasks and triggers: each
+//                           checked once and lowered to IR; a declaration both agents share is
+//                           lowered for the second by copying what checking it emitted
 //   check_problems.cpp      communication, costs, problems and sweeps
-//   check_lints.cpp         warnings, read from the IR and the symbol tables
+//   check_lints.cpp         warnings, read from the IR and the symbol tables only (W0005, a
+//                           `communicate human -> robot` the IR does not keep, is reported
+//                           where that declaration is checked)
 //   check.cpp               the order of the stages
 // Errors never stop a stage: an expression that fails to type gets the empty "error type", which
 // is compatible with everything, so one mistake yields one diagnostic.
 #pragma once
 
 #include "common/diagnostic_codes.hpp"
+#include "common/plural.hpp"
 #include "semantics/check.hpp"
 #include "semantics/suggest.hpp"
+
+#include <fmt/format.h>
 
 #include <cstdint>
 #include <map>
@@ -52,15 +59,12 @@ struct AttributeInfo {
 
 struct ActionInfo {
     const syntax::ActionDecl* decl = nullptr;
-    const syntax::Decl* outer = nullptr;
     std::int32_t index[2] = {-1, -1};  // ir::Action per agent role
     std::int32_t symbol = -1;
-    bool used = false;
 };
 
 struct TaskInfo {
     const syntax::TaskDecl* decl = nullptr;
-    const syntax::Decl* outer = nullptr;
     std::int32_t symbol = -1;
 };
 
@@ -68,7 +72,37 @@ struct FunctionInfo {
     const syntax::ExternDecl* decl = nullptr;
     std::int32_t index = 0;
     std::int32_t symbol = -1;
-    bool used = false;
+};
+
+// A declaration shared by both agents (an action or a task `by robot, human`) is checked once;
+// what checking it emitted into the IR pools is a stretch of each pool, marked here, and its
+// lowering for the second agent copies that stretch (see Checker::copy_pools).
+struct PoolMark {
+    std::size_t exprs = 0;
+    std::size_t children = 0;
+    std::size_t effects = 0;
+    std::size_t domains = 0;
+};
+
+// How far a copy of a stretch of the pools lies from the original: what to add to an expression
+// or effect id of the original to get the copy's.
+struct PoolShift {
+    std::int32_t exprs = 0;
+    std::int32_t effects = 0;
+    ir::ExprId expr(ir::ExprId id) const { return id == ir::no_expr ? id : id + exprs; }
+    std::int32_t effect(std::int32_t id) const { return id + effects; }
+};
+
+// A subtask call checked once for all the agents of the declaration it is in: the IR of its
+// arguments, and per agent role the action or task it calls (none when that agent has none of
+// that name, or the call is wrong; both diagnosed).
+struct CheckedCall {
+    struct Target {
+        bool is_action = false;
+        std::int32_t index = 0;  // into ir::Domain::actions or ir::Domain::tasks
+    };
+    std::vector<ir::ExprId> args;
+    std::optional<Target> target[2];
 };
 
 // A variable visible in an expression: a parameter or a quantifier variable.
@@ -123,6 +157,7 @@ private:
     std::unordered_map<std::string, ActionInfo> actions_;
     std::map<std::pair<std::string, int>, TaskInfo> tasks_;
     std::unordered_map<std::string, std::int32_t> task_symbol_by_name_;
+    std::vector<TaskInfo> task_decls_;  // every task declaration in order, with its symbol
     std::unordered_map<std::string, FunctionInfo> functions_;
     std::unordered_map<std::string, std::int32_t> problems_;   // -> symbol
     std::vector<const syntax::ProblemDecl*> problem_decls_;
@@ -130,7 +165,6 @@ private:
     std::unordered_map<std::string, std::int32_t> triggers_;
     std::vector<bool> symbol_used_;
     std::map<std::pair<std::string, int>, std::int32_t> task_index_;  // (name, role) -> ir task
-    int agent_role_of_const_[2] = {-1, -1};
     std::vector<std::pair<std::string, int>> agents_;  // name, role (0 robot, 1 human, -1 extra)
     bool have_agents_ = false;
     std::set<std::string> owned_by_unknown_agent_;  // actions and tasks with an undeclared agent
@@ -155,7 +189,7 @@ private:
     // "did you mean": a help note whose replacement is the known name in place of the unknown
     // one (every caller's diagnostic points at the unknown name).
     void add_suggestion(Diagnostic& d, const std::string& name) {
-        d.notes.push_back({"did you mean `" + name + "`?", std::nullopt, NoteKind::help, Replacement{d.span, name}});
+        d.notes.push_back({fmt::format("did you mean `{}`?", name), std::nullopt, NoteKind::help, Replacement{d.span, name}});
     }
     // The candidate sets looked up for every unknown name of the bodies, built once (after the
     // declarations are collected, so they no longer change) and indexed (suggest.hpp).
@@ -204,7 +238,7 @@ private:
         symbol_used_[static_cast<std::size_t>(symbol)] = true;
     }
     void duplicate(const syntax::Name& name, const char* what, std::int32_t first_symbol) {
-        auto& d = error(code::duplicate_declaration, std::string("duplicate ") + what + " `" + name.text + "`", name.span);
+        auto& d = error(code::duplicate_declaration, fmt::format("duplicate {} `{}`", what, name.text), name.span);
         if (first_symbol >= 0)
             d.notes.push_back({"first declared here", index_.symbols[static_cast<std::size_t>(first_symbol)].name_span});
     }
@@ -217,7 +251,11 @@ private:
     std::string a_type(const ir::Type& t) const {
         std::string text = type_text(t);
         bool vowel = !text.empty() && std::string_view("aeiou").find(text[0]) != std::string_view::npos;
-        return std::string(vowel ? "an `" : "a `") + text + "`";
+        return fmt::format("{} `{}`", vowel ? "an" : "a", text);
+    }
+    // The message for argument `k` (from 0) of `name` whose type does not fit its parameter's.
+    std::string argument_mismatch(std::size_t k, const std::string& name, const ir::Type& expected, const ir::Type& found) const {
+        return fmt::format("argument {} of `{}` must be `{}`, found `{}`", k + 1, name, type_text(expected), type_text(found));
     }
     static ir::Type single(ir::BaseTypeId b) { return ir::Type{{b}}; }
     static bool overlaps(const ir::Type& a, const ir::Type& b) {
@@ -262,31 +300,57 @@ private:
     std::optional<std::pair<ir::AttrId, std::vector<Typed>>> compile_lvalue(const syntax::LValue& lv, Scope& scope);
     std::int32_t compile_effect(const syntax::Effect& e, Scope& scope);
     std::vector<std::int32_t> compile_effects(const std::vector<syntax::Effect>& effects, Scope& scope);
+    // A call checked for every role of `roles` (the first role's diagnostics first), lowered
+    // for one role by `lower_call`; `compile_subtask` does both for a single role.
+    CheckedCall check_call(const syntax::SubtaskCall& call, const std::vector<int>& roles, Scope& scope, const char* where);
+    struct CallTarget {
+        CheckedCall::Target target;
+        const std::vector<ir::Param>* params = nullptr;
+        std::int32_t symbol = -1;
+    };
+    std::optional<CallTarget> call_target(const std::string& name, int role);
+    void report_missing_call_target(const syntax::SubtaskCall& call, int role, const char* where);
+    static std::optional<ir::Subtask> lower_call(const CheckedCall& call, int role, const PoolShift& shift);
     std::optional<ir::Subtask> compile_subtask(const syntax::SubtaskCall& call, int role, Scope& scope, const char* where);
-    std::int32_t push_quantifier_domain(const syntax::Name& type_name, std::int32_t& symbol_out, ir::Type& type_out);
+    PoolMark pool_mark() const {
+        return {ir_->exprs.size(), ir_->expr_children.size(), ir_->effects.size(), ir_->domains.size()};
+    }
+    // Appends a copy of the pools' stretch [from, to) with every reference inside it moved along.
+    PoolShift copy_pools(const PoolMark& from, const PoolMark& to);
+    std::int32_t push_quantifier_domain(const syntax::Name& type_name, ir::Type& type_out);
     // Counts a quantifier over `domain` into the scope, reporting E0602/E0603 where the nesting
     // or the product of the domains first goes past its limit.
     void enter_quantifier(Scope& scope, std::int32_t domain, Span span);
 
     // ---- pass 2 and 3 --------------------------------------------------------------------
+    void lower_functions();
     void lower_attributes();
     void lower_actions();
+    void lower_action_declaration(ActionInfo& info, const std::vector<int>& roles, std::int64_t cost);
     void lower_tasks();
+    void lower_task_declaration(const syntax::TaskDecl& task, const std::vector<int>& roles, Scope scope);
     void lower_triggers();
     void lower_problems();
     void lower_sweeps();
     std::optional<ir::InstanceId> constant_instance(const syntax::LValue& lv);
     std::optional<std::pair<ir::Value, ir::Type>> constant_value(const syntax::Expr& e);
     void warnings();
+    ir::Type location_type(const ir::Attribute& attribute) const;
+    void warn_unobservable_locations();
     void warn_recursion();
     std::optional<ir::Value> partial_eval(ir::ExprId id, const std::vector<ir::Value>& slots, ir::ConstId self) const;
     void warn_triggers();
     void warn_narration();
     // The modelling extensions (X3, X5, X6), in check_modelling.cpp.
     ir::ExprId lower_cost_expression(const syntax::Expr& cost, Scope& scope);
-    std::int64_t method_weight(const syntax::MethodDecl& method, bool report_errors);
+    std::int64_t method_weight(const syntax::MethodDecl& method);
     void lower_goal(const syntax::ProblemDecl& decl, ir::Problem& problem);
 
+    std::string agent_name(int role) const {
+        for (const auto& [name, r] : agents_)
+            if (r == role) return name;
+        return {};
+    }
     std::vector<std::string> names_of_constants() const {
         std::vector<std::string> v;
         for (auto& [n, _] : constants_) v.push_back(n);
