@@ -3,8 +3,10 @@
 
 #include "lsp_completion.hpp"
 
+#include "common/lexical.hpp"
+#include "common/utf8.hpp"
+
 #include <algorithm>
-#include <cctype>
 #include <string_view>
 #include <utility>
 
@@ -130,10 +132,9 @@ std::uint32_t Document::offset_of(std::uint64_t line, std::uint64_t character) c
     std::size_t i = line_starts_[line];
     // Walk the line in UTF-16 code units, stopping at its end whatever the client asked.
     for (std::uint64_t units = 0; i < text_.size() && text_[i] != '\n' && units < character;) {
-        const auto c = static_cast<unsigned char>(text_[i]);
-        const std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
-        units += length == 4 ? 2 : 1;
-        i = std::min(i + length, text_.size());
+        const std::uint32_t length = utf8::sequence_length(static_cast<unsigned char>(text_[i]));
+        units += utf8::utf16_units(length);
+        i = std::min<std::size_t>(i + length, text_.size());
     }
     return static_cast<std::uint32_t>(i);
 }
@@ -294,8 +295,6 @@ const char* clause_markdown(std::string_view word) {
     return nullptr;
 }
 
-bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
-
 } // namespace
 
 Json Document::hover(std::uint32_t offset) const {
@@ -304,8 +303,8 @@ Json Document::hover(std::uint32_t offset) const {
         // A modelling clause's word (not a declared name: it can be one elsewhere).
         std::uint32_t begin = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
         std::uint32_t end = begin;
-        while (begin > 0 && word_char(text_[begin - 1])) --begin;
-        while (end < text_.size() && word_char(text_[end])) ++end;
+        while (begin > 0 && lexical::is_word_char(text_[begin - 1])) --begin;
+        while (end < text_.size() && lexical::is_word_char(text_[end])) ++end;
         const char* markdown = clause_markdown(std::string_view(text_).substr(begin, end - begin));
         if (!markdown) return nullptr;
         return Json{{"contents", {{"kind", "markdown"}, {"value", markdown}}}, {"range", range_of(Span{begin, end})}};

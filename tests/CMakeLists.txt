@@ -9,8 +9,8 @@ function(hatp_test_program name)
   endif()
   add_executable(test_${name} ${sources})
   target_compile_options(test_${name} PRIVATE ${HATP_WARNINGS})
-  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/grammar ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_${name} PRIVATE hatp::hatp ${HATP_FMT} taocpp::pegtl nlohmann_json::nlohmann_json Catch2::Catch2WithMain Threads::Threads)
+  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${name} PRIVATE hatp::hatp ${HATP_FMT} nlohmann_json::nlohmann_json Catch2::Catch2WithMain Threads::Threads)
   target_compile_definitions(test_${name} PRIVATE
     HATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HATP_BINARY="$<TARGET_FILE:hatp_cli>")
   add_dependencies(test_${name} hatp_cli)
@@ -22,6 +22,12 @@ foreach(group parser semantics planner sweep cli repl lsp differential)
 endforeach()
 # The server's protocol logic is tested in-process as well as through the program.
 target_link_libraries(test_lsp PRIVATE hatp_lsp)
+# The REPL's session is tested in-process as well as through the program.
+target_link_libraries(test_repl PRIVATE hatp_repl)
+# The grammar's own tests (grammar_test.cpp, the error-table coverage) read grammar/ with PEGTL;
+# every other test goes through the parser's API.
+target_include_directories(test_parser PRIVATE ${PROJECT_SOURCE_DIR}/grammar)
+target_link_libraries(test_parser PRIVATE taocpp::pegtl)
 
 # The JSON outputs of `plan` and `sweep` on the examples validate against docs/schema/.
 if(NOT Python_EXECUTABLE)
@@ -36,6 +42,10 @@ get_property(test_programs GLOBAL PROPERTY hatp_test_programs)
 string(REPLACE ";" "|" test_programs "${test_programs}")
 add_test(NAME "tests: every test name survives ctest"
   COMMAND ${CMAKE_COMMAND} -DPROGRAMS=${test_programs} -P ${PROJECT_SOURCE_DIR}/cmake/check_test_names.cmake)
+
+# Only the parser sees the grammar and PEGTL, and no source includes a .cpp file.
+add_test(NAME "build: only the parser includes the grammar and PEGTL, no source includes a .cpp"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_boundaries.cmake)
 
 # The installed package: `cmake --install` and a separate project using find_package(hatp).
 add_test(NAME "install: find_package(hatp) consumer"

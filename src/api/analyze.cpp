@@ -1,5 +1,8 @@
 // `hatp::analyze`: the checker's diagnostics and symbol index for editors, without building a Domain.
 #include "api/pipeline.hpp"
+#include "common/keywords.hpp"
+
+#include <fmt/format.h>
 
 namespace hatp {
 
@@ -14,7 +17,7 @@ Analysis analyze(std::string_view text) {
         info.decl_span = s.decl_span;
         info.detail = s.detail;
         if (s.location_span.end > s.location_span.begin && s.location_span.end <= text.size())
-            info.detail += " at " + std::string(text.substr(s.location_span.begin, s.location_span.end - s.location_span.begin));
+            info.detail += fmt::format(" at {}", text.substr(s.location_span.begin, s.location_span.end - s.location_span.begin));
         info.doc = s.doc;
         analysis.symbols.push_back(std::move(info));
     }
@@ -24,12 +27,12 @@ Analysis analyze(std::string_view text) {
 }
 
 const std::vector<std::string>& keywords() {
-    static const std::vector<std::string> words = {
-        "domain", "place", "type", "object", "enum", "agent", "controllable", "uncontrollable", "attribute",
-        "observable", "inferable", "hidden", "action", "task", "method", "trigger", "by", "when", "pre", "done",
-        "effect", "cost", "if", "else", "and", "or", "not", "true", "false", "bool", "int", "self", "problem",
-        "init", "belief", "agenda", "first", "sweep", "of", "vary", "communicate", "about", "extern", "function",
-        "exists", "forall", "at", "position", "wait", "idle", "delay", "goal", "refutable", "weight"};
+    // The reserved words, then the contextual ones (src/common/keywords.hpp).
+    static const std::vector<std::string> words = [] {
+        std::vector<std::string> all(lexicon::reserved_words.begin(), lexicon::reserved_words.end());
+        all.insert(all.end(), lexicon::contextual_words.begin(), lexicon::contextual_words.end());
+        return all;
+    }();
     return words;
 }
 

@@ -8,10 +8,13 @@
 #include "cst.hpp"
 
 #include "expr_text.hpp"
+#include "operators.hpp"
 
 #include <parser/ast.hpp>
 
 #include "common/diagnostic_codes.hpp"
+
+#include <fmt/format.h>
 
 #include <cctype>
 #include <charconv>
@@ -71,7 +74,9 @@ private:
         std::int64_t value = 0;
         const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
         if (ec != std::errc() || ptr != t.data() + t.size()) {
-            error(diag::code::integer_out_of_range, "integer `" + std::string(t) + "` is outside the 64-bit range (-9223372036854775808 to 9223372036854775807)", span(i));
+            error(diag::code::integer_out_of_range,
+                  fmt::format("integer `{}` is outside the 64-bit range (-9223372036854775808 to 9223372036854775807)", t),
+                  span(i));
             return 0;
         }
         return value;
@@ -101,17 +106,8 @@ private:
     // --- expressions --------------------------------------------------------------------------
 
     static BinaryOp binary_op(std::string_view op) {
-        if (op == "or") return BinaryOp::logical_or;
-        if (op == "and") return BinaryOp::logical_and;
-        if (op == "==" || op == "=") return BinaryOp::eq;  // `=`: the error production, reported
-        if (op == "!=") return BinaryOp::ne;
-        if (op == "<") return BinaryOp::lt;
-        if (op == "<=") return BinaryOp::le;
-        if (op == ">") return BinaryOp::gt;
-        if (op == ">=") return BinaryOp::ge;
-        if (op == "+") return BinaryOp::add;
-        if (op == "-") return BinaryOp::sub;
-        return BinaryOp::mul;
+        if (op == "=") return BinaryOp::eq;  // the error production, reported
+        return binary_operator_spelt(op).value_or(BinaryOp::mul);  // the grammar admits no other
     }
 
     std::vector<Expr> arguments(std::uint32_t argument_list, int& depth) {
@@ -173,7 +169,7 @@ private:
         case NodeKind::negated: {
             auto c = children(i);
             e.kind = Expr::Kind::unary;
-            e.unary_op = text(c[0]) == "-" ? UnaryOp::negate : UnaryOp::logical_not;
+            e.unary_op = unary_operator_spelt(text(c[0])).value_or(UnaryOp::logical_not);
             int d = 0;
             e.args.push_back(expr(c[1], d));
             depth = d + 1;
@@ -214,8 +210,9 @@ private:
                 if (std::max(depth, rd) + 1 > max_expression_depth) {
                     if (chain_cut_) break;  // reported once per expression
                     chain_cut_ = true;
-                    error(diag::code::nesting_too_deep, "expression too long: its operator chain is deeper than " +
-                                       std::to_string(max_expression_depth) + " levels; split it up",
+                    error(diag::code::nesting_too_deep,
+                          fmt::format("expression too long: its operator chain is deeper than {} levels; split it up",
+                                      max_expression_depth),
                           span(c[k]));
                     break;
                 }

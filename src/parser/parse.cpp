@@ -13,6 +13,11 @@
 #include "hatp_errors.hpp"
 #include "hatp_grammar.hpp"
 
+#include "common/keywords.hpp"
+#include "common/lexical.hpp"
+#include "common/plural.hpp"
+#include "common/utf8.hpp"
+
 #include <parser/ast.hpp>
 
 #include <fmt/format.h>
@@ -223,8 +228,8 @@ struct State {
         Scanned s{from, {}, {}};
         const char* p = text.data() + from;
         const char* stop = text.data() + to;
-        while ((p = g::scan::skip_separators(p, stop)) < stop) {
-            const char* e = g::scan::token_end(p, stop);
+        while ((p = lexical::skip_separators(p, stop)) < stop) {
+            const char* e = lexical::token_end(p, stop);
             const std::uint32_t here = offset(p);
             if (*p == '{') s.open_braces.push_back(here);
             if (*p == '(') s.open_parens.push_back(here);
@@ -245,13 +250,13 @@ struct State {
         s.declaration = declaration;
         const char* p = text.data() + begin;
         const char* stop = text.data() + end;
-        while ((p = g::scan::skip_separators(p, stop)) < stop) {
+        while ((p = lexical::skip_separators(p, stop)) < stop) {
             if (*p == '#') {
                 while (p < stop && *p != '\n') ++p;
                 continue;
             }
-            const char* e = g::scan::token_end(p, stop);
-            if (g::scan::is_word_start(*p)) s.words.emplace_back(p, static_cast<std::size_t>(e - p));
+            const char* e = lexical::token_end(p, stop);
+            if (lexical::is_word_start(*p)) s.words.emplace_back(p, static_cast<std::size_t>(e - p));
             p = e;
         }
         skipped.push_back(std::move(s));
@@ -262,15 +267,12 @@ struct State {
         if (contexts.empty()) return {};
         const Context& inner = contexts.back();
         if (inner.entry->named != nullptr && inner.name.empty()) return {};  // the name is what is missing
-        std::string out = ", in ";
         auto describe = [](const Context& c) {
-            if (c.entry->named != nullptr && !c.name.empty())
-                return std::string(c.entry->named) + " `" + std::string(c.name) + "`";
+            if (c.entry->named != nullptr && !c.name.empty()) return fmt::format("{} `{}`", c.entry->named, c.name);
             return std::string(c.entry->unnamed);
         };
-        out += describe(inner);
-        if (contexts.size() >= 2) out += " of " + describe(contexts[contexts.size() - 2]);
-        return out;
+        if (contexts.size() >= 2) return fmt::format(", in {} of {}", describe(inner), describe(contexts[contexts.size() - 2]));
+        return fmt::format(", in {}", describe(inner));
     }
 };
 
@@ -289,12 +291,14 @@ struct record_node {
                 st.contexts.back().name = st.text.substr(begin, end - begin);
         }
         if constexpr (std::is_same_v<Rule, g::misused_assign_in_condition>) {
-            if (Diagnostic* d = st.report(diag::code::assign_in_condition, "expected `==` to compare, found `=`" + st.context_suffix(), begin, end))
+            if (Diagnostic* d = st.report(diag::code::assign_in_condition,
+                                          fmt::format("expected `==` to compare, found `=`{}", st.context_suffix()), begin, end))
                 d->notes.push_back({"write `==` to compare", std::nullopt, NoteKind::help, Replacement{{begin, end}, "=="}});
         }
         if constexpr (std::is_same_v<Rule, g::effect_operator> || std::is_same_v<Rule, g::init_operator>) {
             if (in.string_view() == "==")
-                if (Diagnostic* d = st.report(diag::code::compare_in_assignment, "use `=` to assign, `==` compares" + st.context_suffix(), begin, end))
+                if (Diagnostic* d = st.report(diag::code::compare_in_assignment,
+                                              fmt::format("use `=` to assign, `==` compares{}", st.context_suffix()), begin, end))
                     d->notes.push_back({"write `=` to assign", std::nullopt, NoteKind::help, Replacement{{begin, end}, "="}});
         }
         if constexpr (std::is_same_v<Rule, g::refutable_after_inferable> || std::is_same_v<Rule, g::refutable_after_hidden>) {
@@ -384,8 +388,8 @@ struct control : pegtl::normal<Rule> {
             if (st.nesting >= max_nesting) {
                 const auto at = st.offset(in.current());
                 st.report(diag::code::nesting_too_deep,
-                          "nesting too deep: more than " + std::to_string(max_nesting) +
-                              " levels of parentheses, operators or effects",
+                          fmt::format("nesting too deep: more than {} levels of parentheses, operators or effects",
+                                      max_nesting),
                           at, at + 1);
                 throw pegtl::parse_error("nesting too deep", pegtl::position(at, 1, 1, std::string()));
             }
@@ -417,18 +421,13 @@ struct control : pegtl::normal<Rule> {
         } else {
             constexpr g::error_entry entry = g::error_info<Rule>;
             static_assert(entry.message != nullptr, "every rule that can raise needs an error_info entry");
-            const char* at = g::scan::skip_separators(in.current(), in.end());
-            const char* token_end = g::scan::token_end(at, in.end());
-            if (at < in.end() && static_cast<unsigned char>(*at) >= 0x80)  // the whole UTF-8 character
-                while (token_end < in.end() && (static_cast<unsigned char>(*token_end) & 0xC0) == 0x80) ++token_end;
-            if (in.end() - at >= 2) {  // a two-character operator, ours or another language's
-                const std::string_view pair(at, 2);
-                for (std::string_view op : {"&&", "||", "==", "!=", "<=", ">=", "+=", "-=", "->"})
-                    if (pair == op) token_end = at + 2;
-            }
+            // the offending token: a word, a two-character operator (ours or another
+            // language's), a whole UTF-8 character
+            const char* at = lexical::skip_separators(in.current(), in.end());
+            const char* token_end = lexical::token_end(at, in.end());
             std::string message = entry.message;
             const std::string_view found(at, static_cast<std::size_t>(token_end - at));
-            const bool reserved = at < in.end() && g::scan::is_word_start(*at) && g::scan::contains(g::reserved_words, found);
+            const bool reserved = lexicon::is_reserved(lexical::word_at(at, in.end()));
             std::uint32_t begin = st.offset(at), end = st.offset(token_end);
             std::vector<Note> notes;
             if constexpr (ends_construct<Target>) {
@@ -447,14 +446,14 @@ struct control : pegtl::normal<Rule> {
             // reserved word is named as such (`stove == of`): it looks like a name but is not one.
             if (at >= in.end()) message += ", found the end of the file";
             else if (reserved && !ends_construct<Target>) message += fmt::format(", found the reserved word `{}`", found);
-            else message += ", found " + describe_token(found);
+            else message += fmt::format(", found {}", describe_token(found));
             add_hints(found, at, in.end(), st.offset(at), notes);
             message += st.context_suffix();
             if (Diagnostic* d = st.report_at(entry.code, std::move(message), begin, end, st.offset(at))) {
                 d->notes.insert(d->notes.end(), notes.begin(), notes.end());
                 // a word where keywords were expected may be one misspelt (the checker suggests)
                 constexpr auto& keywords = g::keyword_info<Rule>;
-                if (!keywords.empty() && at < in.end() && g::scan::is_word_start(*at) && !reserved)
+                if (!keywords.empty() && !lexical::word_at(at, in.end()).empty() && !reserved)
                     st.expected_keywords.push_back({d->span, {keywords.begin(), keywords.end()}});
             }
             throw pegtl::parse_error(entry.message, pegtl::position(st.offset(at), 1, 1, std::string()));
@@ -478,19 +477,8 @@ void check_utf8(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     std::size_t bad = 0;
     std::uint32_t first_bad = 0;
     for (std::size_t i = 0; i < text.size();) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-        bool ok = len != 0 && i + len <= text.size();
-        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-        if (ok && len == 2) ok = c >= 0xC2;  // overlong
-        if (ok && len == 3) {
-            const auto c1 = static_cast<unsigned char>(text[i + 1]);
-            ok = !(c == 0xE0 && c1 < 0xA0) && !(c == 0xED && c1 >= 0xA0);  // overlong, surrogates
-        }
-        if (ok && len == 4) {
-            const auto c1 = static_cast<unsigned char>(text[i + 1]);
-            ok = !(c == 0xF0 && c1 < 0x90) && !(c == 0xF4 && c1 >= 0x90) && c <= 0xF4;
-        }
+        const std::size_t len = utf8::valid_sequence_length(text, i);
+        const bool ok = len != 0;
         if (ok) {
             i += len;
         } else {
@@ -501,8 +489,7 @@ void check_utf8(std::string_view text, std::vector<Diagnostic>& diagnostics) {
     if (bad == 0) return;
     Diagnostic d;
     d.code = std::string(diag::code::invalid_utf8.text());
-    d.message = "the file is not valid UTF-8: " + std::to_string(bad) + (bad == 1 ? " byte" : " bytes") +
-                " cannot be decoded, the first one here";
+    d.message = fmt::format("the file is not valid UTF-8: {} cannot be decoded, the first one here", counted(bad, "byte"));
     d.span = {first_bad, first_bad + 1};
     diagnostics.push_back(std::move(d));
 }

@@ -1,6 +1,9 @@
 // IR helpers used by printers, and the readable IR dump (`hatp dump --stage ir`).
 #include "semantics/ir.hpp"
 
+#include "semantics/operators.hpp"
+
+#include "common/keywords.hpp"
 #include "common/plural.hpp"
 
 #include <fmt/format.h>
@@ -10,6 +13,10 @@
 #include <iterator>
 
 namespace hatp::ir {
+
+static_assert(lexicon::builtin_types[type_bool] == "bool" && lexicon::builtin_types[type_int] == "int" &&
+                  lexicon::builtin_types[type_place] == "place" && lexicon::builtin_types[type_agent] == "agent",
+              "the IR's built-in type ids index the table of built-in types");
 
 bool Type::contains(BaseTypeId b) const { return std::binary_search(bases.begin(), bases.end(), b); }
 
@@ -26,6 +33,15 @@ std::string Domain::value_text(const Type& type, Value v) const {
     return fmt::format("<{}>", v);
 }
 
+std::string Domain::type_text(const Type& type) const {
+    std::string text;
+    for (const BaseTypeId base : type.bases) {
+        if (!text.empty()) text += " | ";
+        text += base_types[static_cast<std::size_t>(base)].name;
+    }
+    return text;
+}
+
 std::string Domain::value_text(InstanceId instance, Value v) const {
     return value_text(instance_type(instance), v);
 }
@@ -38,24 +54,8 @@ int Domain::role_of_constant(ConstId c) const {
 
 namespace {
 
-const char* op_text(Expr::Op op) {
-    switch (op) {
-    case Expr::Op::logical_not: return "not";
-    case Expr::Op::negate: return "-";
-    case Expr::Op::add: return "+";
-    case Expr::Op::sub: return "-";
-    case Expr::Op::mul: return "*";
-    case Expr::Op::eq: return "==";
-    case Expr::Op::ne: return "!=";
-    case Expr::Op::lt: return "<";
-    case Expr::Op::le: return "<=";
-    case Expr::Op::gt: return ">";
-    case Expr::Op::ge: return ">=";
-    case Expr::Op::logical_and: return "and";
-    case Expr::Op::logical_or: return "or";
-    default: return "?";
-    }
-}
+// `+`, `not`: the spelling of an operator (semantics/operators.hpp), `?` for other nodes.
+std::string_view op_text(Expr::Op op) { return spelling(op).value_or("?"); }
 
 const char* observability_text(Observability o) {
     switch (o) {
@@ -158,12 +158,7 @@ std::string dump(const Domain& d) {
     }
     fmt::format_to(out, "agents: robot={} human={}\n", d.constants[static_cast<std::size_t>(d.agent_constant[robot])].name,
                    d.constants[static_cast<std::size_t>(d.agent_constant[human])].name);
-    auto type_text = [&](const Type& t) {
-        std::string s;
-        for (std::size_t k = 0; k < t.bases.size(); ++k)
-            s += (k ? " | " : "") + d.base_types[static_cast<std::size_t>(t.bases[k])].name;
-        return s;
-    };
+    auto type_text = [&](const Type& t) { return d.type_text(t); };
     fmt::format_to(out, "instances ({}):\n", d.instances.size());
     for (std::size_t i = 0; i < d.instances.size(); ++i) {
         const Instance& inst = d.instances[i];
