@@ -133,6 +133,14 @@ TEST_CASE("Neovim applies the quick fixes of hatp lsp (code actions from help no
          before + "at(self) != kitchen and true; effect at(self) = p; }"},
         {"action go(p: place) by robot { pre at(self) = p; effect at(self) = p; }", "= p", "write `==` to compare",
          "action go(p: place) by robot { pre at(self) == p; effect at(self) = p; }"},
+        // A misspelt keyword (a syntax error) and a misplaced word: the parser's help notes.
+        {"actoin go(p: place) by robot { pre at(self) == p; effect at(self) = p; }", "actoin",
+         "did you mean `action`?", "action go(p: place) by robot { pre at(self) == p; effect at(self) = p; }"},
+        {"attribute seen : bool inferable refutable = false; action go(p: place) by robot { effect at(self) = p; }",
+         "refutable",
+         "a belief is refuted by not seeing the value where it should be, so only `observable at EXPR refutable` "
+         "and `observable position refutable` exist: remove `refutable`, or make the attribute observable",
+         "attribute seen : bool inferable = false; action go(p: place) by robot { effect at(self) = p; }"},
     };
     for (const Case& c : cases) {
         INFO(c.line);
