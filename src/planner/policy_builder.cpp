@@ -62,7 +62,6 @@ void PolicyBuilder::set_extra(std::uint32_t link, const TerminalExtra& extra) {
 }
 
 Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root_key) {
-    const ir::Domain& domain = ctx_.domain;
     Policy policy;
     std::unordered_map<std::uint32_t, std::uint32_t> node_of_link;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pending;  // (chain head, node)
@@ -129,13 +128,7 @@ Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root
     policy.cost = root.value.to_double();
     policy.status = root.solved ? PlanStatus::solved : PlanStatus::unsolved;
     if (!root.solved && root.first_failure >= 0) policy.failure = ctx_.failures[static_cast<std::size_t>(root.first_failure)];
-    const auto truth = ctx_.space.vectors().get(root_key.truth);
-    const auto belief = ctx_.space.vectors().get(root_key.belief);
-    for (std::size_t i = 0; i < truth.size(); ++i)
-        if (truth[i] != belief[i])
-            policy.initial_divergences.push_back(Divergence{domain.instances[i].text,
-                                                            domain.value_text(static_cast<ir::InstanceId>(i), belief[i]),
-                                                            domain.value_text(static_cast<ir::InstanceId>(i), truth[i])});
+    policy.initial_divergences = divergences_between(ctx_, root_key.truth, root_key.belief);
     return policy;
 }
 
@@ -143,41 +136,12 @@ PlanOutline PolicyBuilder::outline(std::uint32_t root_link) const {
     // The policy's nodes are the chains that start at the root and at the choices' alternatives
     // (a node per chain head, as build_policy makes them); a node's steps run to the next
     // non-step link, so two heads that share a tail each count its steps, like the two nodes
-    // build_policy would make.
-    auto alternatives = [&](std::uint32_t head, bool printed_only, std::vector<std::uint32_t>& pending) {
-        std::uint32_t l = head;
-        while (links_[l].kind == Link::Kind::step) l = links_[l].next;
-        if (links_[l].kind != Link::Kind::choice) return;
-        const ChoiceRec& choice = choices_[links_[l].ref];
-        // Policy::plans: at a solved robot choice only the selected alternative is printed.
-        if (printed_only && choice.kind == ChoiceKind::robot && links_[head].solved && choice.selected >= 0)
-            pending.push_back(choice.heads[static_cast<std::size_t>(choice.selected)]);
-        else
-            pending.insert(pending.end(), choice.heads.begin(), choice.heads.end());
-    };
+    // build_policy would make. `each_chain` visits every chain head once, from the root;
+    // `printed_only` follows only what Policy::plans prints (at a solved robot choice, the
+    // selected alternative).
     std::vector<char> seen(links_.size(), 0);
-    std::vector<std::uint32_t> pending{root_link};
-    // build_policy's budget: every node's steps, their divergences and payload entries. A step
-    // whose truth and belief differ has at most one divergence per instance; they are counted
-    // only when that bound passes the budget.
-    std::size_t bound = 0;
-    std::size_t built = 0;
-    const std::size_t instances = ctx_.domain.instances.size();
-    while (!pending.empty()) {
-        const std::uint32_t head = pending.back();
-        pending.pop_back();
-        if (seen[head]) continue;
-        seen[head] = 1;
-        if (++built % policy_nodes_per_check == 0) ctx_.limits.check();
-        for (std::uint32_t l = head; links_[l].kind == Link::Kind::step; l = links_[l].next) {
-            const StepRec& step = steps_[links_[l].ref];
-            bound += 1 + (step.payload_end - step.payload_begin) + (step.truth != step.belief ? instances : 0);
-        }
-        alternatives(head, false, pending);
-    }
-    if (bound > policy_budget) {
-        std::size_t materialised = 0;
-        std::vector<std::uint32_t> differences;
+    std::vector<std::uint32_t> pending;
+    auto each_chain = [&](bool printed_only, auto&& visit) {
         std::fill(seen.begin(), seen.end(), 0);
         pending.assign(1, root_link);
         while (!pending.empty()) {
@@ -185,16 +149,45 @@ PlanOutline PolicyBuilder::outline(std::uint32_t root_link) const {
             pending.pop_back();
             if (seen[head]) continue;
             seen[head] = 1;
-            for (std::uint32_t l = head; links_[l].kind == Link::Kind::step; l = links_[l].next) {
-                const StepRec& step = steps_[links_[l].ref];
+            visit(head);
+            std::uint32_t l = head;
+            while (links_[l].kind == Link::Kind::step) l = links_[l].next;
+            if (links_[l].kind != Link::Kind::choice) continue;
+            const ChoiceRec& choice = choices_[links_[l].ref];
+            if (printed_only && choice.kind == ChoiceKind::robot && links_[head].solved && choice.selected >= 0)
+                pending.push_back(choice.heads[static_cast<std::size_t>(choice.selected)]);
+            else
+                pending.insert(pending.end(), choice.heads.begin(), choice.heads.end());
+        }
+    };
+    auto each_step = [&](std::uint32_t head, auto&& visit) {
+        for (std::uint32_t l = head; links_[l].kind == Link::Kind::step; l = links_[l].next) visit(steps_[links_[l].ref]);
+    };
+
+    // build_policy's budget: every node's steps, their divergences and payload entries. A step
+    // whose truth and belief differ has at most one divergence per instance; they are counted
+    // only when that bound passes the budget.
+    std::size_t bound = 0;
+    std::size_t built = 0;
+    const std::size_t instances = ctx_.domain.instances.size();
+    each_chain(false, [&](std::uint32_t head) {
+        if (++built % policy_nodes_per_check == 0) ctx_.limits.check();
+        each_step(head, [&](const StepRec& step) {
+            bound += 1 + (step.payload_end - step.payload_begin) + (step.truth != step.belief ? instances : 0);
+        });
+    });
+    if (bound > policy_budget) {
+        std::size_t materialised = 0;
+        std::vector<std::uint32_t> differences;
+        each_chain(false, [&](std::uint32_t head) {
+            each_step(head, [&](const StepRec& step) {
                 if (step.truth != step.belief) ctx_.space.vectors().differences(step.truth, step.belief, instances, differences);
                 materialised += 1 + (step.payload_end - step.payload_begin) + (step.truth != step.belief ? differences.size() : 0);
                 if (materialised > policy_budget)
                     throw LimitReached{"the policy is too large to return (more than " + std::to_string(policy_budget) +
                                        " steps, divergences and payload entries)"};
-            }
-            alternatives(head, false, pending);
-        }
+            });
+        });
     }
 
     PlanOutline result;
@@ -202,20 +195,12 @@ PlanOutline PolicyBuilder::outline(std::uint32_t root_link) const {
     result.cost = root.value.to_double();
     result.status = root.solved ? PlanStatus::solved : PlanStatus::unsolved;
     if (!root.solved && root.first_failure >= 0) result.failure = ctx_.failures[static_cast<std::size_t>(root.first_failure)];
-    std::fill(seen.begin(), seen.end(), 0);
-    pending.assign(1, root_link);
-    while (!pending.empty()) {
-        const std::uint32_t head = pending.back();
-        pending.pop_back();
-        if (seen[head]) continue;
-        seen[head] = 1;
-        for (std::uint32_t l = head; links_[l].kind == Link::Kind::step; l = links_[l].next) {
-            const StepRec& step = steps_[links_[l].ref];
+    each_chain(true, [&](std::uint32_t head) {
+        each_step(head, [&](const StepRec& step) {
             if (step.kind == StepKind::communicate) ++result.communications;
             if (step.kind == StepKind::wait && step.agent != ir::robot) ++result.human_wait_steps;
-        }
-        alternatives(head, true, pending);
-    }
+        });
+    });
     return result;
 }
 

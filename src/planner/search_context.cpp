@@ -87,16 +87,21 @@ Step make_step(const SearchContext& context, const StepRec& rec) {
     for (auto p = rec.payload_begin; p < rec.payload_end; ++p)
         step.payload.push_back(InstanceValue{domain.instances[static_cast<std::size_t>(context.payloads[p].first)].text,
                                              domain.value_text(context.payloads[p].first, context.payloads[p].second)});
-    if (rec.truth != rec.belief) {  // equal ids: equal vectors, no divergence
-        const auto truth = context.space.vectors().get(rec.truth);
-        const auto belief = context.space.vectors().get(rec.belief);
-        for (std::size_t i = 0; i < truth.size(); ++i)
-            if (truth[i] != belief[i])
-                step.divergences.push_back(Divergence{domain.instances[i].text,
-                                                      domain.value_text(static_cast<ir::InstanceId>(i), belief[i]),
-                                                      domain.value_text(static_cast<ir::InstanceId>(i), truth[i])});
-    }
+    step.divergences = divergences_between(context, rec.truth, rec.belief);
     return step;
+}
+
+std::vector<Divergence> divergences_between(const SearchContext& context, std::uint32_t truth_id, std::uint32_t belief_id) {
+    std::vector<Divergence> out;
+    if (truth_id == belief_id) return out;
+    const ir::Domain& domain = context.domain;
+    const auto truth = context.space.vectors().get(truth_id);
+    const auto belief = context.space.vectors().get(belief_id);
+    for (std::size_t i = 0; i < truth.size(); ++i)
+        if (truth[i] != belief[i])
+            out.push_back(Divergence{domain.instances[i].text, domain.value_text(static_cast<ir::InstanceId>(i), belief[i]),
+                                     domain.value_text(static_cast<ir::InstanceId>(i), truth[i])});
+    return out;
 }
 
 } // namespace hatp::planner

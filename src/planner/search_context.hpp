@@ -86,6 +86,10 @@ struct SearchContext {
     }
 };
 
+// The human's divergences where stored vectors `truth` and `belief` differ, in instance order
+// (equal ids are equal vectors: none).
+std::vector<Divergence> divergences_between(const SearchContext& context, std::uint32_t truth, std::uint32_t belief);
+
 // The public step of a stored one: names, argument texts, payload and the divergences after it.
 Step make_step(const SearchContext& context, const StepRec& step);
 

@@ -603,7 +603,9 @@ struct Analysis {
 // Parses and checks without compiling a Domain; cheap enough to run on every keystroke.
 Analysis analyze(std::string_view text);
 
-// The language's reserved words (for completion and syntax colouring).
+// The language's words, for completion and syntax colouring: the reserved words (which cannot be
+// names), then the contextual ones (`refutable`, `weight`, `goal`, ...: keywords only where the
+// grammar expects them, ordinary names elsewhere).
 const std::vector<std::string>& keywords();
 
 // The AST of a text, rendered (for `hatp dump --stage ast`); diagnostics are appended.
