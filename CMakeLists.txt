@@ -176,7 +176,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS hatp EXPORT hatpTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS hatp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES src/include/hatp/hatp.hpp src/include/hatp/suggest.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hatp)
+install(FILES src/include/hatp/hatp.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hatp)
 install(EXPORT hatpTargets NAMESPACE hatp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatp)
 configure_package_config_file(cmake/hatpConfig.cmake.in ${PROJECT_BINARY_DIR}/hatpConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatp)

@@ -2,7 +2,7 @@
 // reporting a file's diagnostics and choosing a problem or a sweep.
 #include "cli.hpp"
 
-#include <hatp/suggest.hpp>
+#include <hatp/hatp.hpp>
 
 #include <fmt/format.h>
 #include <unistd.h>

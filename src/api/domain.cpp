@@ -12,7 +12,7 @@
 #include "semantics/consequences.hpp"
 #include "semantics/keyword_suggestions.hpp"
 
-#include <hatp/suggest.hpp>
+#include <hatp/hatp.hpp>
 
 #include <fmt/format.h>
 

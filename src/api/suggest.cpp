@@ -1,5 +1,5 @@
-// The public "did you mean" helper (hatp/suggest.hpp), over the checker's suggestion index.
-#include <hatp/suggest.hpp>
+// The public "did you mean" helper (declared in hatp/hatp.hpp), over the checker's suggestion index.
+#include <hatp/hatp.hpp>
 
 #include "semantics/suggest.hpp"
 

@@ -608,6 +608,12 @@ Analysis analyze(std::string_view text);
 // grammar expects them, ordinary names elsewhere).
 const std::vector<std::string>& keywords();
 
+// "Did you mean": the closest of `candidates` to a mistyped `name`, if one is close enough (never
+// `name` itself), for front ends that check names the library does not see (a command line's
+// problem and sweep names). The checker's rule: within a third of the name's length in edits, a
+// swap of two adjacent letters counting as one, the alphabetically first among the closest.
+std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates);
+
 // The AST of a text, rendered (for `hatp dump --stage ast`); diagnostics are appended.
 std::string dump_ast(std::string_view text, std::vector<Diagnostic>& diagnostics);
 
