@@ -41,7 +41,7 @@ bool reads_no_state(const ir::Domain& domain, ir::ExprId id) {
 
 } // namespace
 
-DomainIndex::DomainIndex(const ir::Domain& domain) {
+DomainIndex::DomainIndex(const ir::Domain& domain) : program_(domain) {
     // ---- method bodies whose arguments read no state
     pure_bodies_.resize(domain.tasks.size());
     for (std::size_t t = 0; t < domain.tasks.size(); ++t)

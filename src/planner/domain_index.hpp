@@ -13,8 +13,10 @@
 //   subtask arguments, preconditions, effects, cost expressions). A minimal communication never contains another
 //   one (aligning it changes nothing the comparison reads, so a set without it is smaller), so the
 //   communication search leaves the others out and finds exactly the same set.
+// - The domain's expressions and effects compiled for the evaluator (planner/program.hpp).
 #pragma once
 
+#include "planner/program.hpp"
 #include "semantics/ir.hpp"
 
 #include <cstdint>
@@ -77,7 +79,11 @@ public:
     // ---- communication
     bool readable(ir::InstanceId instance) const { return readable_[static_cast<std::size_t>(instance)] != 0; }
 
+    // ---- evaluation
+    const Program& program() const { return program_; }
+
 private:
+    Program program_;
     std::vector<std::vector<ir::InstanceId>> at_place_;
     std::vector<std::vector<ir::InstanceId>> with_agent_;
     std::vector<ir::InstanceId> elsewhere_;

@@ -31,8 +31,20 @@ inline std::int64_t instance_or_none(const ir::Attribute& attr, const Value* arg
 }
 } // namespace
 
-Evaluator::Evaluator(const ir::Domain& domain, const std::vector<HostFunction>& functions)
-    : domain_(domain), functions_(functions), write_stamp_(domain.instances.size(), 0) {}
+Evaluator::Evaluator(const Program& program, const std::vector<HostFunction>& functions)
+    : program_(program),
+      domain_(program.domain()),
+      functions_(functions),
+      write_stamp_(program.domain().instances.size(), 0) {}
+
+void Evaluator::pass_checks(std::uint64_t before) {
+    const std::uint64_t after = steps_;
+    for (std::uint64_t mark = (before / steps_per_check + 1) * steps_per_check; mark <= after; mark += steps_per_check) {
+        steps_ = mark;
+        if (on_steps_) on_steps_();
+    }
+    steps_ = after;
+}
 
 bool Evaluator::value_in_type(const ir::Type& type, Value value) const {
     if (type.is_int()) return true;
@@ -49,8 +61,8 @@ std::string Evaluator::value_text(Value value) const {
     return std::to_string(value);
 }
 
-void Evaluator::fail_at(const Expr& expr, const std::string& what) const {
-    throw RuntimeError{what + " (at byte " + std::to_string(expr.source_begin) + ")"};
+void Evaluator::fail_at(ir::ExprId id, const std::string& what) const {
+    throw RuntimeError{what + " (at byte " + std::to_string(domain_.exprs[static_cast<std::size_t>(id)].source_begin) + ")"};
 }
 
 ir::InstanceId Evaluator::instance_of(ir::AttrId attribute, const Value* args, std::size_t count) const {
@@ -70,143 +82,176 @@ ir::InstanceId Evaluator::instance_of(ir::AttrId attribute, const Value* args, s
     return attr.first_instance + static_cast<ir::InstanceId>(index);
 }
 
-// The same checks, steps and value as eval_at.
-inline Value Evaluator::operand(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
-    const Expr& e = domain_.exprs[static_cast<std::size_t>(id)];
-    if (depth <= max_nesting) {
-        switch (e.op) {
-        case Expr::Op::constant: count_step(); return e.value;
-        case Expr::Op::variable: count_step(); return slots[e.slot];
-        case Expr::Op::self: count_step(); return self;
-        case Expr::Op::read: count_step(); return state[e.value];
-        default: break;
-        }
+inline Value Evaluator::leaf(const Code& code, const Value* state, const Value* slots, ir::ConstId self) {
+    switch (code.kind) {
+    case Code::Kind::constant: count_step(); return code.value;
+    case Code::Kind::slot: count_step(); return slots[code.a];
+    case Code::Kind::self: count_step(); return self;
+    case Code::Kind::read: count_step(); return state[code.value];
+    default: break;
     }
-    return eval_at(id, state, slots, self, depth);
+    // read1: its own step and its argument's, then the table (the argument is a plain leaf).
+    count_steps(2);
+    const Code& arg = program_.code(code.a);
+    const Value v = arg.kind == Code::Kind::constant ? arg.value
+                    : arg.kind == Code::Kind::slot   ? slots[arg.a]
+                    : arg.kind == Code::Kind::self   ? self
+                                                     : state[arg.value];
+    return state[table_instance(code.b, code.c, code.d, v)];
+}
+
+// The same checks, steps and value as run: a leaf at nesting `depth` (a read1's argument one
+// deeper) is within the bound, and evaluating it can fail only the way run's would.
+inline Value Evaluator::operand(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
+    const Code& code = program_.code(id);
+    if (is_leaf(code.kind) && depth + (code.kind == Code::Kind::read1 ? 1 : 0) <= max_nesting)
+        return leaf(code, state, slots, self);
+    return run(id, state, slots, self, depth);
 }
 
 Value Evaluator::eval(ir::ExprId expr, const Value* state, Value* slots, ir::ConstId self) {
     return operand(expr, state, slots, self, 0);
 }
 
-Value Evaluator::eval_at(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
-    const Expr& e = domain_.exprs[static_cast<std::size_t>(id)];
-    if (depth > max_nesting) fail_at(e, "expression nested too deeply");
+namespace {
+inline bool compare(Expr::Op op, Value a, Value b) {
+    switch (op) {
+    case Expr::Op::eq: return a == b;
+    case Expr::Op::ne: return a != b;
+    case Expr::Op::lt: return a < b;
+    case Expr::Op::le: return a <= b;
+    case Expr::Op::gt: return a > b;
+    default: return a >= b;
+    }
+}
+} // namespace
+
+Value Evaluator::run(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
+    const Code& code = program_.code(id);
+    if (depth > max_nesting) fail_at(id, "expression nested too deeply");
     count_step();
-    auto child = [&](std::int32_t k) {
-        return domain_.expr_children[static_cast<std::size_t>(e.first_child + k)];
-    };
-    auto sub = [&](std::int32_t k) { return operand(child(k), state, slots, self, depth + 1); };
-    switch (e.op) {
-    case Expr::Op::constant: return e.value;
-    case Expr::Op::variable: return slots[e.slot];
-    case Expr::Op::self: return self;
-    case Expr::Op::read: return state[e.value];
-    case Expr::Op::read_indexed: {
-        Value args[16];
-        std::vector<Value> many;
-        Value* buffer = args;
-        if (e.child_count > 16) {
-            many.resize(static_cast<std::size_t>(e.child_count));
-            buffer = many.data();
-        }
-        for (std::int32_t k = 0; k < e.child_count; ++k) buffer[k] = sub(k);
-        const auto count = static_cast<std::size_t>(e.child_count);
-        const std::int64_t instance =
-            instance_or_none(domain_.attributes[static_cast<std::size_t>(e.value)], buffer, count);
-        return state[instance >= 0 ? instance : instance_of(static_cast<ir::AttrId>(e.value), buffer, count)];
+    auto sub = [&](ir::ExprId child) { return operand(child, state, slots, self, depth + 1); };
+    switch (code.kind) {
+    case Code::Kind::constant: return code.value;
+    case Code::Kind::slot: return slots[code.a];
+    case Code::Kind::self: return self;
+    case Code::Kind::read: return state[code.value];
+    case Code::Kind::read1: {
+        const Value arg = sub(code.a);
+        return state[table_instance(code.b, code.c, code.d, arg)];
     }
-    case Expr::Op::call: {
-        const auto index = static_cast<std::size_t>(e.value);
-        const auto& fn = domain_.functions[index];
-        if (index >= functions_.size() || !functions_[index])
-            fail_at(e, "extern function `" + fn.name + "` has no implementation");
-        std::vector<std::int64_t> args(static_cast<std::size_t>(e.child_count));
-        for (std::int32_t k = 0; k < e.child_count; ++k) {
-            args[static_cast<std::size_t>(k)] = sub(k);
-            if (static_cast<std::size_t>(k) < fn.params.size() &&
-                !value_in_type(fn.params[static_cast<std::size_t>(k)].type, args[static_cast<std::size_t>(k)]))
-                fail_at(e, "argument " + std::to_string(k + 1) + " of `" + fn.name + "` is " +
-                               value_text(args[static_cast<std::size_t>(k)]) + ", outside its type `" +
-                               type_text(fn.params[static_cast<std::size_t>(k)].type) + "`");
-        }
-        Value result = 0;
-        try {
-            result = functions_[index](args);
-        } catch (const std::bad_alloc&) {
-            throw;
-        } catch (const std::exception& host_error) {
-            // The host's function failed: a run-time error of this branch, not of the planner.
-            fail_at(e, "extern function `" + fn.name + "` failed: " + host_error.what());
-        } catch (...) {
-            fail_at(e, "extern function `" + fn.name + "` failed with an exception that is not a std::exception");
-        }
-        if (!value_in_type(fn.result, result))
-            fail_at(e, "extern function `" + fn.name + "` returned " + value_text(result) + ", outside its type `" +
-                           type_text(fn.result) + "`");
-        return result;
-    }
-    case Expr::Op::logical_not: return sub(0) == 0 ? 1 : 0;
-    case Expr::Op::negate: {
-        const Value v = sub(0);
+    case Code::Kind::read_n: return read_many(id, state, slots, self, depth);
+    case Code::Kind::call: return call(id, state, slots, self, depth);
+    case Code::Kind::logical_not: return sub(code.a) == 0 ? 1 : 0;
+    case Code::Kind::negate: {
+        const Value v = sub(code.a);
         Value r = 0;
-        if (__builtin_sub_overflow(Value{0}, v, &r)) fail_at(e, "arithmetic overflow in negation");
+        if (__builtin_sub_overflow(Value{0}, v, &r)) fail_at(id, "arithmetic overflow in negation");
         return r;
     }
-    case Expr::Op::add:
-    case Expr::Op::sub:
-    case Expr::Op::mul: {
-        const Value a = sub(0);
-        const Value b = sub(1);
+    case Code::Kind::arithmetic: {
+        const Value a = sub(code.a);
+        const Value b = sub(code.b);
         Value r = 0;
         bool overflow = false;
-        if (e.op == Expr::Op::add) overflow = __builtin_add_overflow(a, b, &r);
-        else if (e.op == Expr::Op::sub) overflow = __builtin_sub_overflow(a, b, &r);
+        if (code.op == Expr::Op::add) overflow = __builtin_add_overflow(a, b, &r);
+        else if (code.op == Expr::Op::sub) overflow = __builtin_sub_overflow(a, b, &r);
         else overflow = __builtin_mul_overflow(a, b, &r);
-        if (overflow) fail_at(e, "arithmetic overflow");
+        if (overflow) fail_at(id, "arithmetic overflow");
         return r;
     }
-    case Expr::Op::eq: return sub(0) == sub(1);
-    case Expr::Op::ne: return sub(0) != sub(1);
-    case Expr::Op::lt: return sub(0) < sub(1);
-    case Expr::Op::le: return sub(0) <= sub(1);
-    case Expr::Op::gt: return sub(0) > sub(1);
-    case Expr::Op::ge: return sub(0) >= sub(1);
-    case Expr::Op::logical_and:
-    case Expr::Op::logical_or: {
-        // A flat chain, left to right, stopping at the first operand that decides it. Reads of a
-        // fixed instance (and their negations), the usual guard literals, are taken inline.
-        const bool is_and = e.op == Expr::Op::logical_and;
-        for (std::int32_t k = 0; k < e.child_count; ++k) {
-            const Expr& operand = domain_.exprs[static_cast<std::size_t>(child(k))];
+    case Code::Kind::compare: {
+        const Value a = sub(code.a);
+        return compare(code.op, a, sub(code.b)) ? 1 : 0;
+    }
+    case Code::Kind::logical_and:
+    case Code::Kind::logical_or: {
+        // A flat chain, left to right, stopping at the first operand that decides it. The usual
+        // guard literals are taken inline: reads of a fixed instance and their negations (as
+        // the IR evaluator always did, without a nesting check), and comparisons of two leaves
+        // when their nesting is within the bound.
+        const bool is_and = code.kind == Code::Kind::logical_and;
+        const std::int32_t* operands = program_.children() + code.a;
+        for (std::int32_t k = 0; k < code.b; ++k) {
+            const Code& o = program_.code(operands[k]);
             bool value;
-            if (operand.op == Expr::Op::read) {
+            if (o.kind == Code::Kind::read) {
                 count_step();
-                value = state[operand.value] != 0;
-            } else if (operand.op == Expr::Op::logical_not &&
-                       domain_.exprs[static_cast<std::size_t>(domain_.expr_children[static_cast<std::size_t>(operand.first_child)])].op ==
-                           Expr::Op::read) {
+                value = state[o.value] != 0;
+            } else if (o.kind == Code::Kind::logical_not && program_.code(o.a).kind == Code::Kind::read) {
+                count_steps(2);
+                value = state[program_.code(o.a).value] == 0;
+            } else if (o.kind == Code::Kind::compare && is_leaf(program_.code(o.a).kind) &&
+                       is_leaf(program_.code(o.b).kind) && depth + 3 <= max_nesting) {
                 count_step();
-                count_step();
-                value = state[domain_.exprs[static_cast<std::size_t>(domain_.expr_children[static_cast<std::size_t>(operand.first_child)])].value] == 0;
+                const Value a = leaf(program_.code(o.a), state, slots, self);
+                value = compare(o.op, a, leaf(program_.code(o.b), state, slots, self));
             } else {
-                value = sub(k) != 0;
+                value = sub(operands[k]) != 0;
             }
             if (value != is_and) return is_and ? 0 : 1;
         }
         return is_and ? 1 : 0;
     }
-    case Expr::Op::exists:
-    case Expr::Op::forall: {
-        const bool want = e.op == Expr::Op::exists;
-        for (const auto c : domain_.domains[static_cast<std::size_t>(e.quantifier_domain)]) {
-            slots[e.slot] = c;
-            if ((sub(0) != 0) == want) return want ? 1 : 0;
+    case Code::Kind::exists:
+    case Code::Kind::forall: {
+        const bool want = code.kind == Code::Kind::exists;
+        for (const auto c : domain_.domains[static_cast<std::size_t>(code.c)]) {
+            slots[code.b] = c;
+            if ((sub(code.a) != 0) == want) return want ? 1 : 0;
         }
         return want ? 0 : 1;
     }
     }
-    fail_at(e, "unknown expression");
+    fail_at(id, "unknown expression");
+}
+
+Value Evaluator::read_many(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
+    const Code& code = program_.code(id);
+    Value args[16];
+    std::vector<Value> many;
+    Value* buffer = args;
+    if (code.b > 16) {
+        many.resize(static_cast<std::size_t>(code.b));
+        buffer = many.data();
+    }
+    const std::int32_t* operands = program_.children() + code.a;
+    for (std::int32_t k = 0; k < code.b; ++k) buffer[k] = operand(operands[k], state, slots, self, depth + 1);
+    const auto count = static_cast<std::size_t>(code.b);
+    const std::int64_t instance = instance_or_none(domain_.attributes[static_cast<std::size_t>(code.d)], buffer, count);
+    return state[instance >= 0 ? instance : instance_of(code.d, buffer, count)];
+}
+
+Value Evaluator::call(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
+    const Code& code = program_.code(id);
+    const auto index = static_cast<std::size_t>(code.d);
+    const auto& fn = domain_.functions[index];
+    if (index >= functions_.size() || !functions_[index])
+        fail_at(id, "extern function `" + fn.name + "` has no implementation");
+    std::vector<std::int64_t> args(static_cast<std::size_t>(code.b));
+    const std::int32_t* operands = program_.children() + code.a;
+    for (std::int32_t k = 0; k < code.b; ++k) {
+        const auto at = static_cast<std::size_t>(k);
+        args[at] = operand(operands[k], state, slots, self, depth + 1);
+        if (at < fn.params.size() && !value_in_type(fn.params[at].type, args[at]))
+            fail_at(id, "argument " + std::to_string(k + 1) + " of `" + fn.name + "` is " + value_text(args[at]) +
+                            ", outside its type `" + type_text(fn.params[at].type) + "`");
+    }
+    Value result = 0;
+    try {
+        result = functions_[index](args);
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& host_error) {
+        // The host's function failed: a run-time error of this branch, not of the planner.
+        fail_at(id, "extern function `" + fn.name + "` failed: " + host_error.what());
+    } catch (...) {
+        fail_at(id, "extern function `" + fn.name + "` failed with an exception that is not a std::exception");
+    }
+    if (!value_in_type(fn.result, result))
+        fail_at(id, "extern function `" + fn.name + "` returned " + value_text(result) + ", outside its type `" +
+                        type_text(fn.result) + "`");
+    return result;
 }
 
 void Evaluator::collect_writes(const ir::Action& action, const Value* from, Value* slots, ir::ConstId self,
@@ -221,48 +266,57 @@ void Evaluator::collect_writes(const ir::Action& action, const Value* from, Valu
 
 void Evaluator::collect_effect(std::int32_t index, const Value* from, Value* slots, ir::ConstId self,
                                std::vector<Write>& out, int depth) {
-    const ir::Effect& effect = domain_.effects[static_cast<std::size_t>(index)];
+    const EffectCode& code = program_.effect(index);
     if (depth > max_nesting) throw RuntimeError{"effects nested too deeply"};
     count_step();
-    switch (effect.kind) {
+    switch (code.kind) {
     case ir::Effect::Kind::assign:
     case ir::Effect::Kind::add:
     case ir::Effect::Kind::subtract: {
-        Value args[16];
-        std::vector<Value> many;
-        Value* buffer = args;
-        if (effect.args.size() > 16) {
-            many.resize(effect.args.size());
-            buffer = many.data();
+        ir::InstanceId instance = code.instance;
+        if (code.target == EffectCode::Target::table1) {
+            instance = table_instance(code.table, code.table_size, code.attribute, operand(code.arg, from, slots, self, depth + 1));
+        } else if (code.target == EffectCode::Target::general) {
+            Value args[16];
+            std::vector<Value> many;
+            Value* buffer = args;
+            const auto count = static_cast<std::size_t>(code.arg_count);
+            if (count > 16) {
+                many.resize(count);
+                buffer = many.data();
+            }
+            const std::int32_t* operands = program_.children() + code.args;
+            for (std::size_t k = 0; k < count; ++k) buffer[k] = operand(operands[k], from, slots, self, depth + 1);
+            const auto& attr = domain_.attributes[static_cast<std::size_t>(code.attribute)];
+            const std::int64_t found = instance_or_none(attr, buffer, count);
+            instance = attr.params.empty() ? attr.first_instance
+                       : found >= 0        ? static_cast<ir::InstanceId>(found)
+                                           : instance_of(code.attribute, buffer, count);
         }
-        for (std::size_t k = 0; k < effect.args.size(); ++k)
-            buffer[k] = operand(effect.args[k], from, slots, self, depth + 1);
-        const auto& attr = domain_.attributes[static_cast<std::size_t>(effect.attribute)];
-        const std::int64_t found = instance_or_none(attr, buffer, effect.args.size());
-        const ir::InstanceId instance = attr.params.empty() ? attr.first_instance
-                                        : found >= 0        ? static_cast<ir::InstanceId>(found)
-                                                            : instance_of(effect.attribute, buffer, effect.args.size());
-        const Value value = operand(effect.value, from, slots, self, depth + 1);
+        const Value value = operand(code.value, from, slots, self, depth + 1);
         auto& stamp = write_stamp_[static_cast<std::size_t>(instance)];
         if (stamp == write_generation_)
             throw RuntimeError{"two assignments to `" + domain_.instances[static_cast<std::size_t>(instance)].text +
                                "` in one action"};
         stamp = write_generation_;
-        out.push_back(Write{instance, effect.kind, value});
+        out.push_back(Write{instance, code.kind, value});
         return;
     }
     case ir::Effect::Kind::if_else: {
-        const bool condition = eval_at(effect.condition, from, slots, self, depth + 1) != 0;
+        const ir::Effect& effect = domain_.effects[static_cast<std::size_t>(index)];
+        const bool condition = run(effect.condition, from, slots, self, depth + 1) != 0;
         for (const auto e : condition ? effect.then_effects : effect.else_effects)
             collect_effect(e, from, slots, self, out, depth + 1);
         return;
     }
-    case ir::Effect::Kind::forall:
+    case ir::Effect::Kind::forall: {
+        const ir::Effect& effect = domain_.effects[static_cast<std::size_t>(index)];
         for (const auto c : domain_.domains[static_cast<std::size_t>(effect.quantifier_domain)]) {
             slots[effect.slot] = c;
             for (const auto e : effect.then_effects) collect_effect(e, from, slots, self, out, depth + 1);
         }
         return;
+    }
     }
 }
 
@@ -282,7 +336,7 @@ Value Evaluator::result_of(const Write& w, Value slot) const {
         if (w.kind == ir::Effect::Kind::subtract && __builtin_sub_overflow(slot, w.value, &result))
             throw RuntimeError{"arithmetic overflow in `" + domain_.instances[static_cast<std::size_t>(w.instance)].text +
                                " -= " + std::to_string(w.value) + "`"};
-        if (!value_in_type(domain_.instance_type(w.instance), result))
+        if (!program_.fits(w.instance, result))
             throw RuntimeError{"`" + domain_.instances[static_cast<std::size_t>(w.instance)].text + "` cannot be " +
                                domain_.value_text(w.instance, result) + ", outside its type `" +
                                type_text(domain_.instance_type(w.instance)) + "`"};

@@ -1,9 +1,11 @@
-// Expression evaluation and action effects over the dense IR.
+// Expression evaluation and action effects over the domain's compiled code (planner/program.hpp).
 //
 // The planner evaluates guards, preconditions, `done` conditions, subtask arguments, locations and
 // effects thousands of times per plan, always against a flat state (`const Value*` indexed by
 // instance) and a binding array of variable slots. Nothing here allocates on the hot path except
-// the effect write list, which the caller owns and reuses.
+// the effect write list, which the caller owns and reuses. An expression is named by its IR id;
+// the evaluator runs the `Code` at that index, taking leaves, reads through one-parameter tables
+// and comparisons of leaves inline, so that a usual guard costs one call.
 //
 // Run-time errors of the domain (a value outside a parameter's type, an arithmetic overflow, two
 // assignments to one instance, an extern function without implementation, nesting too deep) are
@@ -18,6 +20,7 @@
 #pragma once
 
 #include "common/errors.hpp"
+#include "planner/program.hpp"
 #include "semantics/ir.hpp"
 
 #include <hatp/hatp.hpp>
@@ -38,7 +41,8 @@ struct Write {
 
 class Evaluator {
 public:
-    Evaluator(const ir::Domain& domain, const std::vector<HostFunction>& functions);
+    // `program` is the domain's (it outlives the evaluator).
+    Evaluator(const Program& program, const std::vector<HostFunction>& functions);
 
     ir::Value eval(ir::ExprId expr, const ir::Value* state, ir::Value* slots, ir::ConstId self);
     // `no_expr` holds (absent `pre`/guards are true); callers handle absent `done` themselves.
@@ -71,22 +75,42 @@ public:
     std::string value_text(ir::Value value) const;  // best effort, for messages
 
 private:
-    ir::Value eval_at(ir::ExprId expr, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
-    // eval_at, with a leaf (constant, variable, self, fixed read) taken inline: most operands
-    // are leaves, and a call per leaf was a good part of the evaluator's cost.
-    ir::Value operand(ir::ExprId expr, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
+    // The general path: any code at nesting `depth` (the IR tree's depth, bounded as before).
+    ir::Value run(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
+    // `run`, with a leaf taken inline (the same checks, steps and value).
+    ir::Value operand(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
+    // A leaf's value and steps (the caller has checked its nesting).
+    ir::Value leaf(const Code& code, const ir::Value* state, const ir::Value* slots, ir::ConstId self);
+    ir::Value read_many(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
+    ir::Value call(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
+    // The instance a table gives argument `arg` (throws as instance_of when it is outside the type).
+    ir::InstanceId table_instance(std::int32_t table, std::int32_t size, ir::AttrId attribute, ir::Value arg) const {
+        if (arg >= 0 && arg < size) {
+            const std::int32_t instance = program_.instance_tables()[table + arg];
+            if (instance >= 0) return instance;
+        }
+        return instance_of(attribute, &arg, 1);
+    }
     void collect_effect(std::int32_t effect, const ir::Value* from, ir::Value* slots, ir::ConstId self,
                         std::vector<Write>& out, int depth);
-    [[noreturn]] void fail_at(const ir::Expr& expr, const std::string& what) const;
+    [[noreturn]] void fail_at(ir::ExprId id, const std::string& what) const;
     void count_step() {
         if ((++steps_ % steps_per_check) == 0 && on_steps_) on_steps_();
     }
+    // `n` steps at once, with `on_steps_` called at every multiple of `steps_per_check` passed,
+    // the count then standing at that multiple, exactly as n count_step() calls would.
+    void count_steps(std::uint64_t n) {
+        const std::uint64_t before = steps_;
+        steps_ += n;
+        if (before % steps_per_check + n >= steps_per_check) pass_checks(before);
+    }
+    void pass_checks(std::uint64_t before);
 
+    const Program& program_;
     const ir::Domain& domain_;
     const std::vector<HostFunction>& functions_;
     std::vector<std::uint32_t> write_stamp_;  // per instance: the collect_writes call that wrote it
     std::uint32_t write_generation_ = 0;
-    std::vector<std::int64_t> call_args_;     // scratch for extern calls
     std::uint64_t steps_ = 0;
     std::function<void()> on_steps_;
 };

@@ -64,9 +64,9 @@ struct SearchContext {
     const ir::Domain& domain;
     const ir::Problem& problem;
     const PlanOptions options;
-    Evaluator eval;
     std::unique_ptr<DomainIndex> own_index;  // when no index was given
     const DomainIndex& index;
+    Evaluator eval;  // over index.program()
     const bool observed;
     SearchWorkspace* const workspace;  // memory to take and give back (a sweep's), or null
     Limits limits;

@@ -81,7 +81,7 @@ struct Node {
 class Naive {
 public:
     Naive(const ir::Domain& domain, const ir::Problem& problem, hatp::BeliefModel beliefs, std::uint64_t budget)
-        : d_(domain), p_(problem), eval_(domain, no_functions_), observed_(beliefs == hatp::BeliefModel::observed),
+        : d_(domain), p_(problem), program_(domain), eval_(program_, no_functions_), observed_(beliefs == hatp::BeliefModel::observed),
           budget_(budget), slots_(256, 0) {}
 
     NaiveResult run() {
@@ -683,6 +683,7 @@ private:
     const ir::Domain& d_;
     const ir::Problem& p_;
     std::vector<hatp::HostFunction> no_functions_;
+    hatp::planner::Program program_;
     hatp::planner::Evaluator eval_;
     bool observed_;
     std::uint64_t budget_;
