@@ -34,6 +34,9 @@ inline std::int64_t instance_or_none(const ir::Attribute& attr, const Value* arg
 Evaluator::Evaluator(const Program& program, const std::vector<HostFunction>& functions)
     : program_(program),
       domain_(program.domain()),
+      code_(&program.code(0)),
+      children_(program.children()),
+      tables_(program.instance_tables()),
       functions_(functions),
       write_stamp_(program.domain().instances.size(), 0) {}
 
@@ -82,17 +85,16 @@ ir::InstanceId Evaluator::instance_of(ir::AttrId attribute, const Value* args, s
     return attr.first_instance + static_cast<ir::InstanceId>(index);
 }
 
-inline Value Evaluator::leaf(const Code& code, const Value* state, const Value* slots, ir::ConstId self) {
+inline Value Evaluator::leaf_value(const Code& code, const Value* state, const Value* slots, ir::ConstId self) const {
     switch (code.kind) {
-    case Code::Kind::constant: count_step(); return code.value;
-    case Code::Kind::slot: count_step(); return slots[code.a];
-    case Code::Kind::self: count_step(); return self;
-    case Code::Kind::read: count_step(); return state[code.value];
+    case Code::Kind::constant: return code.value;
+    case Code::Kind::slot: return slots[code.a];
+    case Code::Kind::self: return self;
+    case Code::Kind::read: return state[code.value];
     default: break;
     }
-    // read1: its own step and its argument's, then the table (the argument is a plain leaf).
-    count_steps(2);
-    const Code& arg = program_.code(code.a);
+    // read1: its argument is a plain leaf.
+    const Code& arg = code_[code.a];
     const Value v = arg.kind == Code::Kind::constant ? arg.value
                     : arg.kind == Code::Kind::slot   ? slots[arg.a]
                     : arg.kind == Code::Kind::self   ? self
@@ -102,15 +104,10 @@ inline Value Evaluator::leaf(const Code& code, const Value* state, const Value* 
 
 // The same checks, steps and value as run: a leaf at nesting `depth` (a read1's argument one
 // deeper) is within the bound, and evaluating it can fail only the way run's would.
-inline Value Evaluator::operand(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
-    const Code& code = program_.code(id);
-    if (is_leaf(code.kind) && depth + (code.kind == Code::Kind::read1 ? 1 : 0) <= max_nesting)
-        return leaf(code, state, slots, self);
+[[gnu::always_inline]] inline Value Evaluator::operand(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
+    const Code& code = code_[id];
+    if (is_leaf(code.kind) && depth + leaf_steps(code.kind) - 1 <= max_nesting) return leaf(code, state, slots, self);
     return run(id, state, slots, self, depth);
-}
-
-Value Evaluator::eval(ir::ExprId expr, const Value* state, Value* slots, ir::ConstId self) {
-    return operand(expr, state, slots, self, 0);
 }
 
 namespace {
@@ -126,11 +123,65 @@ inline bool compare(Expr::Op op, Value a, Value b) {
 }
 } // namespace
 
-Value Evaluator::run(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
-    const Code& code = program_.code(id);
-    if (depth > max_nesting) fail_at(id, "expression nested too deeply");
+inline bool Evaluator::compare_leaves(const Code& code, const Value* state, const Value* slots, ir::ConstId self) {
+    count_steps(static_cast<std::uint64_t>(code.c));
+    const Value a = leaf_value(code_[code.a], state, slots, self);
+    if (code.d != 0) count_steps(static_cast<std::uint64_t>(code.d));
+    return compare(code.op, a, leaf_value(code_[code.b], state, slots, self));
+}
+
+Value Evaluator::eval(ir::ExprId expr, const Value* state, Value* slots, ir::ConstId self) {
+    // At nesting 0 every operand below is within the bound.
+    const Code& code = code_[expr];
+    if (is_leaf(code.kind)) return leaf(code, state, slots, self);
+    switch (code.kind) {
+    case Code::Kind::compare_leaves: return compare_leaves(code, state, slots, self) ? 1 : 0;
+    case Code::Kind::logical_and:
+    case Code::Kind::logical_or: return chain(code, state, slots, self, 0);
+    default: return run(expr, state, slots, self, 0);
+    }
+}
+
+Value Evaluator::chain(const Code& code, const Value* state, Value* slots, ir::ConstId self, int depth) {
+    // A flat chain, left to right, stopping at the first operand that decides it. The usual
+    // guard literals are taken inline: reads of a fixed instance and their negations (as the IR
+    // evaluator always did, without a nesting check), and comparisons of two leaves when their
+    // nesting is within the bound.
     count_step();
-    auto sub = [&](ir::ExprId child) { return operand(child, state, slots, self, depth + 1); };
+    const bool is_and = code.kind == Code::Kind::logical_and;
+    const std::int32_t* operands = children_ + code.a;
+    for (std::int32_t k = 0; k < code.b; ++k) {
+        const Code& o = code_[operands[k]];
+        bool value;
+        if (o.kind == Code::Kind::read) {
+            count_step();
+            value = state[o.value] != 0;
+        } else if (o.kind == Code::Kind::not_read) {
+            count_steps(2);
+            value = state[o.value] == 0;
+        } else if (o.kind == Code::Kind::compare_leaves && depth + 3 <= max_nesting) {
+            value = compare_leaves(o, state, slots, self);
+        } else {
+            value = operand(operands[k], state, slots, self, depth + 1) != 0;
+        }
+        if (value != is_and) return is_and ? 0 : 1;
+    }
+    return is_and ? 1 : 0;
+}
+
+Value Evaluator::run(ir::ExprId id, const Value* state, Value* slots, ir::ConstId self, int depth) {
+    const Code& code = code_[id];
+    if (depth > max_nesting) fail_at(id, "expression nested too deeply");
+    switch (code.kind) {
+    case Code::Kind::compare_leaves:
+        if (depth + 2 <= max_nesting) return compare_leaves(code, state, slots, self) ? 1 : 0;
+        break;
+    case Code::Kind::logical_and:
+    case Code::Kind::logical_or: return chain(code, state, slots, self, depth);
+    default: break;
+    }
+    count_step();
+    auto sub = [&](ir::ExprId child) __attribute__((always_inline)) { return operand(child, state, slots, self, depth + 1); };
     switch (code.kind) {
     case Code::Kind::constant: return code.value;
     case Code::Kind::slot: return slots[code.a];
@@ -142,7 +193,8 @@ Value Evaluator::run(ir::ExprId id, const Value* state, Value* slots, ir::ConstI
     }
     case Code::Kind::read_n: return read_many(id, state, slots, self, depth);
     case Code::Kind::call: return call(id, state, slots, self, depth);
-    case Code::Kind::logical_not: return sub(code.a) == 0 ? 1 : 0;
+    case Code::Kind::logical_not:
+    case Code::Kind::not_read: return sub(code.a) == 0 ? 1 : 0;
     case Code::Kind::negate: {
         const Value v = sub(code.a);
         Value r = 0;
@@ -160,39 +212,13 @@ Value Evaluator::run(ir::ExprId id, const Value* state, Value* slots, ir::ConstI
         if (overflow) fail_at(id, "arithmetic overflow");
         return r;
     }
-    case Code::Kind::compare: {
+    case Code::Kind::compare:
+    case Code::Kind::compare_leaves: {
         const Value a = sub(code.a);
         return compare(code.op, a, sub(code.b)) ? 1 : 0;
     }
     case Code::Kind::logical_and:
-    case Code::Kind::logical_or: {
-        // A flat chain, left to right, stopping at the first operand that decides it. The usual
-        // guard literals are taken inline: reads of a fixed instance and their negations (as
-        // the IR evaluator always did, without a nesting check), and comparisons of two leaves
-        // when their nesting is within the bound.
-        const bool is_and = code.kind == Code::Kind::logical_and;
-        const std::int32_t* operands = program_.children() + code.a;
-        for (std::int32_t k = 0; k < code.b; ++k) {
-            const Code& o = program_.code(operands[k]);
-            bool value;
-            if (o.kind == Code::Kind::read) {
-                count_step();
-                value = state[o.value] != 0;
-            } else if (o.kind == Code::Kind::logical_not && program_.code(o.a).kind == Code::Kind::read) {
-                count_steps(2);
-                value = state[program_.code(o.a).value] == 0;
-            } else if (o.kind == Code::Kind::compare && is_leaf(program_.code(o.a).kind) &&
-                       is_leaf(program_.code(o.b).kind) && depth + 3 <= max_nesting) {
-                count_step();
-                const Value a = leaf(program_.code(o.a), state, slots, self);
-                value = compare(o.op, a, leaf(program_.code(o.b), state, slots, self));
-            } else {
-                value = sub(operands[k]) != 0;
-            }
-            if (value != is_and) return is_and ? 0 : 1;
-        }
-        return is_and ? 1 : 0;
-    }
+    case Code::Kind::logical_or: break;  // taken above
     case Code::Kind::exists:
     case Code::Kind::forall: {
         const bool want = code.kind == Code::Kind::exists;
@@ -215,7 +241,7 @@ Value Evaluator::read_many(ir::ExprId id, const Value* state, Value* slots, ir::
         many.resize(static_cast<std::size_t>(code.b));
         buffer = many.data();
     }
-    const std::int32_t* operands = program_.children() + code.a;
+    const std::int32_t* operands = children_ + code.a;
     for (std::int32_t k = 0; k < code.b; ++k) buffer[k] = operand(operands[k], state, slots, self, depth + 1);
     const auto count = static_cast<std::size_t>(code.b);
     const std::int64_t instance = instance_or_none(domain_.attributes[static_cast<std::size_t>(code.d)], buffer, count);
@@ -229,7 +255,7 @@ Value Evaluator::call(ir::ExprId id, const Value* state, Value* slots, ir::Const
     if (index >= functions_.size() || !functions_[index])
         fail_at(id, "extern function `" + fn.name + "` has no implementation");
     std::vector<std::int64_t> args(static_cast<std::size_t>(code.b));
-    const std::int32_t* operands = program_.children() + code.a;
+    const std::int32_t* operands = children_ + code.a;
     for (std::int32_t k = 0; k < code.b; ++k) {
         const auto at = static_cast<std::size_t>(k);
         args[at] = operand(operands[k], state, slots, self, depth + 1);
@@ -285,7 +311,7 @@ void Evaluator::collect_effect(std::int32_t index, const Value* from, Value* slo
                 many.resize(count);
                 buffer = many.data();
             }
-            const std::int32_t* operands = program_.children() + code.args;
+            const std::int32_t* operands = children_ + code.args;
             for (std::size_t k = 0; k < count; ++k) buffer[k] = operand(operands[k], from, slots, self, depth + 1);
             const auto& attr = domain_.attributes[static_cast<std::size_t>(code.attribute)];
             const std::int64_t found = instance_or_none(attr, buffer, count);

@@ -79,14 +79,23 @@ private:
     ir::Value run(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
     // `run`, with a leaf taken inline (the same checks, steps and value).
     ir::Value operand(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
-    // A leaf's value and steps (the caller has checked its nesting).
-    ir::Value leaf(const Code& code, const ir::Value* state, const ir::Value* slots, ir::ConstId self);
+    // A leaf's value, without its steps (the caller counts them and has checked its nesting).
+    ir::Value leaf_value(const Code& code, const ir::Value* state, const ir::Value* slots, ir::ConstId self) const;
+    // ... with its steps.
+    ir::Value leaf(const Code& code, const ir::Value* state, const ir::Value* slots, ir::ConstId self) {
+        count_steps(static_cast<std::uint64_t>(leaf_steps(code.kind)));
+        return leaf_value(code, state, slots, self);
+    }
+    // A compare_leaves node (the caller has checked the nesting of its operands).
+    bool compare_leaves(const Code& code, const ir::Value* state, const ir::Value* slots, ir::ConstId self);
+    // An and/or chain at nesting `depth`.
+    ir::Value chain(const Code& code, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
     ir::Value read_many(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
     ir::Value call(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
     // The instance a table gives argument `arg` (throws as instance_of when it is outside the type).
     ir::InstanceId table_instance(std::int32_t table, std::int32_t size, ir::AttrId attribute, ir::Value arg) const {
         if (arg >= 0 && arg < size) {
-            const std::int32_t instance = program_.instance_tables()[table + arg];
+            const std::int32_t instance = tables_[table + arg];
             if (instance >= 0) return instance;
         }
         return instance_of(attribute, &arg, 1);
@@ -108,6 +117,9 @@ private:
 
     const Program& program_;
     const ir::Domain& domain_;
+    const Code* code_;              // program_'s arrays
+    const std::int32_t* children_;
+    const std::int32_t* tables_;
     const std::vector<HostFunction>& functions_;
     std::vector<std::uint32_t> write_stamp_;  // per instance: the collect_writes call that wrote it
     std::uint32_t write_generation_ = 0;

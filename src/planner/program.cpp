@@ -31,6 +31,13 @@ Program::Program(const ir::Domain& domain)
         const auto op = domain.exprs[static_cast<std::size_t>(id)].op;
         return op == Expr::Op::constant || op == Expr::Op::variable || op == Expr::Op::self || op == Expr::Op::read;
     };
+    // Whether expression `id` compiles to a leaf (as the loop below decides for it).
+    const auto leaf_at = [&](ir::ExprId id) {
+        const Expr& e = domain.exprs[static_cast<std::size_t>(id)];
+        return plain_leaf(id) || (e.op == Expr::Op::read_indexed && e.child_count == 1 &&
+                                  one_parameter(static_cast<ir::AttrId>(e.value)) &&
+                                  plain_leaf(domain.expr_children[static_cast<std::size_t>(e.first_child)]));
+    };
     const auto copy_children = [&](const Expr& e) {
         const auto first = static_cast<std::int32_t>(children_.size());
         for (std::int32_t k = 0; k < e.child_count; ++k)
@@ -52,7 +59,7 @@ Program::Program(const ir::Domain& domain)
         case Expr::Op::read: c.kind = Code::Kind::read; c.value = e.value; break;
         case Expr::Op::read_indexed:
             c.d = static_cast<std::int32_t>(e.value);
-            if (e.child_count == 1 && one_parameter(c.d) && plain_leaf(child(e, 0))) {
+            if (leaf_at(static_cast<ir::ExprId>(i))) {
                 c.kind = Code::Kind::read1;
                 c.a = child(e, 0);
                 c.b = table_of(c.d);
@@ -69,7 +76,14 @@ Program::Program(const ir::Domain& domain)
             c.a = copy_children(e);
             c.b = e.child_count;
             break;
-        case Expr::Op::logical_not: c.kind = Code::Kind::logical_not; c.a = child(e, 0); break;
+        case Expr::Op::logical_not:
+            c.a = child(e, 0);
+            c.kind = Code::Kind::logical_not;
+            if (domain.exprs[static_cast<std::size_t>(c.a)].op == Expr::Op::read) {
+                c.kind = Code::Kind::not_read;
+                c.value = domain.exprs[static_cast<std::size_t>(c.a)].value;
+            }
+            break;
         case Expr::Op::negate: c.kind = Code::Kind::negate; c.a = child(e, 0); break;
         case Expr::Op::add:
         case Expr::Op::sub:
@@ -84,9 +98,17 @@ Program::Program(const ir::Domain& domain)
         case Expr::Op::le:
         case Expr::Op::gt:
         case Expr::Op::ge:
-            c.kind = Code::Kind::compare;
             c.a = child(e, 0);
             c.b = child(e, 1);
+            c.kind = Code::Kind::compare;
+            if (leaf_at(c.a) && leaf_at(c.b)) {
+                // Only a read through a table can fail (after counting its steps).
+                const bool first_may_fail = !plain_leaf(c.a);
+                const int first = plain_leaf(c.a) ? 1 : 2, second = plain_leaf(c.b) ? 1 : 2;
+                c.kind = Code::Kind::compare_leaves;
+                c.c = 1 + first + (first_may_fail ? 0 : second);
+                c.d = first_may_fail ? second : 0;
+            }
             break;
         case Expr::Op::logical_and:
         case Expr::Op::logical_or:
@@ -130,13 +152,11 @@ Program::Program(const ir::Domain& domain)
         }
     }
 
-    instance_attribute_.reserve(domain.instances.size());
-    for (const auto& instance : domain.instances) instance_attribute_.push_back(instance.attribute);
-    fit_.resize(domain.attributes.size());
+    std::vector<Fit> per_attribute(domain.attributes.size());
     std::map<std::vector<ir::BaseTypeId>, std::int32_t> rows;  // one row per distinct type
     for (std::size_t a = 0; a < domain.attributes.size(); ++a) {
         const ir::Type& type = domain.attributes[a].type;
-        Fit& fit = fit_[a];
+        Fit& fit = per_attribute[a];
         if (type.is_int()) {
             fit.kind = Fit::Kind::any;
         } else if (type.is_bool()) {
@@ -149,6 +169,8 @@ Program::Program(const ir::Domain& domain)
                 for (const auto& constant : domain.constants) admitted_.push_back(type.contains(constant.type) ? 1 : 0);
         }
     }
+    fit_.reserve(domain.instances.size());
+    for (const auto& instance : domain.instances) fit_.push_back(per_attribute[static_cast<std::size_t>(instance.attribute)]);
 }
 
 } // namespace hatp::planner

@@ -37,9 +37,13 @@ struct Code {
         read_n,    // any other attribute read: a = first argument in Program::children, b = count, d = attribute
         call,      // a = first argument in Program::children, b = count, d = the function
         logical_not,  // a = operand
+        not_read,     // logical_not of a read: a = operand, value = its instance
         negate,       // a = operand
         arithmetic,   // op = add/sub/mul, a and b = operands
         compare,      // op = eq .. ge, a and b = operands
+        compare_leaves,  // compare whose two operands are leaves: c = the steps counted before the first
+                         // operand's value (its own and that operand's; the second's too when the first
+                         // cannot fail), d = the steps left to count before the second's
         logical_and,  // a = first operand in Program::children, b = count (two or more)
         logical_or,
         exists,  // a = body, b = the variable's slot, c = the quantifier domain
@@ -52,6 +56,8 @@ struct Code {
 };
 
 inline bool is_leaf(Code::Kind kind) { return kind <= Code::Kind::read1; }
+// The evaluation steps a leaf takes (a read1 counts its argument's too).
+inline int leaf_steps(Code::Kind kind) { return kind == Code::Kind::read1 ? 2 : 1; }
 
 // One IR effect, with its target's instance found the cheapest way the attribute allows.
 struct EffectCode {
@@ -83,7 +89,7 @@ public:
     // Whether `value` fits the type of instance `instance` (Evaluator::value_in_type of its
     // attribute's type, without walking the type's bases).
     bool fits(ir::InstanceId instance, ir::Value value) const {
-        const Fit& fit = fit_[static_cast<std::size_t>(instance_attribute_[static_cast<std::size_t>(instance)])];
+        const Fit& fit = fit_[static_cast<std::size_t>(instance)];
         switch (fit.kind) {
         case Fit::Kind::any: return true;
         case Fit::Kind::boolean: return value == 0 || value == 1;
@@ -109,8 +115,7 @@ private:
     // when the constant is outside the parameter's type.
     std::vector<std::int32_t> instance_tables_;
     std::vector<std::int32_t> table_offset_;  // per attribute: its table in instance_tables_, or -1
-    std::vector<std::int32_t> instance_attribute_;  // per instance
-    std::vector<Fit> fit_;                          // per attribute
+    std::vector<Fit> fit_;                // per instance (its attribute's)
     std::vector<std::uint8_t> admitted_;            // rows of constant_count_ bytes
     std::size_t constant_count_ = 0;
 };
