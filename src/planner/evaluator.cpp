@@ -146,26 +146,39 @@ Value Evaluator::chain(const Code& code, const Value* state, Value* slots, ir::C
     // A flat chain, left to right, stopping at the first operand that decides it. The usual
     // guard literals are taken inline: reads of a fixed instance and their negations (as the IR
     // evaluator always did, without a nesting check), and comparisons of two leaves when their
-    // nesting is within the bound.
-    count_step();
+    // nesting is within the bound. The steps of operands that cannot fail are counted together,
+    // before anything that may fail or call out and when the chain ends: a check then runs
+    // where single steps would have run it, with nothing but reads done in between.
+    std::uint64_t pending = 1;  // the chain's own step
     const bool is_and = code.kind == Code::Kind::logical_and;
     const std::int32_t* operands = children_ + code.a;
     for (std::int32_t k = 0; k < code.b; ++k) {
         const Code& o = code_[operands[k]];
         bool value;
         if (o.kind == Code::Kind::read) {
-            count_step();
+            pending += 1;
             value = state[o.value] != 0;
         } else if (o.kind == Code::Kind::not_read) {
-            count_steps(2);
+            pending += 2;
             value = state[o.value] == 0;
-        } else if (o.kind == Code::Kind::compare_leaves && depth + 3 <= max_nesting) {
-            value = compare_leaves(o, state, slots, self);
+        } else if (o.kind == Code::Kind::compare_leaves && o.value == 0 && depth + 2 <= max_nesting) {
+            pending += static_cast<std::uint64_t>(o.c);
+            const Value a = leaf_value(code_[o.a], state, slots, self);
+            value = compare(o.op, a, leaf_value(code_[o.b], state, slots, self));
         } else {
-            value = operand(operands[k], state, slots, self, depth + 1) != 0;
+            count_steps(pending);
+            pending = 0;
+            if (o.kind == Code::Kind::compare_leaves && depth + 3 <= max_nesting)
+                value = compare_leaves(o, state, slots, self);
+            else
+                value = operand(operands[k], state, slots, self, depth + 1) != 0;
         }
-        if (value != is_and) return is_and ? 0 : 1;
+        if (value != is_and) {
+            count_steps(pending);
+            return is_and ? 0 : 1;
+        }
     }
+    count_steps(pending);
     return is_and ? 1 : 0;
 }
 
@@ -353,21 +366,17 @@ void Evaluator::perform(const std::vector<Write>& writes, std::vector<Value>& ta
     }
 }
 
-Value Evaluator::result_of(const Write& w, Value slot) const {
-    {
-        Value result = w.value;
-        if (w.kind == ir::Effect::Kind::add && __builtin_add_overflow(slot, w.value, &result))
-            throw RuntimeError{"arithmetic overflow in `" + domain_.instances[static_cast<std::size_t>(w.instance)].text +
-                               " += " + std::to_string(w.value) + "`"};
-        if (w.kind == ir::Effect::Kind::subtract && __builtin_sub_overflow(slot, w.value, &result))
-            throw RuntimeError{"arithmetic overflow in `" + domain_.instances[static_cast<std::size_t>(w.instance)].text +
-                               " -= " + std::to_string(w.value) + "`"};
-        if (!program_.fits(w.instance, result))
-            throw RuntimeError{"`" + domain_.instances[static_cast<std::size_t>(w.instance)].text + "` cannot be " +
-                               domain_.value_text(w.instance, result) + ", outside its type `" +
-                               type_text(domain_.instance_type(w.instance)) + "`"};
-        return result;
-    }
+void Evaluator::fail_result(const Write& w, Value slot) const {
+    Value result = w.value;
+    if (w.kind == ir::Effect::Kind::add && __builtin_add_overflow(slot, w.value, &result))
+        throw RuntimeError{"arithmetic overflow in `" + domain_.instances[static_cast<std::size_t>(w.instance)].text +
+                           " += " + std::to_string(w.value) + "`"};
+    if (w.kind == ir::Effect::Kind::subtract && __builtin_sub_overflow(slot, w.value, &result))
+        throw RuntimeError{"arithmetic overflow in `" + domain_.instances[static_cast<std::size_t>(w.instance)].text +
+                           " -= " + std::to_string(w.value) + "`"};
+    throw RuntimeError{"`" + domain_.instances[static_cast<std::size_t>(w.instance)].text + "` cannot be " +
+                       domain_.value_text(w.instance, result) + ", outside its type `" +
+                       type_text(domain_.instance_type(w.instance)) + "`"};
 }
 
 } // namespace hatp::planner

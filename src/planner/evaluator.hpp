@@ -57,7 +57,14 @@ public:
     // Performs `writes` on `target` (`+=`/`-=` relative to the target's own value).
     void perform(const std::vector<Write>& writes, std::vector<ir::Value>& target) const;
     // The value `w` gives an instance whose value is `current` (throws as `perform` does).
-    ir::Value result_of(const Write& w, ir::Value current) const;
+    ir::Value result_of(const Write& w, ir::Value current) const {
+        ir::Value result = w.value;
+        bool overflow = false;
+        if (w.kind == ir::Effect::Kind::add) overflow = __builtin_add_overflow(current, w.value, &result);
+        else if (w.kind == ir::Effect::Kind::subtract) overflow = __builtin_sub_overflow(current, w.value, &result);
+        if (overflow || !program_.fits(w.instance, result)) fail_result(w, current);
+        return result;
+    }
 
     // The instance of attribute `attribute` with argument values `args` (throws when a value is
     // outside its parameter's type).
@@ -103,6 +110,8 @@ private:
     void collect_effect(std::int32_t effect, const ir::Value* from, ir::Value* slots, ir::ConstId self,
                         std::vector<Write>& out, int depth);
     [[noreturn]] void fail_at(ir::ExprId id, const std::string& what) const;
+    // result_of's error: the overflow or the value outside the instance's type.
+    [[noreturn, gnu::cold]] void fail_result(const Write& w, ir::Value current) const;
     void count_step() {
         if ((++steps_ % steps_per_check) == 0 && on_steps_) on_steps_();
     }

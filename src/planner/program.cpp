@@ -108,6 +108,7 @@ Program::Program(const ir::Domain& domain)
                 c.kind = Code::Kind::compare_leaves;
                 c.c = 1 + first + (first_may_fail ? 0 : second);
                 c.d = first_may_fail ? second : 0;
+                c.value = first_may_fail || !plain_leaf(c.b) ? 1 : 0;
             }
             break;
         case Expr::Op::logical_and:

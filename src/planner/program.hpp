@@ -43,7 +43,8 @@ struct Code {
         compare,      // op = eq .. ge, a and b = operands
         compare_leaves,  // compare whose two operands are leaves: c = the steps counted before the first
                          // operand's value (its own and that operand's; the second's too when the first
-                         // cannot fail), d = the steps left to count before the second's
+                         // cannot fail), d = the steps left to count before the second's, value = 1
+                         // when an operand may fail (a read through a table), else 0
         logical_and,  // a = first operand in Program::children, b = count (two or more)
         logical_or,
         exists,  // a = body, b = the variable's slot, c = the quantifier domain
