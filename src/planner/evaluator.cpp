@@ -130,6 +130,20 @@ inline bool Evaluator::compare_leaves(const Code& code, const Value* state, cons
     return compare(code.op, a, leaf_value(code_[code.b], state, slots, self));
 }
 
+inline Value Evaluator::arithmetic_leaves(ir::ExprId id, const Value* state, const Value* slots, ir::ConstId self) {
+    const Code& code = code_[id];
+    count_step();
+    const Value a = leaf(code_[code.a], state, slots, self);
+    const Value b = leaf(code_[code.b], state, slots, self);
+    Value r = 0;
+    bool overflow = false;
+    if (code.op == Expr::Op::add) overflow = __builtin_add_overflow(a, b, &r);
+    else if (code.op == Expr::Op::sub) overflow = __builtin_sub_overflow(a, b, &r);
+    else overflow = __builtin_mul_overflow(a, b, &r);
+    if (overflow) fail_at(id, "arithmetic overflow");
+    return r;
+}
+
 Value Evaluator::eval(ir::ExprId expr, const Value* state, Value* slots, ir::ConstId self) {
     // At nesting 0 every operand below is within the bound.
     const Code& code = code_[expr];
@@ -214,7 +228,8 @@ Value Evaluator::run(ir::ExprId id, const Value* state, Value* slots, ir::ConstI
         if (__builtin_sub_overflow(Value{0}, v, &r)) fail_at(id, "arithmetic overflow in negation");
         return r;
     }
-    case Code::Kind::arithmetic: {
+    case Code::Kind::arithmetic:
+    case Code::Kind::arithmetic_leaves: {
         const Value a = sub(code.a);
         const Value b = sub(code.b);
         Value r = 0;
@@ -332,7 +347,10 @@ void Evaluator::collect_effect(std::int32_t index, const Value* from, Value* slo
                        : found >= 0        ? static_cast<ir::InstanceId>(found)
                                            : instance_of(code.attribute, buffer, count);
         }
-        const Value value = operand(code.value, from, slots, self, depth + 1);
+        // The value at nesting depth + 1; an arithmetic_leaves node's operands one and two deeper.
+        const Value value = code_[code.value].kind == Code::Kind::arithmetic_leaves && depth + 3 <= max_nesting
+                                ? arithmetic_leaves(code.value, from, slots, self)
+                                : operand(code.value, from, slots, self, depth + 1);
         auto& stamp = write_stamp_[static_cast<std::size_t>(instance)];
         if (stamp == write_generation_)
             throw RuntimeError{"two assignments to `" + domain_.instances[static_cast<std::size_t>(instance)].text +

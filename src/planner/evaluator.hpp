@@ -95,6 +95,8 @@ private:
     }
     // A compare_leaves node (the caller has checked the nesting of its operands).
     bool compare_leaves(const Code& code, const ir::Value* state, const ir::Value* slots, ir::ConstId self);
+    // An arithmetic_leaves node (the caller has checked the nesting of its operands).
+    ir::Value arithmetic_leaves(ir::ExprId id, const ir::Value* state, const ir::Value* slots, ir::ConstId self);
     // An and/or chain at nesting `depth`.
     ir::Value chain(const Code& code, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);
     ir::Value read_many(ir::ExprId id, const ir::Value* state, ir::Value* slots, ir::ConstId self, int depth);

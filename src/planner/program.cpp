@@ -88,9 +88,9 @@ Program::Program(const ir::Domain& domain)
         case Expr::Op::add:
         case Expr::Op::sub:
         case Expr::Op::mul:
-            c.kind = Code::Kind::arithmetic;
             c.a = child(e, 0);
             c.b = child(e, 1);
+            c.kind = leaf_at(c.a) && leaf_at(c.b) ? Code::Kind::arithmetic_leaves : Code::Kind::arithmetic;
             break;
         case Expr::Op::eq:
         case Expr::Op::ne:

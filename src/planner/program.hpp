@@ -40,6 +40,7 @@ struct Code {
         not_read,     // logical_not of a read: a = operand, value = its instance
         negate,       // a = operand
         arithmetic,   // op = add/sub/mul, a and b = operands
+        arithmetic_leaves,  // arithmetic whose two operands are leaves (`balls(b) + 1`)
         compare,      // op = eq .. ge, a and b = operands
         compare_leaves,  // compare whose two operands are leaves: c = the steps counted before the first
                          // operand's value (its own and that operand's; the second's too when the first

@@ -266,6 +266,17 @@ TEST_CASE("compiled effects: targets, values and their errors", "[planner][progr
     const auto lowered = subtract.writes();
     target = subtract.state();
     CHECK_THROWS_WITH(subtract.evaluator().perform(lowered, target), "arithmetic overflow in `n -= 2`");
+    // An overflow in a value made of two leaves, after both were read (and counted).
+    Probe product("yes", "effect { count(b) = n * count(c); }");
+    product.value_of("n") = std::numeric_limits<Value>::max();
+    std::string product_error;
+    try {
+        product.writes();
+    } catch (const hatp::RuntimeError& e) {
+        product_error = e.message;
+    }
+    CHECK(product_error.rfind("arithmetic overflow (at byte ", 0) == 0);
+    CHECK(product.evaluator().steps() == 1 + 1 + 1 + 1 + 2);  // effect, its argument, `*`, n, count(c)
     Probe boolean("yes", "effect { full(b) = n == 7; }");
     CHECK(boolean.writes().at(0).value == 1);
 }
