@@ -25,8 +25,14 @@ find_package(pegtl 3.2 REQUIRED)
 find_package(fmt 9 REQUIRED)
 # fmt is used header-only, by the library and everything built with it: Debian ships no static
 # libfmt, and a shared library fewer to load makes the program start faster (docs/performance.md);
-# an installed static libhatp.a then needs no libfmt either.
-set(HATP_FMT fmt::fmt-header-only)
+# an installed static libhatp.a then needs no libfmt either. The sanitizer and fuzzing builds are
+# only for testing: they link the compiled libfmt, which halves their compile time (each source
+# would otherwise compile and instrument fmt's implementation again).
+if(HATP_SANITIZE OR HATP_FUZZ)
+  set(HATP_FMT fmt::fmt)
+else()
+  set(HATP_FMT fmt::fmt-header-only)
+endif()
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # libedit gives the REPL line editing, history and completion on a terminal; without it (or with
@@ -75,6 +81,9 @@ if(HATP_SANITIZE)
   list(APPEND HATP_WARNINGS -Wno-maybe-uninitialized)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # -O1 and line tables only (-g1, enough for the sanitizers' stack traces): the instrumented
+  # build compiles in half the time of -O2 -g, and its tests run about as fast.
+  add_compile_options(-O1 -g1)
 endif()
 
 # One object library per pipeline stage, so a stage and its tests build without the others.
@@ -166,7 +175,10 @@ endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)
+# The benchmarks print figures of the optimised build; the sanitizer build runs only tests.
+if(NOT HATP_SANITIZE)
+  add_subdirectory(bench)
+endif()
 if(HATP_FUZZ)
   add_subdirectory(fuzz)
 endif()
