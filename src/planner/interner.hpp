@@ -46,19 +46,20 @@ public:
     // The id of the sequence `[data, data + size)`, adding it if new.
     std::uint32_t intern(const std::int64_t* data, std::size_t size) {
         const std::uint64_t h = hash(data, size);
-        std::size_t mask = table_.size() - 1;
+        const std::size_t mask = table_.size() - 1;
         std::size_t at = static_cast<std::size_t>(h) & mask;
         // An entry keeps the hash's high half beside the id, so that a probe past another
         // sequence costs no look-up of that sequence (the table is the only memory touched).
         const std::uint64_t tag = h & 0xffffffff00000000ull;
         while (const std::uint64_t entry = table_[at]) {
-            const auto id = static_cast<std::uint32_t>(entry) - 1;
-            if ((entry & 0xffffffff00000000ull) == tag && equal(id, data, size)) return id;
+            if ((entry & 0xffffffff00000000ull) == tag) {
+                const auto id = static_cast<std::uint32_t>(entry) - 1;
+                if (equal(id, data, size)) return id;
+            }
             at = (at + 1) & mask;
         }
         const auto id = static_cast<std::uint32_t>(hashes_.size());
-        pool_.insert(pool_.end(), data, data + size);
-        offsets_.push_back(pool_.size());
+        append(data, size);
         hashes_.push_back(h);
         table_[at] = tag | (id + 1);
         if (hashes_.size() * 2 > table_.size()) grow();
@@ -78,20 +79,31 @@ public:
     }
 
 private:
+    // One multiply per value, then a final mix so that the low bits (the table index) and the
+    // high half (the tag) both depend on every value.
     static std::uint64_t hash(const std::int64_t* data, std::size_t size) {
         std::uint64_t h = 0x9e3779b97f4a7c15ull ^ size;
-        for (std::size_t k = 0; k < size; ++k) {
-            h ^= static_cast<std::uint64_t>(data[k]) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-            h *= 0xff51afd7ed558ccdull;
-        }
-        return h ^ (h >> 33);
+        for (std::size_t k = 0; k < size; ++k) h = (h ^ static_cast<std::uint64_t>(data[k])) * 0xff51afd7ed558ccdull;
+        h ^= h >> 32;
+        h *= 0xc4ceb9fe1a85ec53ull;
+        return h ^ (h >> 29);
     }
     bool equal(std::uint32_t id, const std::int64_t* data, std::size_t size) const {
         const std::size_t begin = offsets_[id];
         if (offsets_[id + 1] - begin != size) return false;
+        const std::int64_t* stored = pool_.data() + begin;
         for (std::size_t k = 0; k < size; ++k)
-            if (pool_[begin + k] != data[k]) return false;
+            if (stored[k] != data[k]) return false;
         return true;
+    }
+    // Appends a sequence to the pool. The pool's elements past offsets_.back() are spare room
+    // (the vector's size is its capacity), so that a short sequence is copied by a plain loop.
+    void append(const std::int64_t* data, std::size_t size) {
+        const std::size_t begin = offsets_.back();
+        if (begin + size > pool_.size()) pool_.resize(std::max<std::size_t>({64, 2 * pool_.size(), begin + size}));
+        std::int64_t* out = pool_.data() + begin;
+        for (std::size_t k = 0; k < size; ++k) out[k] = data[k];
+        offsets_.push_back(begin + size);
     }
     void grow() {
         std::vector<std::uint64_t> bigger(table_.size() * 2, 0);

@@ -37,24 +37,32 @@ void StateSpace::release_to(SearchWorkspace& workspace) {
     SearchWorkspace::keep(workspace.list_lengths, std::move(list_length_));
 }
 
+// A state is interned as three words: (truth, belief), (robot's agenda, human's agenda) and
+// (armed, turn, inactivity counts), which hash and compare in three steps.
 StateKey StateSpace::decode(StateId state) const {
     const auto seq = states_.get(state.value);
+    const auto word = [&](std::size_t k) { return static_cast<std::uint64_t>(seq[k]); };
     StateKey key{};
-    key.truth = static_cast<std::uint32_t>(seq[0]);
-    key.belief = static_cast<std::uint32_t>(seq[1]);
-    key.agenda[0] = ListId{static_cast<std::uint32_t>(seq[2])};
-    key.agenda[1] = ListId{static_cast<std::uint32_t>(seq[3])};
-    key.turn = static_cast<int>(seq[4]);
-    key.inactive[0] = static_cast<int>(seq[5]);
-    key.inactive[1] = static_cast<int>(seq[6]);
-    key.armed = static_cast<std::uint32_t>(seq[7]);
+    key.truth = static_cast<std::uint32_t>(word(0));
+    key.belief = static_cast<std::uint32_t>(word(0) >> 32);
+    key.agenda[0] = ListId{static_cast<std::uint32_t>(word(1))};
+    key.agenda[1] = ListId{static_cast<std::uint32_t>(word(1) >> 32)};
+    key.armed = static_cast<std::uint32_t>(word(2));
+    key.turn = static_cast<int>((word(2) >> 32) & 0xff);
+    key.inactive[0] = static_cast<int>((word(2) >> 40) & 0xff);
+    key.inactive[1] = static_cast<int>((word(2) >> 48) & 0xff);
     return key;
 }
 
 StateId StateSpace::intern_state(const StateKey& key) {
-    const std::int64_t seq[8] = {key.truth, key.belief,      key.agenda[0].value, key.agenda[1].value,
-                                 key.turn,  key.inactive[0], key.inactive[1],     key.armed};
-    return StateId{states_.intern(seq, 8)};
+    const auto small = [](int value) { return static_cast<std::uint64_t>(static_cast<std::uint8_t>(value)); };
+    const std::uint64_t words[3] = {
+        key.truth | static_cast<std::uint64_t>(key.belief) << 32,
+        key.agenda[0].value | static_cast<std::uint64_t>(key.agenda[1].value) << 32,
+        key.armed | small(key.turn) << 32 | small(key.inactive[0]) << 40 | small(key.inactive[1]) << 48};
+    const std::int64_t seq[3] = {static_cast<std::int64_t>(words[0]), static_cast<std::int64_t>(words[1]),
+                                 static_cast<std::int64_t>(words[2])};
+    return StateId{states_.intern(seq, 3)};
 }
 
 CallId StateSpace::intern_call(bool is_action, std::int32_t target, const Value* args, std::size_t count) {
@@ -98,13 +106,9 @@ std::string StateSpace::step_text(int agent, CallId call) const {
 }
 
 void StateSpace::load_into(std::uint32_t id, std::vector<Value>& buffer, std::int64_t* held) {
-    if (*held >= 0 && buffer.size() == vectors_.get(id).size() &&
-        vectors_.differences(static_cast<std::uint32_t>(*held), id, buffer.size() / 8 + 16, loaded_changes_)) {
-        const auto values = vectors_.get(id);
-        for (const auto i : loaded_changes_) buffer[i] = values[i];
-    } else {
-        vectors_.load(id, buffer);
-    }
+    if (*held == static_cast<std::int64_t>(id)) return;
+    if (*held >= 0) vectors_.load_changed(static_cast<std::uint32_t>(*held), id, buffer);
+    else vectors_.load(id, buffer);
     *held = id;
 }
 

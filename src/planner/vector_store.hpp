@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <algorithm>
 #include <cstring>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -60,12 +61,11 @@ public:
         const bool hinted = like >= 0 && vectors_.at(static_cast<std::uint32_t>(like), 0) == static_cast<std::int64_t>(size);
         if (hinted && changed) {
             const auto previous = vectors_.get(static_cast<std::uint32_t>(like));
-            std::copy(previous.begin() + 1, previous.end(), ids_.begin() + 1);
+            for (std::size_t c = 1; c <= chunks; ++c) ids_[c] = previous[c];
             for (const std::uint32_t c : *changed) {
                 const std::int64_t* begin = data + c * chunk_size;
                 const std::size_t length = std::min(chunk_size, size - c * chunk_size);
-                const auto stored = chunks_.get(static_cast<std::uint32_t>(ids_[c + 1]));
-                if (std::memcmp(stored.data(), begin, length * sizeof(std::int64_t)) != 0)
+                if (!same_values(chunks_.get(static_cast<std::uint32_t>(ids_[c + 1])), begin, length))
                     ids_[c + 1] = chunks_.intern(begin, length);
             }
             return vectors_.intern(ids_.data(), ids_.size());
@@ -75,8 +75,7 @@ public:
             const std::size_t length = std::min(chunk_size, size - c * chunk_size);
             if (hinted) {
                 const auto old = static_cast<std::uint32_t>(vectors_.at(static_cast<std::uint32_t>(like), c + 1));
-                const auto stored = chunks_.get(old);
-                if (std::memcmp(stored.data(), begin, length * sizeof(std::int64_t)) == 0) {
+                if (same_values(chunks_.get(old), begin, length)) {
                     ids_[c + 1] = old;
                     continue;
                 }
@@ -101,23 +100,40 @@ public:
         }
     }
 
+    // Makes `out`, which holds stored vector `held`'s values, hold vector `id`'s (of the same
+    // size as `held`, else everything is copied): only the chunks whose ids differ are copied.
+    void load_changed(std::uint32_t held, std::uint32_t id, std::vector<std::int64_t>& out) const {
+        const auto from = vectors_.get(held);
+        const auto to = vectors_.get(id);
+        if (from.size() != to.size() || from[0] != to[0] || out.size() != static_cast<std::size_t>(to[0])) {
+            load(id, out);
+            return;
+        }
+        for (std::size_t c = 1; c < to.size(); ++c) {
+            if (from[c] == to[c]) continue;
+            const auto chunk = chunks_.get(static_cast<std::uint32_t>(to[c]));
+            std::int64_t* target = out.data() + (c - 1) * chunk_size;
+            for (std::size_t k = 0; k < chunk.size(); ++k) target[k] = chunk[k];
+        }
+    }
+
     // The positions where vectors `a` and `b` (of one size) differ, in increasing order, into
     // `out`; false (out incomplete) as soon as there are more than `limit`. Chunks with equal ids
     // are equal, so only the chunks that differ are compared value by value.
     bool differences(std::uint32_t a, std::uint32_t b, std::size_t limit, std::vector<std::uint32_t>& out) const {
         out.clear();
-        const auto size = static_cast<std::size_t>(vectors_.at(a, 0));
-        if (static_cast<std::size_t>(vectors_.at(b, 0)) != size) return false;
-        for (std::size_t c = 0, chunks = (size + chunk_size - 1) / chunk_size; c < chunks; ++c) {
-            const auto x = static_cast<std::uint32_t>(vectors_.at(a, c + 1));
-            const auto y = static_cast<std::uint32_t>(vectors_.at(b, c + 1));
-            if (x == y) continue;
-            const auto first = chunks_.get(x);
-            const auto second = chunks_.get(y);
+        if (a == b) return true;
+        const auto x = vectors_.get(a);
+        const auto y = vectors_.get(b);
+        if (x.size() != y.size() || x[0] != y[0]) return false;
+        for (std::size_t c = 1; c < x.size(); ++c) {
+            if (x[c] == y[c]) continue;
+            const auto first = chunks_.get(static_cast<std::uint32_t>(x[c]));
+            const auto second = chunks_.get(static_cast<std::uint32_t>(y[c]));
             for (std::size_t k = 0; k < first.size(); ++k)
                 if (first[k] != second[k]) {
                     if (out.size() >= limit) return false;
-                    out.push_back(static_cast<std::uint32_t>(c * chunk_size + k));
+                    out.push_back(static_cast<std::uint32_t>((c - 1) * chunk_size + k));
                 }
         }
         return true;
@@ -127,6 +143,12 @@ public:
     std::size_t bytes() const { return chunks_.bytes() + vectors_.bytes() + ids_.capacity() * sizeof(std::int64_t); }
 
 private:
+    static bool same_values(std::span<const std::int64_t> stored, const std::int64_t* data, std::size_t length) {
+        for (std::size_t k = 0; k < length; ++k)
+            if (stored[k] != data[k]) return false;
+        return true;
+    }
+
     SequenceInterner chunks_;   // chunk contents
     SequenceInterner vectors_;  // per vector: its size, then its chunk ids
     std::vector<std::int64_t> ids_;  // scratch
