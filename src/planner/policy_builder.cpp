@@ -75,6 +75,7 @@ Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root
         return index;
     };
     policy.root = node_for(root_link);
+    StepMaker step_maker(ctx_);
     std::size_t materialised = 0;
     std::size_t built = 0;
     while (!pending.empty()) {
@@ -82,9 +83,12 @@ Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root
         const auto [head_link, index] = pending.back();
         pending.pop_back();
         std::uint32_t l = head_link;
+        std::size_t length = 0;
+        for (std::uint32_t k = head_link; links_[k].kind == Link::Kind::step; k = links_[k].next) ++length;
         std::vector<Step> steps;
+        steps.reserve(length);
         while (links_[l].kind == Link::Kind::step) {
-            steps.push_back(make_step(ctx_, steps_[links_[l].ref]));
+            steps.push_back(step_maker.make(steps_[links_[l].ref]));
             materialised += 1 + steps.back().divergences.size() + steps.back().payload.size();
             if (materialised > policy_budget)
                 throw LimitReached{"the policy is too large to return (more than " + std::to_string(policy_budget) +

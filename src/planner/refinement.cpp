@@ -29,8 +29,8 @@ Refiner::Refiner(SearchContext& context)
       slots_(context.slots),
       guards_(context.domain),
       method_trails_(context.workspace ? std::move(context.workspace->trails) : InternerStorage{}),
-      body_keys_(context.workspace ? std::move(context.workspace->bodies) : InternerStorage{}),
-      body_lists_(SearchWorkspace::take(context.workspace, &SearchWorkspace::body_lists)) {
+      expansion_keys_(context.workspace ? std::move(context.workspace->bodies) : InternerStorage{}),
+      expansions_(SearchWorkspace::take(context.workspace, &SearchWorkspace::body_lists)) {
     method_trails_.intern(nullptr, 0);  // id 0: no method
 }
 
@@ -151,9 +151,10 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
                         throw LimitReached{"the product of the method weights along a refinement exceeds 64 bits"};
                     try {
                         if (!known_to_hold && !eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
-                        next.methods = extend_trail(frame.methods, target, m);
+                        const MethodExpansion expansion = expand(frame.methods, target, m, call, agent, state, self, rest);
+                        next.methods = expansion.trail;
                         if (!method.body.empty()) {
-                            next.list = push_body(target, m, call, agent, state, self, rest);
+                            next.list = expansion.list;
                             ancestors_.push_back(Ancestor{call, space_.length(rest), frame.ancestry});
                             next.ancestry = static_cast<std::int32_t>(ancestors_.size() - 1);
                         }
@@ -182,17 +183,25 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
     }
 }
 
-ListId Refiner::push_body(std::int32_t task, std::uint32_t method, CallId call, int agent,
-                          const std::vector<Value>& state, ir::ConstId self, ListId rest) {
+Refiner::MethodExpansion Refiner::expand(std::uint32_t trail, std::int32_t task, std::uint32_t method, CallId call, int agent,
+                                   const std::vector<Value>& state, ir::ConstId self, ListId rest) {
     const auto& body = domain_.tasks[static_cast<std::size_t>(task)].methods[method].body;
-    if (!ctx_.index.body_reads_no_state(task, method)) return push_subtasks(body, state, self, rest);
-    const std::int64_t key[3] = {call.value, static_cast<std::int64_t>(method) * 2 + agent, rest.value};
-    const std::uint32_t id = body_keys_.intern(key, 3);
-    if (id < body_lists_.size() && body_lists_[id] != no_list) return ListId{body_lists_[id]};
-    if (body_lists_.size() <= id) body_lists_.resize(id + 1, no_list);
-    const ListId list = push_subtasks(body, state, self, rest);  // may throw: nothing is kept then
-    body_lists_[id] = list.value;
-    return list;
+    const std::int64_t key[4] = {trail, call.value, static_cast<std::int64_t>(method) * 2 + agent, rest.value};
+    const std::size_t at = 2 * static_cast<std::size_t>(expansion_keys_.intern(key, 4));
+    if (at >= expansions_.size()) {
+        expansions_.resize(at + 2, no_list);
+        expansions_[at] = extend_trail(trail, task, method);
+    }
+    MethodExpansion out{expansions_[at], rest};
+    if (body.empty()) return out;
+    if (expansions_[at + 1] != no_list) {
+        out.list = ListId{expansions_[at + 1]};
+        return out;
+    }
+    out.list = push_subtasks(body, state, self, rest);  // may throw: no list is kept then
+    // The same call, method, agent and rest always give the same list when the body reads no state.
+    if (ctx_.index.body_reads_no_state(task, method)) expansions_[at + 1] = out.list.value;
+    return out;
 }
 
 std::uint32_t Refiner::extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method) {

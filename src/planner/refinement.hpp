@@ -58,8 +58,8 @@ public:
     // Gives the method trails' memory to `workspace` (the refiner must not be used again).
     void release_to(SearchWorkspace& workspace) {
         SearchWorkspace::keep(workspace.trails, method_trails_.release());
-        SearchWorkspace::keep(workspace.bodies, body_keys_.release());
-        SearchWorkspace::keep(workspace.body_lists, std::move(body_lists_));
+        SearchWorkspace::keep(workspace.bodies, expansion_keys_.release());
+        SearchWorkspace::keep(workspace.body_lists, std::move(expansions_));
     }
 
 private:
@@ -79,11 +79,15 @@ private:
     };
     // `trail` followed by method `method` of task `task`.
     std::uint32_t extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method);
-    // push_subtasks of method `method` of the task `call` (refined by `agent`), from the cache
-    // when the body reads no state (DomainIndex::body_reads_no_state): the same call, method,
-    // agent and rest always give the same list.
-    ListId push_body(std::int32_t task, std::uint32_t method, CallId call, int agent, const std::vector<ir::Value>& state,
-                     ir::ConstId self, ListId rest);
+    // Expanding task call `call` (of task `task`, refined by `agent`, followed by `rest`) with
+    // its method `method`, reached through method trail `trail`: the trail extended by the
+    // method, and the method's body pushed on `rest` (push_subtasks; `rest` for an empty body).
+    struct MethodExpansion {
+        std::uint32_t trail;
+        ListId list;
+    };
+    MethodExpansion expand(std::uint32_t trail, std::int32_t task, std::uint32_t method, CallId call, int agent,
+                           const std::vector<ir::Value>& state, ir::ConstId self, ListId rest);
 
     SearchContext& ctx_;
     const ir::Domain& domain_;
@@ -95,10 +99,11 @@ private:
     // id 0 is the empty trail.
     SequenceInterner method_trails_;
     std::vector<std::string> messages_;
-    // push_body's cache: (call, method and agent, rest) interned, and its list by that id
-    // (no_list: not computed, its arguments failed to evaluate).
-    SequenceInterner body_keys_;
-    std::vector<std::uint32_t> body_lists_;
+    // expand's cache, one look-up per expansion: (trail, call, method and agent, rest) interned,
+    // and by that id (two entries each) the extended trail and, when the body reads no state
+    // (DomainIndex::body_reads_no_state), the list (no_list: not computed, or it reads state).
+    SequenceInterner expansion_keys_;
+    std::vector<std::uint32_t> expansions_;
     static constexpr std::uint32_t no_list = 0xffffffffu;
 
     // Scratch, reused across refinements.

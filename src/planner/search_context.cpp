@@ -91,6 +91,31 @@ Step make_step(const SearchContext& context, const StepRec& rec) {
     return step;
 }
 
+Step StepMaker::make(const StepRec& rec) {
+    if (rec.kind != StepKind::action) return make_step(ctx_, rec);
+    if (slot_of_call_.size() <= rec.call.value) slot_of_call_.resize(rec.call.value + 1, -1);
+    std::int32_t& slot = slot_of_call_[rec.call.value];
+    if (slot < 0) {
+        StepRec bare;
+        bare.kind = StepKind::action;
+        bare.call = rec.call;
+        named_.push_back(make_step(ctx_, bare));
+        slot = static_cast<std::int32_t>(named_.size() - 1);
+    }
+    const Step& named = named_[static_cast<std::size_t>(slot)];
+    Step step;
+    step.agent = rec.agent == ir::robot ? AgentRole::robot : AgentRole::human;
+    step.kind = rec.kind;
+    step.cost = rec.cost;
+    step.name = named.name;
+    step.args = named.args;
+    for (auto p = rec.payload_begin; p < rec.payload_end; ++p)
+        step.payload.push_back(InstanceValue{ctx_.domain.instances[static_cast<std::size_t>(ctx_.payloads[p].first)].text,
+                                             ctx_.domain.value_text(ctx_.payloads[p].first, ctx_.payloads[p].second)});
+    step.divergences = divergences_between(ctx_, rec.truth, rec.belief);
+    return step;
+}
+
 std::vector<Divergence> divergences_between(const SearchContext& context, std::uint32_t truth_id, std::uint32_t belief_id) {
     std::vector<Divergence> out;
     if (truth_id == belief_id) return out;

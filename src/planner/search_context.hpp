@@ -93,4 +93,17 @@ std::vector<Divergence> divergences_between(const SearchContext& context, std::u
 // The public step of a stored one: names, argument texts, payload and the divergences after it.
 Step make_step(const SearchContext& context, const StepRec& step);
 
+// make_step for many steps (a policy's): an action's name and argument texts are made once per
+// call and copied for its other steps.
+class StepMaker {
+public:
+    explicit StepMaker(const SearchContext& context) : ctx_(context) {}
+    Step make(const StepRec& rec);
+
+private:
+    const SearchContext& ctx_;
+    std::vector<std::int32_t> slot_of_call_;  // by CallId: index into `named_`, or -1
+    std::vector<Step> named_;                 // an action step's name and arguments
+};
+
 } // namespace hatp::planner
