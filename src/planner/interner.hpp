@@ -11,16 +11,40 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <span>
 #include <utility>
 #include <vector>
 
 namespace hatp::planner {
 
+// An allocator whose `resize` leaves new integers uninitialised: the interner's pool grows by
+// resizing and is then written, so zero-filling it first would be wasted work.
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitialisedAllocator<U>;
+    };
+    UninitialisedAllocator() = default;
+    template <class U>
+    UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+    template <class U>
+    void construct(U* at) noexcept {
+        ::new (static_cast<void*>(at)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* at, Args&&... args) {
+        ::new (static_cast<void*>(at)) U(std::forward<Args>(args)...);
+    }
+};
+using SequencePool = std::vector<std::int64_t, UninitialisedAllocator<std::int64_t>>;
+
 // An interner's memory, handed from one search to the next (SearchWorkspace) so that a sweep's
 // searches do not grow their tables from empty again and again.
 struct InternerStorage {
-    std::vector<std::int64_t> pool;
+    SequencePool pool;
     std::vector<std::size_t> offsets;
     std::vector<std::uint64_t> hashes;
     std::vector<std::uint64_t> table;
@@ -116,7 +140,7 @@ private:
         table_.swap(bigger);
     }
 
-    std::vector<std::int64_t> pool_;
+    SequencePool pool_;  // sequences end to end; past offsets_.back(), spare room
     std::vector<std::size_t> offsets_;
     std::vector<std::uint64_t> hashes_;
     std::vector<std::uint64_t> table_;  // high half of the hash | (id + 1); 0 is empty

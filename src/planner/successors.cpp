@@ -81,14 +81,14 @@ void Successors::human_turn(const StateKey& key, Expansion& out) {
         if (ctx_.observed && ctx_.options.communicate) {  // PlanOptions::communicate: the stepper's counterfactuals
             // Equal ids are equal vectors: refining in the truth gives the belief's alternatives.
             const bool same = key.truth == key.belief;
-            if (same) alts_truthful_ = alts_believed_;
-            else refiner_.refine(ir::human, turn_truth_, key.agenda[ir::human], other_empty, alts_truthful_, key.truth);
-            if (beliefs_.refinements_differ(alts_believed_, alts_truthful_, turn_truth_, turn_belief_, same)) {
+            if (!same) refiner_.refine(ir::human, turn_truth_, key.agenda[ir::human], other_empty, alts_truthful_, key.truth);
+            const std::vector<Alt>& truthful = same ? alts_believed_ : alts_truthful_;
+            if (beliefs_.refinements_differ(alts_believed_, truthful, turn_truth_, turn_belief_, same)) {
                 const bool found = beliefs_.minimal_alignment(
                     turn_truth_, turn_belief_,
                     [&](const std::vector<Value>& aligned) {
                         refiner_.refine(ir::human, aligned, key.agenda[ir::human], other_empty, alts_trial_);
-                        return beliefs_.refinements_differ(alts_trial_, alts_truthful_, turn_truth_, aligned);
+                        return beliefs_.refinements_differ(alts_trial_, truthful, turn_truth_, aligned);
                     },
                     chosen_);
                 if (!found) {
