@@ -168,6 +168,11 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
                     out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base, frame.weight, frame.methods});
                     break;
                 }
+                // One applicable method (the usual case): go on with it at once, as popping it next would.
+                if (method_frames_.size() == 1 && method_frames_[0].error < 0) {
+                    frame = method_frames_[0];
+                    continue;
+                }
                 // Depth first, first method first: push in reverse.
                 for (std::size_t m = method_frames_.size(); m-- > 0;) refine_stack_.push_back(method_frames_[m]);
                 break;
