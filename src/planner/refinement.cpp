@@ -3,6 +3,7 @@
 #include "common/errors.hpp"
 
 #include <algorithm>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -122,9 +123,11 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
                 // The methods a parameter test does not rule out (DomainIndex), else all of them.
                 // Or, for a task with many methods, those whose guard may hold (GuardCache).
                 const auto args = space_.call(call);
-                const std::vector<std::uint32_t>* order = &method_order_;
+                std::span<const std::uint32_t> order;
                 const std::vector<std::uint8_t>* known = nullptr;
-                if (!ctx_.index.candidate_methods(target, args.data() + 1, args.size() - 1, method_order_)) {
+                if (ctx_.index.candidate_methods(target, args.data() + 1, args.size() - 1, method_order_)) {
+                    order = method_order_;
+                } else {
                     GuardCache::Selection selection{nullptr, nullptr};
                     if (state_id >= 0)
                         selection = guards_.select(call.value, target, static_cast<std::uint32_t>(state_id), space_.vectors(),
@@ -133,36 +136,39 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
                                                        return eval_.holds(task.methods[m].guard, state.data(), slots_.data(), self);
                                                    });
                     if (selection.methods) {
-                        order = selection.methods;
+                        order = *selection.methods;
                         known = selection.known;
                     } else {
-                        method_order_.resize(task.methods.size());
-                        for (std::size_t m = 0; m < task.methods.size(); ++m) method_order_[m] = static_cast<std::uint32_t>(m);
+                        // Every method, in declaration order.
+                        for (std::size_t m = every_method_.size(); m < task.methods.size(); ++m)
+                            every_method_.push_back(static_cast<std::uint32_t>(m));
+                        order = std::span<const std::uint32_t>(every_method_.data(), task.methods.size());
                     }
                 }
-                for (const auto m : *order) {
+                for (const auto m : order) {
                     const auto& method = task.methods[m];
                     const bool known_to_hold = known && (*known)[m] == GuardCache::holds;
                     ctx_.load_call(call);
-                    // A task taken from the agenda itself: its expansion ends where the agenda goes on.
-                    RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
-                                     frame.base == frame.list ? rest : frame.base, frame.weight, frame.methods};
-                    if (method.weight != 1 && __builtin_mul_overflow(frame.weight, method.weight, &next.weight))
+                    std::int64_t weight = frame.weight;
+                    if (method.weight != 1 && __builtin_mul_overflow(frame.weight, method.weight, &weight))
                         throw LimitReached{"the product of the method weights along a refinement exceeds 64 bits"};
                     try {
                         if (!known_to_hold && !eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
                         const MethodExpansion expansion = expand(frame.methods, target, m, call, agent, state, self, rest);
-                        next.methods = expansion.trail;
+                        // A task taken from the agenda itself: its expansion ends where the agenda goes on.
+                        RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
+                                         frame.base == frame.list ? rest : frame.base, weight, expansion.trail};
                         if (!method.body.empty()) {
                             next.list = expansion.list;
                             ancestors_.push_back(Ancestor{call, space_.length(rest), frame.ancestry});
                             next.ancestry = static_cast<std::int32_t>(ancestors_.size() - 1);
                         }
+                        method_frames_.push_back(next);
                     } catch (const RuntimeError& e) {
                         messages_.push_back(e.message);
-                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base, frame.weight, frame.methods};
+                        method_frames_.push_back(RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1),
+                                                             frame.base, frame.weight, frame.methods});
                     }
-                    method_frames_.push_back(next);
                 }
                 if (method_frames_.empty()) {
                     out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base, frame.weight, frame.methods});

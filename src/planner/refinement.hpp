@@ -111,6 +111,7 @@ private:
     std::vector<Ancestor> ancestors_;
     std::vector<CallId> subtask_calls_;
     std::vector<std::uint32_t> method_order_;
+    std::vector<std::uint32_t> every_method_;  // 0, 1, 2, …: a task's methods without an index
 };
 
 } // namespace hatp::planner
