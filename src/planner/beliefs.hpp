@@ -23,6 +23,8 @@ namespace hatp::planner {
 class Beliefs {
 public:
     explicit Beliefs(SearchContext& context);
+    // Ready for another search (Search::reset): no writes are kept.
+    void clear() { writes.ready = false; }
 
     // A RuntimeError while comparing `call`'s effects (X8.8: the failure names the action's step).
     struct ActionError {

@@ -19,7 +19,7 @@ using ir::Value;
 std::uint32_t Search::explore_root(std::optional<Failure>& error) {
     // The root state: the problem's truth and belief after the initial situation assessment.
     // `run` starts from it too.
-    const ir::Problem& problem = ctx_.problem;
+    const ir::Problem& problem = *ctx_.problem;
     StateSpace& space = ctx_.space;
     std::vector<Value> truth = problem.truth;
     truth.resize(ctx_.domain.instances.size(), 0);

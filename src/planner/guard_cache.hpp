@@ -89,6 +89,10 @@ public:
         return {&entry.methods, &entry.known};
     }
 
+    // Forgets every call's entry (another search's calls and vectors); what is known of the
+    // domain's guards is kept.
+    void clear() { entries_.clear(); }
+
     std::size_t bytes() const {
         std::size_t total = entries_.size() * (sizeof(Entry) + 32);
         for (const auto& [call, entry] : entries_) total += entry.known.capacity() + entry.methods.capacity() * 4;

@@ -64,6 +64,18 @@ public:
         if (table_.size() < 64) table_.assign(64, 0);
         else std::fill(table_.begin(), table_.end(), 0);
     }
+    // Empties the interner for another search (SearchWorkspace, Search::reset): its capacity is
+    // kept up to `max_table` table entries and `max_bytes` per buffer, larger buffers are freed.
+    void clear(std::size_t max_table, std::size_t max_bytes) {
+        if (pool_.capacity() * sizeof(std::int64_t) > max_bytes) SequencePool().swap(pool_);
+        if (offsets_.capacity() * sizeof(std::size_t) > max_bytes) std::vector<std::size_t>().swap(offsets_);
+        if (hashes_.capacity() * sizeof(std::uint64_t) > max_bytes) std::vector<std::uint64_t>().swap(hashes_);
+        pool_.clear();
+        offsets_.assign(1, 0);
+        hashes_.clear();
+        if (table_.size() > max_table || table_.size() < 64) std::vector<std::uint64_t>(64, 0).swap(table_);
+        else std::fill(table_.begin(), table_.end(), 0);
+    }
     // Hands the memory over (the interner is empty afterwards and must not be used again).
     InternerStorage release() { return InternerStorage{std::move(pool_), std::move(offsets_), std::move(hashes_), std::move(table_)}; }
 

@@ -47,6 +47,13 @@ public:
 
     PolicyBuilder(SearchContext& context, const Refiner& refiner)
         : ctx_(context), refiner_(refiner), steps_(SearchWorkspace::take(context.workspace, &SearchWorkspace::steps)) {}
+    // Empty again, for another search (Search::reset).
+    void clear() {
+        links_.clear();
+        steps_.clear();
+        choices_.clear();
+        terminal_extra_.clear();
+    }
     // Gives its buffers' memory to `workspace` (the builder must not be used again).
     void release_to(SearchWorkspace& workspace) { SearchWorkspace::keep(workspace.steps, std::move(steps_)); }
 

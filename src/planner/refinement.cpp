@@ -35,6 +35,17 @@ Refiner::Refiner(SearchContext& context)
     method_trails_.intern(nullptr, 0);  // id 0: no method
 }
 
+void Refiner::clear() {
+    constexpr std::size_t table = SearchWorkspace::max_kept_table, bytes = SearchWorkspace::max_kept_bytes;
+    guards_.clear();
+    method_trails_.clear(table, bytes);
+    method_trails_.intern(nullptr, 0);  // id 0: no method
+    messages_.clear();
+    expansion_keys_.clear(table, bytes);
+    if (expansions_.capacity() * sizeof(std::uint32_t) > bytes) std::vector<std::uint32_t>().swap(expansions_);
+    expansions_.clear();
+}
+
 ListId Refiner::push_subtasks(const std::vector<ir::Subtask>& body, const std::vector<Value>& state, ir::ConstId self,
                               ListId rest) {
     // Evaluate every argument first (left to right), then build the list from its end.

@@ -55,6 +55,8 @@ public:
                                   const std::vector<ir::Value>& belief);
 
     std::size_t bytes() const { return guards_.bytes(); }
+    // Empty again, as constructed, for another search of the same domain (Search::reset).
+    void clear();
     // Gives the method trails' memory to `workspace` (the refiner must not be used again).
     void release_to(SearchWorkspace& workspace) {
         SearchWorkspace::keep(workspace.trails, method_trails_.release());

@@ -13,7 +13,9 @@ using ir::Value;
 
 Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
                const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace)
-    : ctx_(domain, problem, options, functions, index, workspace),
+    : functions_(functions),
+      given_index_(index),
+      ctx_(domain, problem, options, functions, index, workspace),
       refiner_(ctx_),
       beliefs_(ctx_),
       successors_(ctx_, refiner_, beliefs_),
@@ -28,6 +30,54 @@ Search::~Search() {
     successors_.release_to(*ctx_.workspace);
     results_.release_to(*ctx_.workspace);
 }
+
+bool Search::reusable_for(const ir::Domain& domain, const std::vector<HostFunction>& functions,
+                          const DomainIndex* index) const {
+    // A search that grew large gives its memory back rather than keep it for small ones.
+    constexpr std::size_t max_kept = 16 * SearchWorkspace::max_kept_bytes;
+    return &domain == &ctx_.domain && &functions == &functions_ && index == given_index_ && index != nullptr &&
+           bytes_in_use() <= max_kept;
+}
+
+void Search::reset(const ir::Problem& problem, const PlanOptions& options) {
+    ctx_.reset(problem, options);
+    refiner_.clear();
+    beliefs_.clear();
+    successors_.clear();
+    results_.clear();
+    info_.clear();
+    frames_.clear();
+    head_stack_.clear();
+    visited_pool_.clear();
+    visited_stack_.clear();
+    record_.clear();
+    frames_2023_.clear();
+    pre_stack_.clear();
+    heads_2023_.clear();
+    on_path_2023_.clear();
+    request_log_.clear();
+    delaying_truth_.clear();
+    root_key_2023_ = Key{};
+    root_turn_2023_ = RootTurn2023{};
+}
+
+void SearchDeleter::operator()(Search* search) const { delete search; }
+
+namespace {
+
+// The workspace's search, reset for `problem` (or a new one when it cannot be reused).
+Search& search_in(SearchWorkspace& workspace, const ir::Domain& domain, const ir::Problem& problem,
+                  const PlanOptions& options, const std::vector<HostFunction>& functions, const DomainIndex* index) {
+    if (workspace.search && workspace.search->reusable_for(domain, functions, index)) {
+        workspace.search->reset(problem, options);
+    } else {
+        workspace.search.reset();  // gives its memory back to the workspace first
+        workspace.search.reset(new Search(domain, problem, options, functions, index, &workspace));
+    }
+    return *workspace.search;
+}
+
+} // namespace
 
 std::size_t Search::bytes_in_use() const {
     return ctx_.space.bytes() + results_.bytes() + frames_.capacity() * sizeof(Frame) +
@@ -259,9 +309,11 @@ PlanOutline Search::run_outline() {
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
             const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
     try {
+        if (workspace) return search_in(*workspace, domain, problem, options, functions, index).run();
         Search search(domain, problem, options, functions, index, workspace);
         return search.run();
     } catch (const std::bad_alloc&) {
+        if (workspace) workspace->search.reset();
         // The search is gone with its memory, so there is room to say what happened.
         Policy policy;
         policy.status = PlanStatus::limit;
@@ -280,9 +332,11 @@ namespace hatp::planner {
 PlanOutline plan_outline(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
                          const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
     try {
+        if (workspace) return search_in(*workspace, domain, problem, options, functions, index).run_outline();
         Search search(domain, problem, options, functions, index, workspace);
         return search.run_outline();
     } catch (const std::bad_alloc&) {
+        if (workspace) workspace->search.reset();
         PlanOutline outline;
         outline.status = PlanStatus::limit;
         outline.failure = Failure{FailureKind::limit, "", out_of_memory_message("planning `" + problem.name + "`")};

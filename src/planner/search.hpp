@@ -45,6 +45,11 @@ public:
     Policy run();
     // What `run` would give a sweep, without building the policy (planner.hpp, PlanOutline).
     PlanOutline run_outline();
+    // A sweep's next problem: the search becomes the one a new Search of `problem` with
+    // `options` (same domain, functions, index and workspace) would be, keeping its memory.
+    // Whether this search can be reset for a search with these parts, and is small enough to keep.
+    bool reusable_for(const ir::Domain& domain, const std::vector<HostFunction>& functions, const DomainIndex* index) const;
+    void reset(const ir::Problem& problem, const PlanOptions& options);
 
     // ==== exploration interface, used by the stepper (src/api/stepper.cpp) ====================
     // Defined in explore.cpp. The stepper walks the joint tree one turn at a time over this
@@ -222,6 +227,8 @@ private:
     void store_record(StateId state, std::uint32_t visited_begin, std::uint32_t depth);
     std::uint32_t reuse_record(StateId child);
 
+    const std::vector<HostFunction>& functions_;
+    const DomainIndex* given_index_;
     SearchContext ctx_;
     Refiner refiner_;
     Beliefs beliefs_;

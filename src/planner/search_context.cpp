@@ -57,7 +57,7 @@ SearchContext::SearchContext(const ir::Domain& domain_, const ir::Problem& probl
                              const std::vector<HostFunction>& functions, const DomainIndex* given_index,
                              SearchWorkspace* workspace_)
     : domain(domain_),
-      problem(problem_),
+      problem(&problem_),
       options(options_),
       eval(domain_, functions),
       own_index(given_index ? nullptr : std::make_unique<DomainIndex>(domain_)),
@@ -68,6 +68,18 @@ SearchContext::SearchContext(const ir::Domain& domain_, const ir::Problem& probl
       space(domain_, workspace_),
       slots(slot_count(domain_), 0) {
     eval.set_step_check([this] { limits.check(); });
+}
+
+void SearchContext::reset(const ir::Problem& next_problem, const PlanOptions& next_options) {
+    problem = &next_problem;
+    options = next_options;
+    observed = options.beliefs == BeliefModel::observed;
+    limits.restart();
+    eval.reset_steps();
+    space.clear();
+    std::fill(slots.begin(), slots.end(), 0);
+    failures.clear();
+    payloads.clear();
 }
 
 Step make_step(const SearchContext& context, const StepRec& rec) {

@@ -61,13 +61,17 @@ struct SearchContext {
     SearchContext(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
                   const std::vector<HostFunction>& functions, const DomainIndex* given_index, SearchWorkspace* workspace);
 
+    // Ready for another problem of the same domain with other options (Search::reset): every
+    // table is emptied, so the search that follows is the one a new context would make.
+    void reset(const ir::Problem& next_problem, const PlanOptions& next_options);
+
     const ir::Domain& domain;
-    const ir::Problem& problem;
-    const PlanOptions options;
+    const ir::Problem* problem;  // never null
+    PlanOptions options;
     Evaluator eval;
     std::unique_ptr<DomainIndex> own_index;  // when no index was given
     const DomainIndex& index;
-    const bool observed;
+    bool observed;
     SearchWorkspace* const workspace;  // memory to take and give back (a sweep's), or null
     Limits limits;
     StateSpace space;

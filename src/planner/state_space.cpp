@@ -39,6 +39,19 @@ void StateSpace::release_to(SearchWorkspace& workspace) {
 
 // A state is interned as three words: (truth, belief), (robot's agenda, human's agenda) and
 // (armed, turn, inactivity counts), which hash and compare in three steps.
+void StateSpace::clear() {
+    constexpr std::size_t table = SearchWorkspace::max_kept_table, bytes = SearchWorkspace::max_kept_bytes;
+    vectors_.clear(table, bytes);
+    calls_.clear(table, bytes);
+    lists_.clear(table, bytes);
+    states_.clear(table, bytes);
+    if (list_length_.capacity() * sizeof(std::uint32_t) > bytes) std::vector<std::uint32_t>().swap(list_length_);
+    list_length_.clear();
+    const std::int64_t sentinel[2] = {-1, -1};
+    empty_list_ = ListId{lists_.intern(sentinel, 2)};
+    list_length_.push_back(0);
+}
+
 StateKey StateSpace::decode(StateId state) const {
     const auto seq = states_.get(state.value);
     const auto word = [&](std::size_t k) { return static_cast<std::uint64_t>(seq[k]); };

@@ -39,6 +39,8 @@ public:
     StateSpace(const ir::Domain& domain, SearchWorkspace* workspace);
     // Gives the interners' memory to `workspace` (the space must not be used again).
     void release_to(SearchWorkspace& workspace);
+    // Empty again, as constructed (Search::reset), keeping what a workspace would keep.
+    void clear();
 
     // ---- states
     StateKey decode(StateId state) const;

@@ -365,13 +365,13 @@ void Successors::fail_edge(Edge& edge, FailureKind kind, std::string step, std::
 
 void Successors::finish_both_empty(const StateKey& key, int actor, Edge& edge) {
     edge.outcome = Outcome::success;
-    if (ctx_.problem.goal == ir::no_expr) return;
+    if (ctx_.problem->goal == ir::no_expr) return;
     const char* agent = actor == ir::robot ? "R" : "H";
     try {
         space_.load_vector(key.truth, goal_state_);
-        if (eval_.holds(ctx_.problem.goal, goal_state_.data(), slots_.data(), domain_.agent_constant[ir::robot])) return;
+        if (eval_.holds(ctx_.problem->goal, goal_state_.data(), slots_.data(), domain_.agent_constant[ir::robot])) return;
         fail_edge(edge, FailureKind::goal, "",
-                  "the agendas are done but the goal `" + ctx_.problem.goal_text + "` does not hold");
+                  "the agendas are done but the goal `" + ctx_.problem->goal_text + "` does not hold");
     } catch (const RuntimeError& e) {
         fail_edge(edge, FailureKind::error, agent, "evaluating the goal: " + e.message);
     }

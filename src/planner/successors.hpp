@@ -38,6 +38,11 @@ public:
     const std::vector<Edge>& edges() const { return edge_stack_; }
     // Gives its buffers' memory to `workspace` (the successors must not be used again).
     void release_to(SearchWorkspace& workspace);
+    // Ready for another search (Search::reset): no edges, and the buffers hold no stored vector.
+    void clear() {
+        edge_stack_.clear();
+        next_truth_held_ = next_belief_held_ = turn_truth_held_ = turn_belief_held_ = -1;
+    }
 
     // `state`'s turn (2022 rules); its edges are pushed on edges().
     void expand(const StateKey& key, Expansion& out);

@@ -29,6 +29,11 @@ public:
     VectorStore() = default;
     // Empty, in the memory of two interners (SearchWorkspace).
     VectorStore(InternerStorage&& chunks, InternerStorage&& vectors) : chunks_(std::move(chunks)), vectors_(std::move(vectors)) {}
+    // Empties the store (SequenceInterner::clear).
+    void clear(std::size_t max_table, std::size_t max_bytes) {
+        chunks_.clear(max_table, max_bytes);
+        vectors_.clear(max_table, max_bytes);
+    }
     // Hands the interners' memory over (the store must not be used again).
     std::pair<InternerStorage, InternerStorage> release() { return {chunks_.release(), vectors_.release()}; }
 

@@ -22,6 +22,11 @@
 
 namespace hatp::planner {
 
+class Search;
+struct SearchDeleter {
+    void operator()(Search* search) const;  // search.cpp
+};
+
 struct SearchWorkspace {
     // Buffers larger than this are freed rather than kept.
     static constexpr std::size_t max_kept_bytes = std::size_t{1} << 20;
@@ -34,6 +39,10 @@ struct SearchWorkspace {
     std::vector<Edge> edges;
     std::vector<StepRec> steps;
     std::vector<std::int64_t> values[4];  // the successors' truth and belief buffers
+    // The last search made in this workspace, reset for the next problem of the same domain
+    // (Search::reset) instead of being destroyed and built again. Declared last: destroyed
+    // first, it gives its memory back to the members above.
+    std::unique_ptr<Search, SearchDeleter> search;
 
     // `workspace->*slot`, emptied (capacity kept), or an empty vector without a workspace.
     template <class T>
