@@ -309,7 +309,7 @@ PlanOutline Search::run_outline() {
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
             const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
     try {
-        if (workspace) return search_in(*workspace, domain, problem, options, functions, index).run();
+        if (workspace && workspace->keep_search) return search_in(*workspace, domain, problem, options, functions, index).run();
         Search search(domain, problem, options, functions, index, workspace);
         return search.run();
     } catch (const std::bad_alloc&) {
@@ -332,7 +332,8 @@ namespace hatp::planner {
 PlanOutline plan_outline(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
                          const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
     try {
-        if (workspace) return search_in(*workspace, domain, problem, options, functions, index).run_outline();
+        if (workspace && workspace->keep_search)
+            return search_in(*workspace, domain, problem, options, functions, index).run_outline();
         Search search(domain, problem, options, functions, index, workspace);
         return search.run_outline();
     } catch (const std::bad_alloc&) {

@@ -89,7 +89,6 @@ private:
     SequenceInterner calls_, lists_, states_;
     std::vector<std::uint32_t> list_length_;
     ListId empty_list_{};
-    std::vector<std::uint32_t> loaded_changes_;
 };
 
 } // namespace hatp::planner

@@ -39,9 +39,12 @@ struct SearchWorkspace {
     std::vector<Edge> edges;
     std::vector<StepRec> steps;
     std::vector<std::int64_t> values[4];  // the successors' truth and belief buffers
-    // The last search made in this workspace, reset for the next problem of the same domain
-    // (Search::reset) instead of being destroyed and built again. Declared last: destroyed
-    // first, it gives its memory back to the members above.
+    // With `keep_search` (a WorkspacePool's workspaces, which live no longer than their sweep's
+    // domain), the last search made in this workspace is kept and reset for the next problem of
+    // the same domain (Search::reset) instead of being destroyed and built again. A search refers
+    // to its domain, so a workspace that may outlive the domain must not keep one. Declared
+    // last: destroyed first, the search gives its memory back to the members above.
+    bool keep_search = false;
     std::unique_ptr<Search, SearchDeleter> search;
 
     // `workspace->*slot`, emptied (capacity kept), or an empty vector without a workspace.
@@ -73,7 +76,11 @@ class WorkspacePool {
 public:
     std::unique_ptr<SearchWorkspace> acquire() {
         std::lock_guard lock(mutex_);
-        if (free_.empty()) return std::make_unique<SearchWorkspace>();
+        if (free_.empty()) {
+            auto fresh = std::make_unique<SearchWorkspace>();
+            fresh->keep_search = true;  // the pool lives for one sweep, within its domain's life
+            return fresh;
+        }
         std::unique_ptr<SearchWorkspace> workspace = std::move(free_.back());
         free_.pop_back();
         return workspace;

@@ -57,6 +57,51 @@ TEST_CASE("plans made in a shared workspace are the plans made without one", "[p
     CHECK(compared > 100);
 }
 
+TEST_CASE("a search reset for each problem (a sweep's) plans what new searches plan", "[planner][workspace]") {
+    std::size_t compared = 0, limited = 0;
+    for (std::uint64_t seed = 41; seed <= 80; ++seed) {
+        const auto generated = differential::generate_domain(seed);
+        const auto loaded = hatp::load_string(generated.text);
+        REQUIRE_FALSE(loaded.has_errors());
+        const auto& impl = hatp::impl_of(*loaded.domain);
+        const hatp::planner::DomainIndex index(*impl.ir);
+        // Declared after the domain and its index: gone before them, with the search it keeps.
+        hatp::planner::SearchWorkspace workspace;
+        workspace.keep_search = true;
+        // Every problem in every model and rule set, and each with a small node limit too, one
+        // after the other in the same search: a LIMIT half-way must leave nothing behind either.
+        for (int round = 0; round < 2; ++round) {
+            for (const auto& problem : impl.ir->problems) {
+                for (auto model : {hatp::BeliefModel::observed, hatp::BeliefModel::omniscient}) {
+                    for (auto semantics : {hatp::Semantics::v2022, hatp::Semantics::v2023}) {
+                        if (semantics == hatp::Semantics::v2023 && model != hatp::BeliefModel::observed) continue;
+                        hatp::PlanOptions options;
+                        options.beliefs = model;
+                        options.semantics = semantics;
+                        options.max_nodes = round == 0 ? 20'000 : 5;
+                        INFO("seed " << seed << ", problem " << problem.name << ", round " << round);
+                        const auto fresh = hatp::planner::plan(*impl.ir, problem, options, impl.functions);
+                        const auto reused =
+                            hatp::planner::plan(*impl.ir, problem, options, impl.functions, &index, &workspace);
+                        CHECK(workspace.search != nullptr);
+                        CHECK(rendered(reused) == rendered(fresh));
+                        if (semantics == hatp::Semantics::v2022) {
+                            const auto outline = hatp::planner::plan_outline(*impl.ir, problem, options, impl.functions,
+                                                                             &index, &workspace);
+                            CHECK(outline.status == fresh.status);
+                            CHECK(outline.cost == fresh.cost);
+                        }
+                        limited += fresh.status == hatp::PlanStatus::limit;
+                        ++compared;
+                    }
+                }
+            }
+        }
+    }
+    CHECK(compared > 200);
+    CHECK(limited > 0);
+}
+
 TEST_CASE("an interner in recycled storage starts empty and numbers from 0", "[planner][workspace]") {
     hatp::planner::SequenceInterner first;
     std::vector<std::int64_t> values;

@@ -62,3 +62,23 @@ TEST_CASE("differences lists every position where two vectors differ, in order",
     REQUIRE(store.differences(a, a, 0, out));
     CHECK(out.empty());
 }
+
+TEST_CASE("load_changed makes a buffer holding one vector hold another", "[planner][vector-store]") {
+    VectorStore store;
+    const auto base = counting(300);
+    const auto a = store.intern(base.data(), base.size());
+    auto changed = base;
+    for (std::size_t k : {3u, 70u, 71u, 299u}) changed[k] += 100;
+    const auto b = store.intern(changed.data(), changed.size(), a);
+    std::vector<std::int64_t> buffer;
+    store.load(a, buffer);
+    store.load_changed(a, b, buffer);  // only the chunks that differ are copied
+    CHECK(buffer == changed);
+    store.load_changed(b, a, buffer);
+    CHECK(buffer == base);
+    // A vector of another size: loaded whole.
+    const auto shorter = counting(100);
+    const auto c = store.intern(shorter.data(), shorter.size());
+    store.load_changed(a, c, buffer);
+    CHECK(buffer == shorter);
+}
