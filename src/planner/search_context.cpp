@@ -107,7 +107,12 @@ Step StepMaker::make(const StepRec& rec) {
     if (rec.kind != StepKind::action) return make_step(ctx_, rec);
     if (slot_of_call_.size() <= rec.call.value) slot_of_call_.resize(rec.call.value + 1, -1);
     std::int32_t& slot = slot_of_call_[rec.call.value];
-    if (slot < 0) {
+    // A call's first step is made whole: only a call met again is worth keeping the texts of.
+    if (slot == -1) {
+        slot = -2;
+        return make_step(ctx_, rec);
+    }
+    if (slot == -2) {
         StepRec bare;
         bare.kind = StepKind::action;
         bare.call = rec.call;

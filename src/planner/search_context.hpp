@@ -97,8 +97,8 @@ std::vector<Divergence> divergences_between(const SearchContext& context, std::u
 // The public step of a stored one: names, argument texts, payload and the divergences after it.
 Step make_step(const SearchContext& context, const StepRec& step);
 
-// make_step for many steps (a policy's): an action's name and argument texts are made once per
-// call and copied for its other steps.
+// make_step for many steps (a policy's): the name and argument texts of an action met more than
+// once are made once per call and copied for its other steps.
 class StepMaker {
 public:
     explicit StepMaker(const SearchContext& context) : ctx_(context) {}
@@ -106,7 +106,7 @@ public:
 
 private:
     const SearchContext& ctx_;
-    std::vector<std::int32_t> slot_of_call_;  // by CallId: index into `named_`, or -1
+    std::vector<std::int32_t> slot_of_call_;  // by CallId: index into `named_`, -1 (not met) or -2 (met once)
     std::vector<Step> named_;                 // an action step's name and arguments
 };
 
