@@ -1,13 +1,15 @@
 // Memory one search hands to the next, so that a sweep's many small searches do not each grow
 // their tables from empty and free them again.
 //
-// A sweep plans hundreds of problems of one domain, each in a fresh Search; most of a small
-// search's allocations were its interners' tables and pools growing from nothing (about half of
-// the allocations of a cooking plan). A SearchWorkspace keeps that memory between the searches of
-// one thread: a Search given one takes its storage (emptied, capacity kept) and gives it back
-// when it ends. Only what a search's memory budget would hardly notice is kept (`max_kept_bytes`
-// per buffer), so a sweep never holds on to one large problem's memory. Nothing but capacity
-// passes from one search to the next: every table starts empty, so the answers are the same.
+// A sweep plans hundreds of problems of one domain; most of a small search's allocations were its
+// interners' tables and pools growing from nothing (about half of the allocations of a cooking
+// plan). A SearchWorkspace keeps that memory between the searches of one thread: a Search given
+// one takes its storage (emptied, capacity kept) and gives it back when it ends. A sweep's
+// workspaces (WorkspacePool) go further and keep the Search itself, reset for each problem
+// (Search::reset), so that its parts are not built and destroyed again for every problem. Only
+// what a search's memory budget would hardly notice is kept (`max_kept_bytes` per buffer), so a
+// sweep never holds on to one large problem's memory. Nothing but capacity passes from one
+// search to the next: every table starts empty, so the answers are the same.
 #pragma once
 
 #include "planner/interner.hpp"
