@@ -3,6 +3,7 @@
 #include "common/errors.hpp"
 
 #include <algorithm>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,9 +30,20 @@ Refiner::Refiner(SearchContext& context)
       slots_(context.slots),
       guards_(context.domain),
       method_trails_(context.workspace ? std::move(context.workspace->trails) : InternerStorage{}),
-      body_keys_(context.workspace ? std::move(context.workspace->bodies) : InternerStorage{}),
-      body_lists_(SearchWorkspace::take(context.workspace, &SearchWorkspace::body_lists)) {
+      expansion_keys_(context.workspace ? std::move(context.workspace->bodies) : InternerStorage{}),
+      expansions_(SearchWorkspace::take(context.workspace, &SearchWorkspace::body_lists)) {
     method_trails_.intern(nullptr, 0);  // id 0: no method
+}
+
+void Refiner::clear() {
+    constexpr std::size_t table = SearchWorkspace::max_kept_table, bytes = SearchWorkspace::max_kept_bytes;
+    guards_.clear();
+    method_trails_.clear(table, bytes);
+    method_trails_.intern(nullptr, 0);  // id 0: no method
+    messages_.clear();
+    expansion_keys_.clear(table, bytes);
+    if (expansions_.capacity() * sizeof(std::uint32_t) > bytes) std::vector<std::uint32_t>().swap(expansions_);
+    expansions_.clear();
 }
 
 ListId Refiner::push_subtasks(const std::vector<ir::Subtask>& body, const std::vector<Value>& state, ir::ConstId self,
@@ -122,9 +134,11 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
                 // The methods a parameter test does not rule out (DomainIndex), else all of them.
                 // Or, for a task with many methods, those whose guard may hold (GuardCache).
                 const auto args = space_.call(call);
-                const std::vector<std::uint32_t>* order = &method_order_;
+                std::span<const std::uint32_t> order;
                 const std::vector<std::uint8_t>* known = nullptr;
-                if (!ctx_.index.candidate_methods(target, args.data() + 1, args.size() - 1, method_order_)) {
+                if (ctx_.index.candidate_methods(target, args.data() + 1, args.size() - 1, method_order_)) {
+                    order = method_order_;
+                } else {
                     GuardCache::Selection selection{nullptr, nullptr};
                     if (state_id >= 0)
                         selection = guards_.select(call.value, target, static_cast<std::uint32_t>(state_id), space_.vectors(),
@@ -133,39 +147,48 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
                                                        return eval_.holds(task.methods[m].guard, state.data(), slots_.data(), self);
                                                    });
                     if (selection.methods) {
-                        order = selection.methods;
+                        order = *selection.methods;
                         known = selection.known;
                     } else {
-                        method_order_.resize(task.methods.size());
-                        for (std::size_t m = 0; m < task.methods.size(); ++m) method_order_[m] = static_cast<std::uint32_t>(m);
+                        // Every method, in declaration order.
+                        for (std::size_t m = every_method_.size(); m < task.methods.size(); ++m)
+                            every_method_.push_back(static_cast<std::uint32_t>(m));
+                        order = std::span<const std::uint32_t>(every_method_.data(), task.methods.size());
                     }
                 }
-                for (const auto m : *order) {
+                for (const auto m : order) {
                     const auto& method = task.methods[m];
                     const bool known_to_hold = known && (*known)[m] == GuardCache::holds;
                     ctx_.load_call(call);
-                    // A task taken from the agenda itself: its expansion ends where the agenda goes on.
-                    RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
-                                     frame.base == frame.list ? rest : frame.base, frame.weight, frame.methods};
-                    if (method.weight != 1 && __builtin_mul_overflow(frame.weight, method.weight, &next.weight))
+                    std::int64_t weight = frame.weight;
+                    if (method.weight != 1 && __builtin_mul_overflow(frame.weight, method.weight, &weight))
                         throw LimitReached{"the product of the method weights along a refinement exceeds 64 bits"};
                     try {
                         if (!known_to_hold && !eval_.holds(method.guard, state.data(), slots_.data(), self)) continue;
-                        next.methods = extend_trail(frame.methods, target, m);
+                        const MethodExpansion expansion = expand(frame.methods, target, m, call, agent, state, self, rest);
+                        // A task taken from the agenda itself: its expansion ends where the agenda goes on.
+                        RefineFrame next{rest, frame.ancestry, frame.expansions + 1, -1,
+                                         frame.base == frame.list ? rest : frame.base, weight, expansion.trail};
                         if (!method.body.empty()) {
-                            next.list = push_body(target, m, call, agent, state, self, rest);
+                            next.list = expansion.list;
                             ancestors_.push_back(Ancestor{call, space_.length(rest), frame.ancestry});
                             next.ancestry = static_cast<std::int32_t>(ancestors_.size() - 1);
                         }
+                        method_frames_.push_back(next);
                     } catch (const RuntimeError& e) {
                         messages_.push_back(e.message);
-                        next = RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1), frame.base, frame.weight, frame.methods};
+                        method_frames_.push_back(RefineFrame{frame.list, -1, 0, static_cast<std::int32_t>(messages_.size() - 1),
+                                                             frame.base, frame.weight, frame.methods});
                     }
-                    method_frames_.push_back(next);
                 }
                 if (method_frames_.empty()) {
                     out.push_back(Alt{AltKind::no_method, frame.list, -1, frame.base, frame.weight, frame.methods});
                     break;
+                }
+                // One applicable method (the usual case): go on with it at once, as popping it next would.
+                if (method_frames_.size() == 1 && method_frames_[0].error < 0) {
+                    frame = method_frames_[0];
+                    continue;
                 }
                 // Depth first, first method first: push in reverse.
                 for (std::size_t m = method_frames_.size(); m-- > 0;) refine_stack_.push_back(method_frames_[m]);
@@ -182,17 +205,25 @@ void Refiner::refine(int agent, const std::vector<Value>& state, ListId agenda, 
     }
 }
 
-ListId Refiner::push_body(std::int32_t task, std::uint32_t method, CallId call, int agent,
-                          const std::vector<Value>& state, ir::ConstId self, ListId rest) {
+Refiner::MethodExpansion Refiner::expand(std::uint32_t trail, std::int32_t task, std::uint32_t method, CallId call, int agent,
+                                   const std::vector<Value>& state, ir::ConstId self, ListId rest) {
     const auto& body = domain_.tasks[static_cast<std::size_t>(task)].methods[method].body;
-    if (!ctx_.index.body_reads_no_state(task, method)) return push_subtasks(body, state, self, rest);
-    const std::int64_t key[3] = {call.value, static_cast<std::int64_t>(method) * 2 + agent, rest.value};
-    const std::uint32_t id = body_keys_.intern(key, 3);
-    if (id < body_lists_.size() && body_lists_[id] != no_list) return ListId{body_lists_[id]};
-    if (body_lists_.size() <= id) body_lists_.resize(id + 1, no_list);
-    const ListId list = push_subtasks(body, state, self, rest);  // may throw: nothing is kept then
-    body_lists_[id] = list.value;
-    return list;
+    const std::int64_t key[4] = {trail, call.value, static_cast<std::int64_t>(method) * 2 + agent, rest.value};
+    const std::size_t at = 2 * static_cast<std::size_t>(expansion_keys_.intern(key, 4));
+    if (at >= expansions_.size()) {
+        expansions_.resize(at + 2, no_list);
+        expansions_[at] = extend_trail(trail, task, method);
+    }
+    MethodExpansion out{expansions_[at], rest};
+    if (body.empty()) return out;
+    if (expansions_[at + 1] != no_list) {
+        out.list = ListId{expansions_[at + 1]};
+        return out;
+    }
+    out.list = push_subtasks(body, state, self, rest);  // may throw: no list is kept then
+    // The same call, method, agent and rest always give the same list when the body reads no state.
+    if (ctx_.index.body_reads_no_state(task, method)) expansions_[at + 1] = out.list.value;
+    return out;
 }
 
 std::uint32_t Refiner::extend_trail(std::uint32_t trail, std::int32_t task, std::size_t method) {

@@ -61,13 +61,17 @@ struct SearchContext {
     SearchContext(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
                   const std::vector<HostFunction>& functions, const DomainIndex* given_index, SearchWorkspace* workspace);
 
+    // Ready for another problem of the same domain with other options (Search::reset): every
+    // table is emptied, so the search that follows is the one a new context would make.
+    void reset(const ir::Problem& next_problem, const PlanOptions& next_options);
+
     const ir::Domain& domain;
-    const ir::Problem& problem;
-    const PlanOptions options;
+    const ir::Problem* problem;  // never null
+    PlanOptions options;
     std::unique_ptr<DomainIndex> own_index;  // when no index was given
     const DomainIndex& index;
     Evaluator eval;  // over index.program()
-    const bool observed;
+    bool observed;
     SearchWorkspace* const workspace;  // memory to take and give back (a sweep's), or null
     Limits limits;
     StateSpace space;
@@ -92,5 +96,18 @@ std::vector<Divergence> divergences_between(const SearchContext& context, std::u
 
 // The public step of a stored one: names, argument texts, payload and the divergences after it.
 Step make_step(const SearchContext& context, const StepRec& step);
+
+// make_step for many steps (a policy's): the name and argument texts of an action met more than
+// once are made once per call and copied for its other steps.
+class StepMaker {
+public:
+    explicit StepMaker(const SearchContext& context) : ctx_(context) {}
+    Step make(const StepRec& rec);
+
+private:
+    const SearchContext& ctx_;
+    std::vector<std::int32_t> slot_of_call_;  // by CallId: index into `named_`, -1 (not met) or -2 (met once)
+    std::vector<Step> named_;                 // an action step's name and arguments
+};
 
 } // namespace hatp::planner

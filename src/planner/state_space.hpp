@@ -39,6 +39,8 @@ public:
     StateSpace(const ir::Domain& domain, SearchWorkspace* workspace);
     // Gives the interners' memory to `workspace` (the space must not be used again).
     void release_to(SearchWorkspace& workspace);
+    // Empty again, as constructed (Search::reset), keeping what a workspace would keep.
+    void clear();
 
     // ---- states
     StateKey decode(StateId state) const;
@@ -87,7 +89,6 @@ private:
     SequenceInterner calls_, lists_, states_;
     std::vector<std::uint32_t> list_length_;
     ListId empty_list_{};
-    std::vector<std::uint32_t> loaded_changes_;
 };
 
 } // namespace hatp::planner

@@ -1,13 +1,15 @@
 // Memory one search hands to the next, so that a sweep's many small searches do not each grow
 // their tables from empty and free them again.
 //
-// A sweep plans hundreds of problems of one domain, each in a fresh Search; most of a small
-// search's allocations were its interners' tables and pools growing from nothing (about half of
-// the allocations of a cooking plan). A SearchWorkspace keeps that memory between the searches of
-// one thread: a Search given one takes its storage (emptied, capacity kept) and gives it back
-// when it ends. Only what a search's memory budget would hardly notice is kept (`max_kept_bytes`
-// per buffer), so a sweep never holds on to one large problem's memory. Nothing but capacity
-// passes from one search to the next: every table starts empty, so the answers are the same.
+// A sweep plans hundreds of problems of one domain; most of a small search's allocations were its
+// interners' tables and pools growing from nothing (about half of the allocations of a cooking
+// plan). A SearchWorkspace keeps that memory between the searches of one thread: a Search given
+// one takes its storage (emptied, capacity kept) and gives it back when it ends. A sweep's
+// workspaces (WorkspacePool) go further and keep the Search itself, reset for each problem
+// (Search::reset), so that its parts are not built and destroyed again for every problem. Only
+// what a search's memory budget would hardly notice is kept (`max_kept_bytes` per buffer), so a
+// sweep never holds on to one large problem's memory. Nothing but capacity passes from one
+// search to the next: every table starts empty, so the answers are the same.
 #pragma once
 
 #include "planner/interner.hpp"
@@ -22,6 +24,11 @@
 
 namespace hatp::planner {
 
+class Search;
+struct SearchDeleter {
+    void operator()(Search* search) const;  // search.cpp
+};
+
 struct SearchWorkspace {
     // Buffers larger than this are freed rather than kept.
     static constexpr std::size_t max_kept_bytes = std::size_t{1} << 20;
@@ -34,6 +41,13 @@ struct SearchWorkspace {
     std::vector<Edge> edges;
     std::vector<StepRec> steps;
     std::vector<std::int64_t> values[4];  // the successors' truth and belief buffers
+    // With `keep_search` (a WorkspacePool's workspaces, which live no longer than their sweep's
+    // domain), the last search made in this workspace is kept and reset for the next problem of
+    // the same domain (Search::reset) instead of being destroyed and built again. A search refers
+    // to its domain, so a workspace that may outlive the domain must not keep one. Declared
+    // last: destroyed first, the search gives its memory back to the members above.
+    bool keep_search = false;
+    std::unique_ptr<Search, SearchDeleter> search;
 
     // `workspace->*slot`, emptied (capacity kept), or an empty vector without a workspace.
     template <class T>
@@ -64,7 +78,11 @@ class WorkspacePool {
 public:
     std::unique_ptr<SearchWorkspace> acquire() {
         std::lock_guard lock(mutex_);
-        if (free_.empty()) return std::make_unique<SearchWorkspace>();
+        if (free_.empty()) {
+            auto fresh = std::make_unique<SearchWorkspace>();
+            fresh->keep_search = true;  // the pool lives for one sweep, within its domain's life
+            return fresh;
+        }
         std::unique_ptr<SearchWorkspace> workspace = std::move(free_.back());
         free_.pop_back();
         return workspace;
