@@ -200,6 +200,7 @@ std::string dot(const Policy& policy, const RenderOptions& options) {
             if (!node.solved) label += "\nunsolved";
             out += "  " + prefix + "end [label=\"" + escaped(label) + "\", shape=diamond, fillcolor=\"" +
                    (robot ? "#9ec5fe" : "#a3d9a5") + "\"" + (grey ? grey_style : "") + "];\n";
+            const bool weights = shows_weights(policy, node);  // once per node: it reads every child
             for (std::size_t k = 0; k < node.children.size(); ++k) {
                 const std::uint32_t child_index = node.children[k];
                 const PolicyNode& child = policy.nodes[child_index];
@@ -209,7 +210,7 @@ std::string dot(const Policy& policy, const RenderOptions& options) {
                 // compares): its value, its metrics under 2023, and the methods it came from.
                 std::string edge_label = std::to_string(k + 1) + ": value " + number(child.value);
                 if (child.metrics) edge_label += "\nmetrics " + metrics_tuple(*child.metrics);
-                if (shows_weights(policy, node)) edge_label += "\nweight " + std::to_string(child.weight);
+                if (weights) edge_label += "\nweight " + std::to_string(child.weight);
                 if (!child.methods.empty()) edge_label += "\nby " + methods_text(child.methods);
                 if (selected) edge_label += "\n(selected)";
                 std::string attributes = "label=\"" + escaped(edge_label) + "\"";

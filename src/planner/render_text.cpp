@@ -259,12 +259,13 @@ std::string tree(const Policy& policy, const RenderOptions& options) {
                number(node.choice_value) + (node.metrics ? ", metrics " + metrics_tuple(*node.metrics) : "") + rule +
                (node.solved ? "" : ", unsolved") + ":\n";
         ++lines;
+        const bool weights = shows_weights(policy, node);  // once per node: it reads every child
         for (std::size_t k = node.children.size(); k-- > 0;) {
             const PolicyNode& child = policy.nodes[node.children[k]];
             std::string heading = "alternative " + std::to_string(k + 1);
             if (node.selected_child == k) heading += " (selected)";
             heading += ", value " + number(child.value);
-            if (shows_weights(policy, node)) heading += ", weight " + std::to_string(child.weight);
+            if (weights) heading += ", weight " + std::to_string(child.weight);
             // Under 2023 the metrics decide a robot choice (planning.md §9.3): show what each alternative had.
             if (child.metrics) heading += ", metrics " + metrics_tuple(*child.metrics);
             if (!child.methods.empty()) heading += ", by " + methods_text(child.methods);
