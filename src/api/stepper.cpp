@@ -24,6 +24,8 @@ namespace hatp {
 namespace {
 
 using Search = planner::Search;
+using StateId = planner::StateId;
+using VectorId = planner::VectorId;
 
 // A `run` that would take more alternatives than this stops (a plan this long is better read
 // with `tree`).
@@ -47,8 +49,8 @@ struct Stepper::Impl {
 
     struct Position {
         enum class Kind : std::uint8_t { state, success, failure } kind = Kind::state;
-        std::uint32_t state = 0;  // Kind::state: here; at an end: the state the last turn started from
-        std::uint32_t truth = 0, belief = 0;  // vector ids
+        StateId state{};  // Kind::state: here; at an end: the state the last turn started from
+        VectorId truth{}, belief{};
         std::optional<Failure> failure;
         std::vector<Step> steps;  // taken to arrive here from the previous position
         std::size_t step_number = 0;
@@ -84,9 +86,9 @@ struct Stepper::Impl {
         return &*turn;
     }
 
-    std::vector<ir::Value> values(std::uint32_t vector_id) const {
+    std::vector<ir::Value> values(VectorId vector) const {
         std::vector<ir::Value> out;
-        search->explore_values(vector_id, out);
+        search->explore_values(vector, out);
         return out;
     }
 
@@ -110,8 +112,8 @@ struct Stepper::Impl {
         return overrides::parse_value(ir, instance, text, error);
     }
 
-    std::vector<InstanceValue> listing(std::uint32_t vector_id) const {
-        const auto v = values(vector_id);
+    std::vector<InstanceValue> listing(VectorId vector) const {
+        const auto v = values(vector);
         std::vector<InstanceValue> out;
         for (std::size_t i = 0; i < ir.instances.size(); ++i)
             out.push_back(InstanceValue{ir.instances[i].text, ir.value_text(static_cast<ir::InstanceId>(i), v[i])});
@@ -265,7 +267,7 @@ std::vector<Divergence> Stepper::divergences() const {
 }
 
 StepperAgendas Stepper::agendas() const {
-    const std::uint32_t state = impl_->here().state;
+    const StateId state = impl_->here().state;
     if (impl_->here().kind == Impl::Position::Kind::success) return {};  // a success empties both
     return StepperAgendas{impl_->search->explore_agenda(state, ir::robot),
                           impl_->search->explore_agenda(state, ir::human)};
@@ -344,7 +346,7 @@ StepperStatus Stepper::back() {
 }
 
 StepperStatus Stepper::run(std::vector<Step>& taken) {
-    std::unordered_set<std::uint32_t> visited;
+    std::unordered_set<StateId, planner::IdHash> visited;
     for (const auto& position : impl_->path)
         if (position.kind == Impl::Position::Kind::state) visited.insert(position.state);
     for (std::size_t count = 0; !at_end(); ++count) {

@@ -16,7 +16,7 @@ namespace hatp::planner {
 
 using ir::Value;
 
-std::uint32_t Search::explore_root(std::optional<Failure>& error) {
+StateId Search::explore_root(std::optional<Failure>& error) {
     // The root state: the problem's truth and belief after the initial situation assessment.
     // `run` starts from it too.
     const ir::Problem& problem = ctx_.problem;
@@ -61,11 +61,11 @@ std::uint32_t Search::explore_root(std::optional<Failure>& error) {
     key.belief = space.intern_vector(belief);
     key.turn = problem.first;
     root_key_2023_ = key;
-    return intern_state(key).value;
+    return intern_state(key);
 }
 
-std::uint32_t Search::explore_replace(std::uint32_t state, const std::vector<Value>& truth,
-                                      std::vector<Value> belief, bool assess, std::optional<Failure>& error) {
+StateId Search::explore_replace(StateId state, const std::vector<Value>& truth, std::vector<Value> belief, bool assess,
+                                std::optional<Failure>& error) {
     error.reset();
     if (assess && ctx_.observed) {
         try {
@@ -78,16 +78,16 @@ std::uint32_t Search::explore_replace(std::uint32_t state, const std::vector<Val
             return state;
         }
     }
-    Key key = decode(StateId{state});
+    Key key = decode(state);
     key.truth = ctx_.space.intern_vector(truth);
     key.belief = ctx_.space.intern_vector(belief);
-    return intern_state(key).value;
+    return intern_state(key);
 }
 
-std::uint32_t Search::explore_import(const Search& other, std::uint32_t state) {
+StateId Search::explore_import(const Search& other, StateId state) {
     const StateSpace& their_space = other.ctx_.space;
     StateSpace& space = ctx_.space;
-    const Key theirs = their_space.decode(StateId{state});
+    const Key theirs = their_space.decode(state);
     Key key = theirs;
     std::vector<Value> values;
     their_space.load_vector(theirs.truth, values);
@@ -104,30 +104,30 @@ std::uint32_t Search::explore_import(const Search& other, std::uint32_t state) {
         for (std::size_t k = calls.size(); k-- > 0;) list = space.cons(calls[k], list);
         key.agenda[agent] = list;
     }
-    return intern_state(key).value;
+    return intern_state(key);
 }
 
-std::vector<std::string> Search::explore_agenda(std::uint32_t state, int agent) const {
+std::vector<std::string> Search::explore_agenda(StateId state, int agent) const {
     std::vector<std::string> calls;
     const StateSpace& space = ctx_.space;
-    for (ListId list = decode(StateId{state}).agenda[agent]; list != space.empty_list(); list = space.tail(list))
+    for (ListId list = decode(state).agenda[agent]; list != space.empty_list(); list = space.tail(list))
         calls.push_back(space.call_text(space.head(list)));
     return calls;
 }
 
 Search::ExploreAlternative Search::explore_alternative(const Edge& edge, std::vector<Step> steps_before,
-                                                       std::uint32_t truth_before, std::uint32_t belief_before) const {
+                                                       VectorId truth_before, VectorId belief_before) const {
     ExploreAlternative alternative;
     alternative.steps = std::move(steps_before);
     alternative.methods = refiner_.trail_names(edge.methods);
     alternative.weight = edge.weight;
     for (std::size_t s = 0; s < edge.step_count; ++s) alternative.steps.push_back(make_step(ctx_, edge.steps[s]));
-    alternative.truth = edge.step_count ? edge.steps[edge.step_count - 1].truth : truth_before;
-    alternative.belief = edge.step_count ? edge.steps[edge.step_count - 1].belief : belief_before;
+    alternative.truth = edge.step_count ? VectorId{edge.steps[edge.step_count - 1].truth} : truth_before;
+    alternative.belief = edge.step_count ? VectorId{edge.steps[edge.step_count - 1].belief} : belief_before;
     switch (edge.outcome) {
     case Outcome::child:
         alternative.end = ExploreAlternative::End::state;
-        alternative.state = edge.child.value;
+        alternative.state = edge.child;
         break;
     case Outcome::success: alternative.end = ExploreAlternative::End::success; break;
     case Outcome::failure:
@@ -138,14 +138,13 @@ Search::ExploreAlternative Search::explore_alternative(const Edge& edge, std::ve
     return alternative;
 }
 
-bool Search::explore_turn(std::uint32_t state_value, ExploreTurn& out, std::string& error, bool delaying) {
-    const StateId state{state_value};
+bool Search::explore_turn(StateId state, ExploreTurn& out, std::string& error, bool delaying) {
     if (ctx_.options.semantics == Semantics::v2023) return explore_turn_2023(state, out, error, delaying);
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
-    out.truth = key.truth;
-    out.belief = key.belief;
+    out.truth = VectorId{key.truth};
+    out.belief = VectorId{key.belief};
     // Every limit counts from this request, not from the stepper's creation.
     ctx_.limits.restart();
     ctx_.eval.reset_steps();
@@ -172,8 +171,8 @@ bool Search::explore_turn(std::uint32_t state_value, ExploreTurn& out, std::stri
         }
         if (expansion.has_pre_step) {
             out.communication = make_step(ctx_, expansion.pre_step);
-            out.truth = expansion.pre_step.truth;
-            out.belief = expansion.pre_step.belief;
+            out.truth = VectorId{expansion.pre_step.truth};
+            out.belief = VectorId{expansion.pre_step.belief};
             link = results_.link(link).next;  // the chain starts with the communication
         }
         if (edges.empty()) {
@@ -234,11 +233,10 @@ Policy limit_policy(const std::string& message) {
 
 } // namespace
 
-Policy Search::explore_policy(std::uint32_t state_value, bool delaying) {
-    const StateId state{state_value};
+Policy Search::explore_policy(StateId state, bool delaying) {
     ExploreTurn turn;
     std::string error;
-    if (!explore_turn(state.value, turn, error, delaying)) return limit_policy(error);
+    if (!explore_turn(state, turn, error, delaying)) return limit_policy(error);
     Policy policy;
     try {
         if (ctx_.options.semantics == Semantics::v2023) {

@@ -200,7 +200,7 @@ std::uint32_t Search::search_loop(Push& push, StateId root) {
 
 std::uint32_t Search::search_root(StateId& root) {
     std::optional<Failure> initial_error;
-    root = StateId{explore_root(initial_error)};
+    root = explore_root(initial_error);
     if (initial_error && initial_error->kind == FailureKind::limit) throw LimitReached{initial_error->message};
     if (initial_error) {
         ctx_.failures.push_back(*initial_error);

@@ -55,9 +55,9 @@ public:
         std::vector<Step> steps;  // the alternative's own steps (a robot action may follow its communication)
         std::vector<std::string> methods;  // the methods that produced it (PolicyNode::methods)
         enum class End : std::uint8_t { state, success, failure } end = End::state;
-        std::uint32_t state = 0;  // End::state: the state it leads to
+        StateId state{};  // End::state: the state it leads to
         std::optional<Failure> failure;  // End::failure
-        std::uint32_t truth = 0, belief = 0;  // vector ids after its last step
+        VectorId truth{}, belief{};  // after its last step
         bool solved = false;  // what follows this alternative (itself included) is solved
         double value = 0;
         std::optional<Metrics> metrics;  // 2023 rules: from the explored state
@@ -67,7 +67,7 @@ public:
     struct ExploreTurn {
         int actor = 0;
         std::optional<Step> communication;  // human turn: the robot's communication before every alternative
-        std::uint32_t truth = 0, belief = 0;  // vector ids before the alternatives (after the communication)
+        VectorId truth{}, belief{};  // before the alternatives (after the communication)
         std::optional<Failure> failure;     // the turn fails before offering any alternative
         std::vector<ExploreAlternative> alternatives;
         std::int32_t selected = -1;         // robot turn: the policy's pick (-1: none is solved)
@@ -80,26 +80,26 @@ public:
     };
     // The problem's initial state (situation assessment in the observed model); a run-time error
     // in that assessment is returned in `error` and the state is then the unassessed one.
-    std::uint32_t explore_root(std::optional<Failure>& error);
+    StateId explore_root(std::optional<Failure>& error);
     // `state` with its truth and belief replaced (same agendas, turn and inactivity); with
     // `assess`, in the observed model, the human then observes what it can (situation
     // assessment). A run-time error in that assessment is returned in `error` (no state made).
-    std::uint32_t explore_replace(std::uint32_t state, const std::vector<ir::Value>& truth,
-                                  std::vector<ir::Value> belief, bool assess, std::optional<Failure>& error);
+    StateId explore_replace(StateId state, const std::vector<ir::Value>& truth, std::vector<ir::Value> belief,
+                            bool assess, std::optional<Failure>& error);
     // The same state as `other`'s `state`, interned here (a search with other options).
-    std::uint32_t explore_import(const Search& other, std::uint32_t state);
+    StateId explore_import(const Search& other, StateId state);
     // The turn at `state`; false (with the limit's message) when a limit stopped the search or
     // memory ran out; the search stays usable. `delaying` (2023 rules with delay): the position
     // was reached inside a DELAY alternative and is still delaying (ExploreAlternative::delaying
     // of the step that led there).
-    bool explore_turn(std::uint32_t state, ExploreTurn& out, std::string& error, bool delaying = false);
+    bool explore_turn(StateId state, ExploreTurn& out, std::string& error, bool delaying = false);
     // The policy from `state` (searched when needed); a LIMIT policy when a limit stopped it.
-    Policy explore_policy(std::uint32_t state, bool delaying = false);
-    void explore_values(std::uint32_t vector_id, std::vector<ir::Value>& out) const { ctx_.space.load_vector(vector_id, out); }
-    std::uint32_t explore_truth(std::uint32_t state) const { return decode(StateId{state}).truth; }
-    std::uint32_t explore_belief(std::uint32_t state) const { return decode(StateId{state}).belief; }
-    int explore_actor(std::uint32_t state) const { return decode(StateId{state}).turn; }
-    std::vector<std::string> explore_agenda(std::uint32_t state, int agent) const;
+    Policy explore_policy(StateId state, bool delaying = false);
+    void explore_values(VectorId vector, std::vector<ir::Value>& out) const { ctx_.space.load_vector(vector.value, out); }
+    VectorId explore_truth(StateId state) const { return VectorId{decode(state).truth}; }
+    VectorId explore_belief(StateId state) const { return VectorId{decode(state).belief}; }
+    int explore_actor(StateId state) const { return decode(state).turn; }
+    std::vector<std::string> explore_agenda(StateId state, int agent) const;
     // ==== end of the exploration interface ====================================================
 
 private:
@@ -154,8 +154,8 @@ private:
     void abandon_turn(std::size_t edges_before);  // after a limit in explore_turn
     // A turn's alternative as the stepper shows it: `steps_before` (the turn's shared
     // communications), then the edge's own steps, and where they lead.
-    ExploreAlternative explore_alternative(const Edge& edge, std::vector<Step> steps_before, std::uint32_t truth_before,
-                                           std::uint32_t belief_before) const;
+    ExploreAlternative explore_alternative(const Edge& edge, std::vector<Step> steps_before, VectorId truth_before,
+                                           VectorId belief_before) const;
     std::size_t bytes_in_use() const;
 
     // ---- the 2023 rules (planning.md §9), in search_2023.cpp

@@ -440,8 +440,8 @@ bool Search::explore_turn_2023(StateId state, ExploreTurn& out, std::string& err
     out = ExploreTurn{};
     const Key key = decode(state);
     out.actor = key.turn;
-    out.truth = key.truth;
-    out.belief = key.belief;
+    out.truth = VectorId{key.truth};
+    out.belief = VectorId{key.belief};
     ctx_.limits.restart(true);
     if (const std::string invalid = invalid_options(ctx_.options); !invalid.empty()) {
         out.failure = Failure{FailureKind::error, "", invalid};
@@ -469,8 +469,8 @@ bool Search::explore_turn_2023(StateId state, ExploreTurn& out, std::string& err
         } else {
             shared.push_back(make_step(ctx_, step));
         }
-        out.truth = step.truth;
-        out.belief = step.belief;
+        out.truth = VectorId{step.truth};
+        out.belief = VectorId{step.belief};
     }
     if (root.pre_failure >= 0) {
         out.failure = ctx_.failures[static_cast<std::size_t>(root.pre_failure)];
