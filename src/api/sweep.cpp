@@ -149,7 +149,7 @@ SweepRow::Outcome summarise(const Policy& policy) {
     return outcome;
 }
 
-SweepRow::Outcome summarise(const planner::PlanOutline& plan) {
+SweepRow::Outcome summarise(planner::PlanOutline&& plan) {
     SweepRow::Outcome outcome;
     if (plan.status == PlanStatus::solved)
         outcome.result = "S";
@@ -163,6 +163,8 @@ SweepRow::Outcome summarise(const planner::PlanOutline& plan) {
     outcome.human_wait_steps = plan.human_wait_steps;
     outcome.cost = plan.cost;
     if (plan.status != PlanStatus::solved) outcome.failure = plan.failure;
+    outcome.plans = std::move(plan.plans);
+    outcome.plans_truncated = plan.plans_truncated;
     return outcome;
 }
 
@@ -192,11 +194,13 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
         }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
-        if (!options.plans && plan_options.semantics == Semantics::v2022) {
-            planner::PlanOutline outline =
-                planner::plan_outline(*impl.ir, problem, plan_options, impl.functions, &index, workspace.get());
+        // The 2022 rules' rows, their plan texts included, come from the search's own records
+        // (planner::PlanOutline) without building the Policy.
+        if (plan_options.semantics == Semantics::v2022) {
+            planner::PlanOutline outline = planner::plan_outline(*impl.ir, problem, plan_options, impl.functions, &index,
+                                                                 workspace.get(), options.plans);
             if (outline.failure) locate::failure(*outline.failure, impl.text);
-            row.outcomes.push_back(sweeps::summarise(outline));
+            row.outcomes.push_back(sweeps::summarise(std::move(outline)));
             continue;
         }
         Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions, &index, workspace.get());

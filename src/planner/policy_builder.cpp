@@ -132,7 +132,7 @@ Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root
     return policy;
 }
 
-PlanOutline PolicyBuilder::outline(std::uint32_t root_link) const {
+PlanOutline PolicyBuilder::outline(std::uint32_t root_link, bool plans) const {
     // The policy's nodes are the chains that start at the root and at the choices' alternatives
     // (a node per chain head, as build_policy makes them); a node's steps run to the next
     // non-step link, so two heads that share a tail each count its steps, like the two nodes
@@ -201,6 +201,7 @@ PlanOutline PolicyBuilder::outline(std::uint32_t root_link) const {
             if (step.kind == StepKind::wait && step.agent != ir::robot) ++result.human_wait_steps;
         });
     });
+    if (plans) result.plans_truncated = plan_texts(root_link, result.plans);
     return result;
 }
 

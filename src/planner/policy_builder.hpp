@@ -16,9 +16,13 @@
 #include <hatp/hatp.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace hatp::planner {
+
+// Appends `make_step(context, step).text()` to `out`, without making the public step.
+void append_step_text(const SearchContext& context, const StepRec& step, std::string& out);
 
 class PolicyBuilder {
 public:
@@ -78,8 +82,12 @@ public:
     // The public policy of the chain `root_link`, from the state `root` (its initial divergences).
     Policy build_policy(std::uint32_t root_link, const StateKey& root);
     // What `build_policy(root_link, …)` would give a sweep (planner.hpp), without building it:
-    // the same LIMIT when that policy would be too large to return.
-    PlanOutline outline(std::uint32_t root_link) const;
+    // the same LIMIT when that policy would be too large to return. With `plans`, also that
+    // policy's Policy::plans (plan_texts).
+    PlanOutline outline(std::uint32_t root_link, bool plans = false) const;
+    // Appends `Policy::plans(&truncated)` of the policy `build_policy(root_link, …)` would make
+    // to `out` and returns `truncated` (plan_texts.cpp).
+    bool plan_texts(std::uint32_t root_link, std::vector<std::string>& out) const;
     // 2023: the policy's metrics and flags, from its root node.
     static void summarise_2023(Policy& policy);
 

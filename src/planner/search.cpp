@@ -11,6 +11,14 @@ namespace hatp::planner {
 
 using ir::Value;
 
+namespace {
+
+// Policy::plans of the one-node policy `run` and `plan` return when no chain was built (invalid
+// options, a limit, no memory): that node's failure.
+std::vector<std::string> failure_plans(const Failure& failure) { return {std::string("FAIL:") + to_string(failure.kind)}; }
+
+} // namespace
+
 Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
                const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace)
     : ctx_(domain, problem, options, functions, index, workspace),
@@ -239,19 +247,21 @@ Policy Search::run() {
     return policy;
 }
 
-PlanOutline Search::run_outline() {
+PlanOutline Search::run_outline(bool plans) {
     PlanOutline outline;
     if (const std::string invalid = invalid_options(ctx_.options); !invalid.empty()) {
         outline.failure = Failure{FailureKind::error, "", invalid};
+        if (plans) outline.plans = failure_plans(*outline.failure);
         return outline;
     }
     try {
         StateId root;
-        outline = results_.outline(search_root(root));
+        outline = results_.outline(search_root(root), plans);
     } catch (const LimitReached& stopped) {  // RationalOverflow included
         outline = PlanOutline{};
         outline.status = PlanStatus::limit;
         outline.failure = Failure{FailureKind::limit, "", stopped.what()};
+        if (plans) outline.plans = failure_plans(*outline.failure);
     }
     return outline;
 }
@@ -278,14 +288,16 @@ Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOpti
 namespace hatp::planner {
 
 PlanOutline plan_outline(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-                         const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
+                         const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace,
+                         bool plans) {
     try {
         Search search(domain, problem, options, functions, index, workspace);
-        return search.run_outline();
+        return search.run_outline(plans);
     } catch (const std::bad_alloc&) {
         PlanOutline outline;
         outline.status = PlanStatus::limit;
         outline.failure = Failure{FailureKind::limit, "", out_of_memory_message("planning `" + problem.name + "`")};
+        if (plans) outline.plans = failure_plans(*outline.failure);
         return outline;
     }
 }

@@ -43,8 +43,9 @@ public:
     Search(const Search&) = delete;
     Search& operator=(const Search&) = delete;
     Policy run();
-    // What `run` would give a sweep, without building the policy (planner.hpp, PlanOutline).
-    PlanOutline run_outline();
+    // What `run` would give a sweep, without building the policy (planner.hpp, PlanOutline);
+    // with `plans`, the policy's plan texts too.
+    PlanOutline run_outline(bool plans = false);
 
     // ==== exploration interface, used by the stepper (src/api/stepper.cpp) ====================
     // Defined in explore.cpp. The stepper walks the joint tree one turn at a time over this

@@ -441,9 +441,67 @@ sweep cans of base { vary can_full : true, false; vary watered : true, false; }
     }
 }
 
+TEST_CASE("a sweep's rows are what each problem's Policy gives, plan texts included", "[sweep][outline]") {
+    // The 2022 rules' rows come from the search's records (planner::plan_outline, and
+    // PolicyBuilder::plan_texts for the plans), not from a Policy: each must be what Domain::plan's
+    // Policy gives for that problem, in both models, and when a node limit stops the search.
+    std::size_t branching = 0, failing = 0, limited = 0;
+    for (const char* file : {"cooking.hatp", "box.hatp"}) {
+        for (const std::uint64_t max_nodes : {std::uint64_t{0}, std::uint64_t{6}}) {
+            INFO(file << " max_nodes " << max_nodes);
+            const sweep_test::LoadedExample loaded = sweep_test::load_example(file);
+            INFO(loaded.errors);
+            REQUIRE(loaded.domain);
+            hatp::SweepOptions options;
+            options.max_nodes = max_nodes;
+            const hatp::SweepResult result = loaded.domain->sweep("paper", options);
+            REQUIRE(result.error.empty());
+            REQUIRE(result.rows.size() == result.problems);
+            for (const hatp::SweepRow& row : result.rows) {
+                const hatp::Domain::SweepProblem problem = loaded.domain->sweep_problem("paper", row.index);
+                REQUIRE(problem.error.empty());
+                REQUIRE(row.outcomes.size() == options.models.size());
+                for (std::size_t m = 0; m < options.models.size(); ++m) {
+                    INFO("row " << row.index << " model " << m);
+                    hatp::PlanOptions plan_options;
+                    plan_options.beliefs = options.models[m];
+                    plan_options.max_nodes = max_nodes;
+                    plan_options.overrides = problem.overrides;
+                    const hatp::Policy policy = loaded.domain->plan(problem.problem, plan_options);
+                    bool truncated = true;
+                    const std::vector<std::string> plans = policy.plans(&truncated);
+                    const hatp::SweepRow::Outcome& outcome = row.outcomes[m];
+                    CHECK(outcome.plans == plans);
+                    CHECK(outcome.plans_truncated == truncated);
+                    const hatp::SweepRow::Outcome expected = hatp::sweeps::summarise(policy);
+                    CHECK(outcome.result == expected.result);
+                    CHECK(outcome.communicates == expected.communicates);
+                    CHECK(outcome.human_waits == expected.human_waits);
+                    CHECK(outcome.cost == expected.cost);
+                    CHECK(outcome.communications == expected.communications);
+                    CHECK(outcome.human_wait_steps == expected.human_wait_steps);
+                    REQUIRE(outcome.failure.has_value() == expected.failure.has_value());
+                    if (outcome.failure) {
+                        CHECK(outcome.failure->kind == expected.failure->kind);
+                        CHECK(outcome.failure->step == expected.failure->step);
+                        CHECK(outcome.failure->message == expected.failure->message);
+                    }
+                    branching += plans.size() > 1 ? 1 : 0;
+                    failing += !plans.empty() && plans.front().find("FAIL:") != std::string::npos ? 1 : 0;
+                    limited += policy.status == hatp::PlanStatus::limit ? 1 : 0;
+                }
+            }
+        }
+    }
+    // The comparison covers policies with several branches, failing branches and LIMIT results.
+    CHECK(branching > 0);
+    CHECK(failing > 0);
+    CHECK(limited > 0);
+}
+
 TEST_CASE("a sweep without plans summarises every problem as the one with plans does", "[sweep][outline]") {
-    // SweepOptions::plans = false summarises each search without building its Policy
-    // (planner::plan_outline): every column but the plans must be what the Policy gives.
+    // SweepOptions::plans = false leaves the plan texts out: every other column must be the same
+    // (the test above compares both with each problem's Policy).
     for (const char* file : {"cooking.hatp", "box.hatp"}) {
         INFO(file);
         const sweep_test::LoadedExample loaded = sweep_test::load_example(file);
