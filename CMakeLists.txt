@@ -30,12 +30,13 @@ set(HATP_FMT fmt::fmt-header-only)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # libedit gives the REPL line editing, history and completion on a terminal; without it (or with
-# -DHATP_LIBEDIT=OFF) the REPL reads plain lines there too.
+# -DHATP_LIBEDIT=OFF) the REPL reads plain lines there too. The build needs its headers only: the
+# REPL loads the library (libedit.so.2) when it starts on a terminal.
 option(HATP_LIBEDIT "Line editing in the REPL with libedit, when it is installed" ON)
 if(HATP_LIBEDIT)
   find_package(PkgConfig QUIET)
   if(PkgConfig_FOUND)
-    pkg_check_modules(LIBEDIT QUIET IMPORTED_TARGET libedit)
+    pkg_check_modules(LIBEDIT QUIET libedit)
   endif()
   if(NOT LIBEDIT_FOUND)
     message(STATUS "libedit not found: the REPL reads plain lines (apt-get install libedit-dev for line editing)")
@@ -142,9 +143,13 @@ set_target_properties(hatp_cli PROPERTIES OUTPUT_NAME hatp)
 target_compile_options(hatp_cli PRIVATE ${HATP_WARNINGS})
 target_link_libraries(hatp_cli PRIVATE hatp_repl hatp_cli_support hatp_lsp hatp::hatp CLI11::CLI11 ${HATP_FMT} nlohmann_json::nlohmann_json)
 if(LIBEDIT_FOUND)
-  target_link_libraries(hatp_cli PRIVATE PkgConfig::LIBEDIT)
-  # Only the terminal front end needs to know (so the other sources do not rebuild).
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/cli/repl_terminal.cpp PROPERTIES COMPILE_DEFINITIONS HATP_HAVE_LIBEDIT=1)
+  # libedit is not linked: the REPL loads it (dlopen) when it starts on a terminal, so that no
+  # other command loads it and the libraries it needs (docs/performance.md). Only its headers
+  # are used here, and only the terminal front end needs to know (so the other sources do not
+  # rebuild).
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/cli/repl_terminal.cpp PROPERTIES
+    COMPILE_DEFINITIONS HATP_HAVE_LIBEDIT=1 INCLUDE_DIRECTORIES "${LIBEDIT_INCLUDE_DIRS}")
+  target_link_libraries(hatp_cli PRIVATE ${CMAKE_DL_LIBS})
 endif()
 if(NOT BUILD_SHARED_LIBS AND NOT HATP_SANITIZE AND NOT HATP_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # With fmt header-only and a static libhatp, the C++ runtime can be linked into the program:

@@ -24,6 +24,15 @@ endforeach()
 target_link_libraries(test_lsp PRIVATE hatp_lsp)
 # The REPL's session is tested in-process as well as through the program.
 target_link_libraries(test_repl PRIVATE hatp_repl)
+# The program loads libedit only when the REPL starts on a terminal (cli/repl_terminal.cpp); a
+# library by its name that is not libedit makes it fall back to plain lines.
+if(LIBEDIT_FOUND)
+  add_library(test_not_libedit SHARED ${CMAKE_CURRENT_SOURCE_DIR}/repl/not_libedit/not_libedit.cpp)
+  set_target_properties(test_not_libedit PROPERTIES OUTPUT_NAME edit SOVERSION 2
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/not_libedit)
+  target_compile_definitions(test_repl PRIVATE HATP_NOT_LIBEDIT_DIR="$<TARGET_FILE_DIR:test_not_libedit>")
+  add_dependencies(test_repl test_not_libedit)
+endif()
 # The grammar's own tests (grammar_test.cpp, the error-table coverage) read grammar/ with PEGTL;
 # every other test goes through the parser's API.
 target_include_directories(test_parser PRIVATE ${PROJECT_SOURCE_DIR}/grammar)

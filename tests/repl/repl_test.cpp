@@ -192,3 +192,35 @@ TEST_CASE("on a terminal: prompt, history recall, tab completion, persistent his
     CHECK(history.find("diff") != std::string::npos);
     CHECK(history.find("quit") != std::string::npos);
 }
+
+#ifdef HATP_NOT_LIBEDIT_DIR
+TEST_CASE("on a terminal where libedit cannot be loaded: the prompt over plain lines") {
+    // The program does not link libedit; the REPL loads it on a terminal. Here the library it
+    // finds by libedit's name is not libedit (tests/repl/not_libedit), so the session reads plain
+    // lines, as a build without libedit does: same greeting and prompt, no history.
+    if (!repl_test::pseudo_terminals_available()) {
+        WARN("no pseudo-terminal on this machine: skipped");
+        return;
+    }
+    TempDir home;
+    ReplProcess repl({"repl", "examples/cooking.hatp", "--problem", "scenario_b"}, true,
+                     {{"HOME", home.path.string()}, {"TERM", "xterm"}, {"LD_LIBRARY_PATH", HATP_NOT_LIBEDIT_DIR}});
+    REQUIRE(repl.wait_for("[0 human]> "));
+    CHECK(repl.out().find("Type `help` for the commands.") != std::string::npos);
+
+    std::size_t mark = repl.out().size();
+    repl.send("diff\r");
+    REQUIRE(repl.wait_for("[0 human]> ", mark));
+    CHECK(repl.out().find("no divergences", mark) != std::string::npos);
+    // The up arrow is no history recall here: the session gets the escape sequence as a line.
+    mark = repl.out().size();
+    repl.send("\x1b[A\r");
+    REQUIRE(repl.wait_for("[0 human]> ", mark));
+    CHECK(repl.out().find("no divergences", mark) == std::string::npos);
+    CHECK(repl.out().find("error:", mark) != std::string::npos);
+
+    repl.send("quit\r");
+    CHECK(repl.finish() == 0);
+    CHECK_FALSE(std::filesystem::exists(home.path / ".hatp_history"));
+}
+#endif
