@@ -163,6 +163,13 @@ SweepRow::Outcome summarise(planner::PlanOutline&& plan) {
     outcome.human_wait_steps = plan.human_wait_steps;
     outcome.cost = plan.cost;
     if (plan.status != PlanStatus::solved) outcome.failure = plan.failure;
+    if (plan.metrics) {  // as summarise(const Policy&), from what PolicyBuilder::summarise_2023 reads
+        outcome.communicates = plan.metrics->com > 0;
+        outcome.human_waits = plan.metrics->human_wait > 0;
+        outcome.delayed = plan.metrics->delay > 0;
+        outcome.non_rel_div = plan.non_rel_div;
+        outcome.metrics = plan.metrics;
+    }
     outcome.plans = std::move(plan.plans);
     outcome.plans_truncated = plan.plans_truncated;
     return outcome;
@@ -194,18 +201,12 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
         }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
-        // The 2022 rules' rows, their plan texts included, come from the search's own records
+        // A row, its plan texts included, comes from the search's own records
         // (planner::PlanOutline) without building the Policy.
-        if (plan_options.semantics == Semantics::v2022) {
-            planner::PlanOutline outline = planner::plan_outline(*impl.ir, problem, plan_options, impl.functions, &index,
-                                                                 workspace.get(), options.plans);
-            if (outline.failure) locate::failure(*outline.failure, impl.text);
-            row.outcomes.push_back(sweeps::summarise(std::move(outline)));
-            continue;
-        }
-        Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions, &index, workspace.get());
-        locate::policy(policy, impl.text);
-        row.outcomes.push_back(sweeps::summarise(policy));
+        planner::PlanOutline outline = planner::plan_outline(*impl.ir, problem, plan_options, impl.functions, &index,
+                                                             workspace.get(), options.plans);
+        if (outline.failure) locate::failure(*outline.failure, impl.text);
+        row.outcomes.push_back(sweeps::summarise(std::move(outline)));
     }
     workspaces.release(std::move(workspace));
     return row;

@@ -32,6 +32,7 @@ ir::Problem instantiate(const ir::Domain& domain, const ir::Sweep& sweep, std::u
 
 // The Table-1 columns of one plan: its result (`S` or the failure kind) and whether some branch
 // of its printed policy (the branches `Policy::plans` lists) has a communication / a human WAIT.
+// A sweep's rows come from the outline (below); this is what the tests compare them with.
 SweepRow::Outcome summarise(const Policy& policy);
 // The same columns from a plan's outline (planner.hpp), with the outline's plans (empty unless
 // it was asked for them). Takes the outline's plan texts.

@@ -29,17 +29,19 @@ Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOpti
             const std::vector<HostFunction>& functions, const DomainIndex* index = nullptr,
             SearchWorkspace* workspace = nullptr);
 
-// What a sweep's row needs of a plan, without its `Policy`: the result, the root's cost, and
-// the robot's communications and the human's WAIT steps in the printed policy (the branches
-// `Policy::plans` lists, each shared node counted once), and on request (`plans`) the plan
-// texts, exactly as they would be read from the policy `plan` returns. The 2022 rules only: the
-// 2023 figures come from the policy's metrics.
+// What a sweep's row needs of a plan, without its `Policy`: the result, the root's cost, the
+// robot's communications and the human's WAIT steps in the printed policy (the branches
+// `Policy::plans` lists, each shared node counted once), under the 2023 rules the policy's
+// metrics and non_rel_div, and on request (`plans`) the plan texts, exactly as they would be
+// read from the policy `plan` returns.
 struct PlanOutline {
     PlanStatus status = PlanStatus::unsolved;
     std::optional<Failure> failure;  // as Policy::failure
     double cost = 0;
     std::uint64_t communications = 0;
     std::uint64_t human_wait_steps = 0;
+    std::optional<Metrics> metrics;  // as Policy::metrics (the 2023 rules)
+    bool non_rel_div = false;        // as Policy::non_rel_div
     std::vector<std::string> plans;  // with `plans`: as Policy::plans(&plans_truncated)
     bool plans_truncated = false;
 };

@@ -201,6 +201,21 @@ PlanOutline PolicyBuilder::outline(std::uint32_t root_link, bool plans) const {
             if (step.kind == StepKind::wait && step.agent != ir::robot) ++result.human_wait_steps;
         });
     });
+    // The 2023 rules: the policy's metrics (summarise_2023: its root node's, which build_policy
+    // takes from the root chain's first other link), and whether some node's success leaves the
+    // human's belief diverging (build_policy's non_rel_div, over every node).
+    if (ctx_.options.semantics == Semantics::v2023) {
+        std::uint32_t l = root_link;
+        while (links_[l].kind == Link::Kind::step) l = links_[l].next;
+        if (l < terminal_extra_.size() && terminal_extra_[l].set) result.metrics = terminal_extra_[l].metrics;
+    }
+    each_chain(false, [&](std::uint32_t head) {
+        std::uint32_t l = head;
+        while (links_[l].kind == Link::Kind::step) l = links_[l].next;
+        if (links_[l].kind == Link::Kind::success && l < terminal_extra_.size() && terminal_extra_[l].set &&
+            terminal_extra_[l].diverges)
+            result.non_rel_div = true;
+    });
     if (plans) result.plans_truncated = plan_texts(root_link, result.plans);
     return result;
 }

@@ -442,29 +442,47 @@ sweep cans of base { vary can_full : true, false; vary watered : true, false; }
 }
 
 TEST_CASE("a sweep's rows are what each problem's Policy gives, plan texts included", "[sweep][outline]") {
-    // The 2022 rules' rows come from the search's records (planner::plan_outline, and
+    // A sweep's rows come from the search's records (planner::plan_outline, and
     // PolicyBuilder::plan_texts for the plans), not from a Policy: each must be what Domain::plan's
-    // Policy gives for that problem, in both models, and when a node limit stops the search.
-    std::size_t branching = 0, failing = 0, limited = 0;
-    for (const char* file : {"cooking.hatp", "box.hatp"}) {
+    // Policy gives for that problem, in both models, under both rules (with delay too), and when
+    // a node limit stops the search.
+    struct Case {
+        const char* file;
+        const char* sweep;
+        hatp::Semantics semantics;
+        bool delay;
+    };
+    const Case cases[] = {{"cooking.hatp", "paper", hatp::Semantics::v2022, false},
+                          {"box.hatp", "paper", hatp::Semantics::v2022, false},
+                          {"cooking_2023.hatp", "paper", hatp::Semantics::v2023, false},
+                          {"box_2023.hatp", "paper", hatp::Semantics::v2023, false},
+                          {"salt_delay.hatp", "starts", hatp::Semantics::v2023, true}};
+    std::size_t branching = 0, failing = 0, limited = 0, with_metrics = 0, delayed = 0, diverging = 0;
+    for (const Case& c : cases) {
         for (const std::uint64_t max_nodes : {std::uint64_t{0}, std::uint64_t{6}}) {
-            INFO(file << " max_nodes " << max_nodes);
-            const sweep_test::LoadedExample loaded = sweep_test::load_example(file);
+            INFO(c.file << " max_nodes " << max_nodes);
+            const sweep_test::LoadedExample loaded = sweep_test::load_example(c.file);
             INFO(loaded.errors);
             REQUIRE(loaded.domain);
             hatp::SweepOptions options;
+            options.semantics = c.semantics;
+            options.delay = c.delay;
             options.max_nodes = max_nodes;
-            const hatp::SweepResult result = loaded.domain->sweep("paper", options);
+            const hatp::SweepResult result = loaded.domain->sweep(c.sweep, options);
             REQUIRE(result.error.empty());
             REQUIRE(result.rows.size() == result.problems);
             for (const hatp::SweepRow& row : result.rows) {
-                const hatp::Domain::SweepProblem problem = loaded.domain->sweep_problem("paper", row.index);
+                const hatp::Domain::SweepProblem problem = loaded.domain->sweep_problem(c.sweep, row.index);
                 REQUIRE(problem.error.empty());
                 REQUIRE(row.outcomes.size() == options.models.size());
                 for (std::size_t m = 0; m < options.models.size(); ++m) {
                     INFO("row " << row.index << " model " << m);
                     hatp::PlanOptions plan_options;
                     plan_options.beliefs = options.models[m];
+                    if (plan_options.beliefs == hatp::BeliefModel::observed) {  // as the sweep plans it
+                        plan_options.semantics = c.semantics;
+                        plan_options.delay = c.delay;
+                    }
                     plan_options.max_nodes = max_nodes;
                     plan_options.overrides = problem.overrides;
                     const hatp::Policy policy = loaded.domain->plan(problem.problem, plan_options);
@@ -477,9 +495,18 @@ TEST_CASE("a sweep's rows are what each problem's Policy gives, plan texts inclu
                     CHECK(outcome.result == expected.result);
                     CHECK(outcome.communicates == expected.communicates);
                     CHECK(outcome.human_waits == expected.human_waits);
+                    CHECK(outcome.delayed == expected.delayed);
+                    CHECK(outcome.non_rel_div == expected.non_rel_div);
                     CHECK(outcome.cost == expected.cost);
                     CHECK(outcome.communications == expected.communications);
                     CHECK(outcome.human_wait_steps == expected.human_wait_steps);
+                    REQUIRE(outcome.metrics.has_value() == expected.metrics.has_value());
+                    if (outcome.metrics) {
+                        CHECK(outcome.metrics->com == expected.metrics->com);
+                        CHECK(outcome.metrics->human_wait == expected.metrics->human_wait);
+                        CHECK(outcome.metrics->length == expected.metrics->length);
+                        CHECK(outcome.metrics->delay == expected.metrics->delay);
+                    }
                     REQUIRE(outcome.failure.has_value() == expected.failure.has_value());
                     if (outcome.failure) {
                         CHECK(outcome.failure->kind == expected.failure->kind);
@@ -489,14 +516,21 @@ TEST_CASE("a sweep's rows are what each problem's Policy gives, plan texts inclu
                     branching += plans.size() > 1 ? 1 : 0;
                     failing += !plans.empty() && plans.front().find("FAIL:") != std::string::npos ? 1 : 0;
                     limited += policy.status == hatp::PlanStatus::limit ? 1 : 0;
+                    with_metrics += policy.metrics ? 1 : 0;
+                    delayed += policy.delayed ? 1 : 0;
+                    diverging += policy.non_rel_div ? 1 : 0;
                 }
             }
         }
     }
-    // The comparison covers policies with several branches, failing branches and LIMIT results.
+    // The comparison covers policies with several branches, failing branches and LIMIT results,
+    // and under the 2023 rules metrics, DELAYs and final divergences.
     CHECK(branching > 0);
     CHECK(failing > 0);
     CHECK(limited > 0);
+    CHECK(with_metrics > 0);
+    CHECK(delayed > 0);
+    CHECK(diverging > 0);
 }
 
 TEST_CASE("a sweep without plans summarises every problem as the one with plans does", "[sweep][outline]") {
