@@ -719,11 +719,14 @@ std::string json_at_depth(const json& value, int depth) {
     const std::string text = value.dump(2);
     const std::string indent(static_cast<std::size_t>(depth) * 2, ' ');
     std::string out;
-    out.reserve(text.size());
-    for (const char c : text) {
-        out += c;
-        if (c == '\n') out += indent;  // dump escapes newlines inside strings: these are layout
+    out.reserve(text.size() + text.size() / 8);
+    // dump escapes newlines inside strings: every newline is layout. Copied a line at a time.
+    std::size_t from = 0;
+    for (std::size_t newline; (newline = text.find('\n', from)) != std::string::npos; from = newline + 1) {
+        out.append(text, from, newline + 1 - from);
+        out += indent;
     }
+    out.append(text, from, std::string::npos);
     return out;
 }
 
