@@ -209,13 +209,15 @@ PlanOutline PolicyBuilder::outline(std::uint32_t root_link, bool plans) const {
         while (links_[l].kind == Link::Kind::step) l = links_[l].next;
         if (l < terminal_extra_.size() && terminal_extra_[l].set) result.metrics = terminal_extra_[l].metrics;
     }
-    each_chain(false, [&](std::uint32_t head) {
-        std::uint32_t l = head;
-        while (links_[l].kind == Link::Kind::step) l = links_[l].next;
-        if (links_[l].kind == Link::Kind::success && l < terminal_extra_.size() && terminal_extra_[l].set &&
-            terminal_extra_[l].diverges)
-            result.non_rel_div = true;
-    });
+    if (!terminal_extra_.empty()) {  // only the 2023 search sets them
+        each_chain(false, [&](std::uint32_t head) {
+            std::uint32_t l = head;
+            while (links_[l].kind == Link::Kind::step) l = links_[l].next;
+            if (links_[l].kind == Link::Kind::success && l < terminal_extra_.size() && terminal_extra_[l].set &&
+                terminal_extra_[l].diverges)
+                result.non_rel_div = true;
+        });
+    }
     if (plans) result.plans_truncated = plan_texts(root_link, result.plans);
     return result;
 }
