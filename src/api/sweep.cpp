@@ -149,7 +149,7 @@ SweepRow::Outcome summarise(const Policy& policy) {
     return outcome;
 }
 
-SweepRow::Outcome summarise(const planner::PlanOutline& plan) {
+SweepRow::Outcome summarise(planner::PlanOutline&& plan) {
     SweepRow::Outcome outcome;
     if (plan.status == PlanStatus::solved)
         outcome.result = "S";
@@ -163,6 +163,15 @@ SweepRow::Outcome summarise(const planner::PlanOutline& plan) {
     outcome.human_wait_steps = plan.human_wait_steps;
     outcome.cost = plan.cost;
     if (plan.status != PlanStatus::solved) outcome.failure = plan.failure;
+    if (plan.metrics) {  // as summarise(const Policy&), from what PolicyBuilder::summarise_2023 reads
+        outcome.communicates = plan.metrics->com > 0;
+        outcome.human_waits = plan.metrics->human_wait > 0;
+        outcome.delayed = plan.metrics->delay > 0;
+        outcome.non_rel_div = plan.non_rel_div;
+        outcome.metrics = plan.metrics;
+    }
+    outcome.plans = std::move(plan.plans);
+    outcome.plans_truncated = plan.plans_truncated;
     return outcome;
 }
 
@@ -192,16 +201,12 @@ SweepRow run_problem(const Domain::Impl& impl, const ir::Sweep& sweep, std::uint
         }
         plan_options.max_nodes = options.max_nodes;
         plan_options.timeout_seconds = options.timeout_seconds;
-        if (!options.plans && plan_options.semantics == Semantics::v2022) {
-            planner::PlanOutline outline =
-                planner::plan_outline(*impl.ir, problem, plan_options, impl.functions, &index, workspace.get());
-            if (outline.failure) locate::failure(*outline.failure, impl.text);
-            row.outcomes.push_back(sweeps::summarise(outline));
-            continue;
-        }
-        Policy policy = planner::plan(*impl.ir, problem, plan_options, impl.functions, &index, workspace.get());
-        locate::policy(policy, impl.text);
-        row.outcomes.push_back(sweeps::summarise(policy));
+        // A row, its plan texts included, comes from the search's own records
+        // (planner::PlanOutline) without building the Policy.
+        planner::PlanOutline outline = planner::plan_outline(*impl.ir, problem, plan_options, impl.functions, &index,
+                                                             workspace.get(), options.plans);
+        if (outline.failure) locate::failure(*outline.failure, impl.text);
+        row.outcomes.push_back(sweeps::summarise(std::move(outline)));
     }
     workspaces.release(std::move(workspace));
     return row;
@@ -714,11 +719,14 @@ std::string json_at_depth(const json& value, int depth) {
     const std::string text = value.dump(2);
     const std::string indent(static_cast<std::size_t>(depth) * 2, ' ');
     std::string out;
-    out.reserve(text.size());
-    for (const char c : text) {
-        out += c;
-        if (c == '\n') out += indent;  // dump escapes newlines inside strings: these are layout
+    out.reserve(text.size() + text.size() / 8);
+    // dump escapes newlines inside strings: every newline is layout. Copied a line at a time.
+    std::size_t from = 0;
+    for (std::size_t newline; (newline = text.find('\n', from)) != std::string::npos; from = newline + 1) {
+        out.append(text, from, newline + 1 - from);
+        out += indent;
     }
+    out.append(text, from, std::string::npos);
     return out;
 }
 

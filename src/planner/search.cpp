@@ -11,6 +11,14 @@ namespace hatp::planner {
 
 using ir::Value;
 
+namespace {
+
+// Policy::plans of the one-node policy `run` and `plan` return when no chain was built (invalid
+// options, a limit, no memory): that node's failure.
+std::vector<std::string> failure_plans(const Failure& failure) { return {std::string("FAIL:") + to_string(failure.kind)}; }
+
+} // namespace
+
 Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
                const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace)
     : functions_(functions),
@@ -250,7 +258,7 @@ std::uint32_t Search::search_loop(Push& push, StateId root) {
 
 std::uint32_t Search::search_root(StateId& root) {
     std::optional<Failure> initial_error;
-    root = StateId{explore_root(initial_error)};
+    root = explore_root(initial_error);
     if (initial_error && initial_error->kind == FailureKind::limit) throw LimitReached{initial_error->message};
     if (initial_error) {
         ctx_.failures.push_back(*initial_error);
@@ -289,19 +297,21 @@ Policy Search::run() {
     return policy;
 }
 
-PlanOutline Search::run_outline() {
+PlanOutline Search::run_outline(bool plans) {
     PlanOutline outline;
     if (const std::string invalid = invalid_options(ctx_.options); !invalid.empty()) {
         outline.failure = Failure{FailureKind::error, "", invalid};
+        if (plans) outline.plans = failure_plans(*outline.failure);
         return outline;
     }
     try {
         StateId root;
-        outline = results_.outline(search_root(root));
+        outline = results_.outline(search_root(root), plans);
     } catch (const LimitReached& stopped) {  // RationalOverflow included
         outline = PlanOutline{};
         outline.status = PlanStatus::limit;
         outline.failure = Failure{FailureKind::limit, "", stopped.what()};
+        if (plans) outline.plans = failure_plans(*outline.failure);
     }
     return outline;
 }
@@ -330,17 +340,19 @@ Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOpti
 namespace hatp::planner {
 
 PlanOutline plan_outline(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-                         const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
+                         const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace,
+                         bool plans) {
     try {
         if (workspace && workspace->keep_search)
             return search_in(*workspace, domain, problem, options, functions, index).run_outline();
         Search search(domain, problem, options, functions, index, workspace);
-        return search.run_outline();
+        return search.run_outline(plans);
     } catch (const std::bad_alloc&) {
         if (workspace) workspace->search.reset();
         PlanOutline outline;
         outline.status = PlanStatus::limit;
         outline.failure = Failure{FailureKind::limit, "", out_of_memory_message("planning `" + problem.name + "`")};
+        if (plans) outline.plans = failure_plans(*outline.failure);
         return outline;
     }
 }
