@@ -344,7 +344,7 @@ PlanOutline plan_outline(const ir::Domain& domain, const ir::Problem& problem, c
                          bool plans) {
     try {
         if (workspace && workspace->keep_search)
-            return search_in(*workspace, domain, problem, options, functions, index).run_outline();
+            return search_in(*workspace, domain, problem, options, functions, index).run_outline(plans);
         Search search(domain, problem, options, functions, index, workspace);
         return search.run_outline(plans);
     } catch (const std::bad_alloc&) {
