@@ -360,8 +360,9 @@ struct SweepOptions {
     unsigned jobs = 1;  // 0: one per hardware thread
     std::uint64_t max_nodes = 0;
     double timeout_seconds = 0;  // per problem
-    // Fill SweepRow::Outcome::plans (and plans_truncated). False leaves them empty and summarises
-    // each problem without building its Policy, which is cheaper; every other field is the same.
+    // Fill SweepRow::Outcome::plans (and plans_truncated). False leaves them empty, which is
+    // cheaper (no plan texts are written); every other field is the same. Either way a sweep
+    // summarises each problem from the search itself, without building its Policy.
     bool plans = true;
     // Called after each problem (from the calling thread), with done and total counts.
     std::function<void(std::uint64_t, std::uint64_t)> progress;
