@@ -26,17 +26,32 @@ bool Beliefs::effects_differ(CallId call, const std::vector<Value>& truth, const
 // Equal truth and belief: each evaluation effects_differ_unchecked makes in the belief gives what
 // it gives in the truth, so the effects are equal and its first run-time error is the belief's.
 // The same evaluations are made once, in the same order, and the same writes are left.
-bool Beliefs::effects_differ_same(CallId call, const std::vector<Value>& truth, const std::vector<Value>& belief) {
+bool Beliefs::effects_differ_same(CallId call, const std::vector<Value>& truth, const std::vector<Value>& belief,
+                                  ComparedAction* record) {
     writes.ready = false;
     const auto [is_action, target] = ctx_.load_call(call);
     const auto& action = domain_.actions[static_cast<std::size_t>(target)];
     const ir::ConstId self = domain_.agent_constant[action.agent];
-    if (!eval_.holds(action.pre, belief.data(), slots_.data(), self)) return false;
-    if (action.cost_expr != ir::no_expr) action_cost(call, belief);
+    const std::uint64_t steps_before = eval_.steps();
+    const bool applicable = eval_.holds(action.pre, belief.data(), slots_.data(), self);
+    const std::uint64_t steps_pre = eval_.steps();
+    if (record) {
+        record->applicable = applicable;
+        record->pre_steps = steps_pre - steps_before;
+    }
+    if (!applicable) return false;
+    const std::int64_t cost = action.cost_expr != ir::no_expr ? action_cost(call, belief) : action.cost;
     ctx_.load_call(call);
     eval_.collect_writes(action, belief.data(), slots_.data(), self, writes.belief);
     writes.truth = writes.belief;
     writes.ready = true;
+    if (record) {
+        record->cost = cost;
+        record->effect_steps = eval_.steps() - steps_pre;
+        record->writes_begin = static_cast<std::uint32_t>(compared_writes.size());
+        compared_writes.insert(compared_writes.end(), writes.belief.begin(), writes.belief.end());
+        record->writes_end = static_cast<std::uint32_t>(compared_writes.size());
+    }
     for (const Write& w : writes.belief) eval_.result_of(w, truth[static_cast<std::size_t>(w.instance)]);
     return false;
 }
@@ -116,8 +131,25 @@ bool Beliefs::refinements_differ(const std::vector<Alt>& believed, const std::ve
     if (believed.size() != truthful.size()) return true;
     for (std::size_t k = 0; k < believed.size(); ++k)
         if (believed[k].kind != truthful[k].kind || refined_lists_differ(believed[k], truthful[k])) return true;
+    if (same) {
+        // Equal states: nothing differs, but each action's evaluations are kept for taking it.
+        compared_valid = false;
+        compared.assign(believed.size(), ComparedAction{});
+        compared_writes.clear();
+        for (std::size_t k = 0; k < believed.size(); ++k) {
+            if (believed[k].kind != AltKind::action) continue;
+            const CallId call = space_.head(believed[k].list);
+            try {
+                effects_differ_same(call, truth, belief, &compared[k]);
+            } catch (const RuntimeError& e) {
+                throw ActionError{call, e.message};
+            }
+        }
+        compared_valid = true;
+        return false;
+    }
     for (const auto& alt : believed)
-        if (alt.kind == AltKind::action && effects_differ(space_.head(alt.list), truth, belief, same)) return true;
+        if (alt.kind == AltKind::action && effects_differ(space_.head(alt.list), truth, belief)) return true;
     return false;
 }
 

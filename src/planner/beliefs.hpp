@@ -24,7 +24,10 @@ class Beliefs {
 public:
     explicit Beliefs(SearchContext& context);
     // Ready for another search (Search::reset): no writes are kept.
-    void clear() { writes.ready = false; }
+    void clear() {
+        writes.ready = false;
+        compared_valid = false;
+    }
 
     // A RuntimeError while comparing `call`'s effects (X8.8: the failure names the action's step).
     struct ActionError {
@@ -39,6 +42,22 @@ public:
         bool ready = false;
     };
     ActionWrites writes;
+
+    // What a same-state refinements_differ evaluated for each believed alternative, in order
+    // (`compared_valid`): an action's applicability in the belief, its cost, its writes and the
+    // evaluation steps each part took. Equal truth and belief make these exactly the evaluations
+    // taking the alternative makes, so the human's turn takes them instead, counting the same
+    // steps at the same point (the limits' checks are made at the same counts) and calling host
+    // functions fewer times (they are pure: hatp.hpp, HostFunction).
+    struct ComparedAction {
+        bool applicable = false;
+        std::int64_t cost = 0;
+        std::uint64_t pre_steps = 0, effect_steps = 0;  // holds(pre); then cost and collect_writes
+        std::uint32_t writes_begin = 0, writes_end = 0;  // in compared_writes
+    };
+    std::vector<ComparedAction> compared;
+    std::vector<Write> compared_writes;
+    bool compared_valid = false;
 
     // Whether `call`'s effects (its applicability, cost and writes) differ between the truth and
     // the belief; throws ActionError on a run-time error. `same`: the two hold equal values (then
@@ -82,7 +101,9 @@ public:
 
 private:
     bool effects_differ_unchecked(CallId call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
-    bool effects_differ_same(CallId call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief);
+    // `record`: where to keep the evaluations made (refinements_differ's ComparedAction).
+    bool effects_differ_same(CallId call, const std::vector<ir::Value>& truth, const std::vector<ir::Value>& belief,
+                             ComparedAction* record = nullptr);
     bool refined_lists_differ(const Alt& a, const Alt& b) const;
 
     static constexpr std::uint64_t max_alignment_trials = 4'000'000;

@@ -76,6 +76,9 @@ public:
     void set_step_check(std::function<void()> on_steps) { on_steps_ = std::move(on_steps); }
     std::uint64_t steps() const { return steps_; }
     void reset_steps() { steps_ = 0; }
+    // Counts `n` steps exactly as evaluating them would (for evaluations whose results are kept
+    // and taken instead of being made again).
+    void charge_steps(std::uint64_t n) { count_steps(n); }
 
     bool value_in_type(const ir::Type& type, ir::Value value) const;
     std::string type_text(const ir::Type& type) const;

@@ -76,6 +76,7 @@ void Successors::human_turn(const StateKey& key, Expansion& out) {
     space_.load_into(key.belief, turn_belief_, &turn_belief_held_);
     StateKey current = key;
     const bool other_empty = key.agenda[ir::robot] == space_.empty_list();
+    beliefs_.compared_valid = false;
     try {
         refiner_.refine(ir::human, turn_belief_, key.agenda[ir::human], other_empty, alts_believed_, key.belief);
         if (ctx_.observed && ctx_.options.communicate) {  // PlanOptions::communicate: the stepper's counterfactuals
@@ -102,6 +103,7 @@ void Successors::human_turn(const StateKey& key, Expansion& out) {
                     return;
                 }
                 out.has_pre_step = true;
+                beliefs_.compared_valid = false;  // the belief changes: nothing compared holds for it
                 turn_belief_held_ = -1;
                 out.pre_step = beliefs_.communication(chosen_, turn_truth_, turn_belief_, key.truth, key.belief);
                 turn_belief_held_ = out.pre_step.belief;
@@ -121,8 +123,11 @@ void Successors::human_turn(const StateKey& key, Expansion& out) {
     // first so that references into the stack stay valid too.
     edge_stack_.resize(out.edges_begin + alts_believed_.size());
     out.edges_end = static_cast<std::uint32_t>(edge_stack_.size());
+    const bool reuse = beliefs_.compared_valid && beliefs_.compared.size() == alts_believed_.size();
     for (std::size_t k = 0; k < alts_believed_.size(); ++k)
-        take_human_alternative(current, alts_believed_[k], edge_stack_[out.edges_begin + k]);
+        take_human_alternative(current, alts_believed_[k], edge_stack_[out.edges_begin + k],
+                               reuse ? &beliefs_.compared[k] : nullptr);
+    beliefs_.compared_valid = false;
 }
 
 bool Successors::take_non_action(int agent, const StateKey& key, const Alt& alt, Edge& edge) {
@@ -156,7 +161,8 @@ bool Successors::take_non_action(int agent, const StateKey& key, const Alt& alt,
     return false;
 }
 
-void Successors::take_human_alternative(const StateKey& key, const Alt& alt, Edge& edge) {
+void Successors::take_human_alternative(const StateKey& key, const Alt& alt, Edge& edge,
+                                        const Beliefs::ComparedAction* compared) {
     if (take_non_action(ir::human, key, alt, edge)) return;
     StepRec step;
     step.agent = ir::human;
@@ -165,6 +171,31 @@ void Successors::take_human_alternative(const StateKey& key, const Alt& alt, Edg
         const auto [is_action, target] = ctx_.load_call(call);
         const auto& action = domain_.actions[static_cast<std::size_t>(target)];
         const ir::ConstId self = domain_.agent_constant[ir::human];
+        if (compared) {
+            // Equal truth and belief, the evaluations already made (Beliefs::ComparedAction).
+            eval_.charge_steps(compared->pre_steps);
+            if (!compared->applicable) {
+                step.kind = StepKind::wait;
+                step.cost = domain_.wait_cost[ir::human];
+                finish_step(key, ir::human, step, true, next_truth_, next_belief_, alt.list, false, edge, Known::unchanged);
+                return;
+            }
+            eval_.charge_steps(compared->effect_steps);
+            std::vector<Write>& writes_truth = beliefs_.writes.truth;
+            std::vector<Write>& writes_belief = beliefs_.writes.belief;
+            writes_belief.assign(beliefs_.compared_writes.begin() + compared->writes_begin,
+                                 beliefs_.compared_writes.begin() + compared->writes_end);
+            writes_truth = writes_belief;
+            eval_.perform(writes_belief, next_belief_);
+            eval_.perform(writes_truth, next_truth_);
+            if (ctx_.observed) beliefs_.situation_assessment(next_truth_, next_belief_, beliefs_.assessment_candidates(key));
+            step.kind = StepKind::action;
+            step.call = call;
+            step.cost = compared->cost;
+            finish_step(key, ir::human, step, false, next_truth_, next_belief_, space_.tail(alt.list), false, edge,
+                        Known::belief_is_truth);
+            return;
+        }
         if (!eval_.holds(action.pre, next_belief_.data(), slots_.data(), self)) {
             step.kind = StepKind::wait;
             step.cost = domain_.wait_cost[ir::human];

@@ -65,7 +65,9 @@ private:
     // The part of taking an alternative both agents share; true when it finished the edge (the
     // alternative is not an action).
     bool take_non_action(int agent, const StateKey& key, const Alt& alt, Edge& edge);
-    void take_human_alternative(const StateKey& key, const Alt& alt, Edge& edge);
+    // `compared`: the evaluations a same-state comparison made for this alternative, or null.
+    void take_human_alternative(const StateKey& key, const Alt& alt, Edge& edge,
+                                const Beliefs::ComparedAction* compared);
     void take_robot_alternative(const StateKey& key, const Alt& alt, Edge& edge);
     // What the step's buffers are known to hold, so that they need not be compared or interned
     // again: nothing known, `key`'s own vectors (the step changed neither), the truth changed
