@@ -26,8 +26,9 @@ which the reference always does, but not the writing of it.
     hatpehda_families.py --hatpehda DIR [--family NAME]... [--sizes N,N,...] [--timeout S]
                          [--build BUILD_DIR] [--plans]
 
-Families: boxes-chain, capacity, branching, irrelevant, joint (the definitions are those of
-bench/scale.cpp; not boxes-nested, nor boxes-2023, whose 2023 rules are not on this branch).
+Families: boxes-chain, boxes-nested, capacity, branching, irrelevant, joint (the definitions are
+those of bench/scale.cpp); not boxes-2023, whose 2023 rules are not on the reference's branch
+AAAI23_cleaned.
 """
 import argparse
 import json
@@ -45,6 +46,7 @@ import types
 # The sizes planned by default: small ones, the reference is slow.
 DEFAULT_SIZES = {
     "boxes-chain": [2, 4, 8, 16, 24, 32, 48],
+    "boxes-nested": [2, 4, 8, 16, 24],
     "branching": [2, 4, 8, 16, 24],
     "capacity": [2, 4, 8, 16, 32, 64, 128],
     "irrelevant": [10, 100, 250, 1000],
@@ -111,8 +113,9 @@ def common_state(htpa):
     return state
 
 
-def build_boxes(htpa, n, capacity):
-    """bench/scale.cpp's boxes(n, nested=false, capacity): Preparing Box with chain guards."""
+def build_boxes(htpa, n, nested, capacity):
+    """bench/scale.cpp's boxes(n, nested, capacity): Preparing Box; box i's method of `work`
+    requires box i-1 sent (chain guards) or, `nested`, every earlier box sent."""
     OBS, INF = htpa.ObsType.OBS, htpa.ObsType.INF
     boxes = ["b%d" % i for i in range(1, n + 1)]
     balls = lambda b: "balls(%s)" % b
@@ -160,18 +163,21 @@ def build_boxes(htpa, n, capacity):
 
     # task work() by robot, human: method wi when sent(b{i-1}) and not sent(bi) { prepare(bi); }
     #                              method all_sent when sent(bn) { }
+    # (nested: `sent(b1) and ... and sent(b{i-1}) and not sent(bi)`, `sent(b1) and ... and sent(bn)`)
     def work_method(i):
-        box, earlier = boxes[i], boxes[i - 1] if i > 0 else None
+        box, earlier = boxes[i], boxes[:i] if nested else boxes[max(0, i - 1):i]
 
         def method(agents, s, agent):
-            if (earlier is None or value_of(s, sent(earlier))) and not value_of(s, sent(box)):
+            if all(value_of(s, sent(b)) for b in earlier) and not value_of(s, sent(box)):
                 return [("prepare", box)]
             return False
 
         return named(method, "w%d" % (i + 1))
 
+    finished = boxes if nested else boxes[-1:]
+
     def all_sent(agents, s, agent):
-        return [] if value_of(s, sent(boxes[-1])) else False
+        return [] if all(value_of(s, sent(b)) for b in finished) else False
 
     work = [work_method(i) for i in range(n)] + [named(all_sent, "all_sent")]
 
@@ -294,8 +300,9 @@ def build_divergences(htpa, noise, relevant):
 
 
 BUILDERS = {
-    "boxes-chain": lambda htpa, n: build_boxes(htpa, n, 2),
-    "capacity": lambda htpa, n: build_boxes(htpa, 1, n),
+    "boxes-chain": lambda htpa, n: build_boxes(htpa, n, False, 2),
+    "boxes-nested": lambda htpa, n: build_boxes(htpa, n, True, 2),
+    "capacity": lambda htpa, n: build_boxes(htpa, 1, False, n),
     "branching": build_branching,
     "irrelevant": lambda htpa, n: build_divergences(htpa, n, 1),
     "joint": lambda htpa, n: build_divergences(htpa, 4, n),
@@ -526,13 +533,14 @@ def main():
                 break
         solved = [(n, f) for n, f in rows if f["result"] == "S"]
         growth = exponent([(n, f["cpu"]) for n, f in solved])
+        planning_growth = exponent([(n, f["plan_cpu"]) for n, f in solved if f["plan_cpu"] > 0])
         if growth is not None:
-            print("%-12s reference growth: cpu ~ N^%.2f" % (family, growth))
+            print("%-12s reference growth: cpu ~ N^%.2f, planning alone ~ N^%.2f" % (family, growth, planning_growth or 0))
         if args.build and solved:
             # bench_scale's figure is the planner's wall time; `hatp plan` CPU is the whole process
             # (start, parse, check, plan, print), the same measure as the reference's column.
             times = hatp_times(args.build, family, [n for n, _ in solved])
-            print("\n| N | reference CPU s | hatp ms (bench_scale) | ratio | `hatp plan` CPU ms |")
+            print("| N | reference CPU s | hatp ms (bench_scale) | ratio | `hatp plan` CPU ms |")
             print("|---:|---:|---:|---:|---:|")
             for n, f in solved:
                 ms = times.get(n)
@@ -541,7 +549,7 @@ def main():
                     "%.0f" % (f["cpu"] * 1000 / ms) if ms else "-", f.get("hatp_cpu", 0) * 1000))
             hatp_growth = exponent([(n, times[n]) for n, _ in solved if times.get(n)])
             if hatp_growth is not None:
-                print("\n%s growth: reference CPU ~ N^%.2f, hatp ms ~ N^%.2f" % (family, growth or 0, hatp_growth))
+                print("%-12s hatp growth: ms ~ N^%.2f" % (family, hatp_growth))
         print()
     return status
 
