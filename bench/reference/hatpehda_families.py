@@ -43,14 +43,14 @@ import tempfile
 import time
 import types
 
-# The sizes planned by default: small ones, the reference is slow.
+# The sizes planned by default (those of docs/performance.md): small ones, the reference is slow.
 DEFAULT_SIZES = {
     "boxes-chain": [2, 4, 8, 16, 24, 32, 48],
-    "boxes-nested": [2, 4, 8, 16, 24],
-    "branching": [2, 4, 8, 16, 24],
-    "capacity": [2, 4, 8, 16, 32, 64, 128],
-    "irrelevant": [10, 100, 250, 1000],
-    "joint": [1, 2, 3, 4],
+    "boxes-nested": [2, 4, 8, 16, 24, 32],
+    "capacity": [2, 8, 32, 128, 512],
+    "branching": [2, 8, 24, 100, 1000, 4000],
+    "irrelevant": [2, 8, 32, 128, 512],
+    "joint": [1, 2, 3, 4, 5],
 }
 
 
@@ -495,9 +495,10 @@ def main():
     parser.add_argument("--hatpehda", required=True, metavar="DIR",
                         help="an export of the reference, branch AAAI23_cleaned (the directory holding the hatpehda package)")
     parser.add_argument("--family", action="append", choices=sorted(BUILDERS), help="a family (repeatable; default: all)")
-    parser.add_argument("--sizes", help="comma-separated sizes (default: per family, %s)" % DEFAULT_SIZES)
+    parser.add_argument("--sizes", help="comma-separated sizes (default, per family: %s)" % "; ".join(
+                            "%s %s" % (f, ",".join(map(str, sizes))) for f, sizes in DEFAULT_SIZES.items()))
     parser.add_argument("--timeout", type=float, default=120,
-                        help="seconds per size; a family stops at its first timeout (default 120)")
+                        help="CPU seconds per size (default 120); a family stops at its first size that is not solved")
     parser.add_argument("--build", metavar="BUILD_DIR",
                         help="hatp's build directory (with hatp and bench/bench_scale): compare the plans, time hatp")
     parser.add_argument("--plans", action="store_true", help="print the reference's plans")
@@ -540,12 +541,12 @@ def main():
             # bench_scale's figure is the planner's wall time; `hatp plan` CPU is the whole process
             # (start, parse, check, plan, print), the same measure as the reference's column.
             times = hatp_times(args.build, family, [n for n, _ in solved])
-            print("| N | reference CPU s | hatp ms (bench_scale) | ratio | `hatp plan` CPU ms |")
-            print("|---:|---:|---:|---:|---:|")
+            print("| N | reference CPU s | of which planning | hatp ms (bench_scale) | ratio | `hatp plan` CPU ms |")
+            print("|---:|---:|---:|---:|---:|---:|")
             for n, f in solved:
                 ms = times.get(n)
-                print("| %d | %.2f | %s | %s | %.0f |" % (
-                    n, f["cpu"], "%.2f" % ms if ms is not None else "-",
+                print("| %d | %.2f | %.2f | %s | %s | %.0f |" % (
+                    n, f["cpu"], f["plan_cpu"], "%.2f" % ms if ms is not None else "-",
                     "%.0f" % (f["cpu"] * 1000 / ms) if ms else "-", f.get("hatp_cpu", 0) * 1000))
             hatp_growth = exponent([(n, times[n]) for n, _ in solved if times.get(n)])
             if hatp_growth is not None:
