@@ -1,5 +1,6 @@
 # Each bench/*.cpp is one benchmark program printing its figures (bench_scale: the generated
-# families of docs/performance.md).
+# families of docs/performance.md). bench/reference/ is a Python program, neither built nor run by
+# ctest: the reference implementation on the same families (it needs the reference installed).
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)

@@ -5,7 +5,7 @@ For a family and a size N this program builds, with the API of the public Python
 implementation (HATPEHDA, branch AAAI23_cleaned: the 2022 rules), the same model as
 `bench_scale --emit FAMILY N`, plans it with the reference's new solver (the paper's
 contribution, `with_c`: situation assessment, beliefs and communication), each size in a child
-process of its own with a timeout, and prints the child's CPU seconds (user + system, from
+process of its own with a CPU-time limit, and prints the child's CPU seconds (user + system, from
 wait4's resource usage) and the reference's plan. With --build it also plans the same size
 with hatp (`hatp plan` on `bench_scale --emit`), checks that the two policies have the same
 branches step by step, and runs `bench_scale` on the same sizes to print hatp's milliseconds
@@ -13,9 +13,9 @@ and the ratio. docs/performance.md ("The reference on the same families") gives 
 
 The reference is not part of this repository. Get it with
 
-    git clone --branch AAAI23_cleaned https://github.com/LAAS-HRI/HATPEHDA /tmp/hatpehda
+    git clone --branch AAAI23_cleaned https://github.com/LAAS-HRI/HATPEHDA ../hatpehda
 
-and pass --hatpehda /tmp/hatpehda (the directory that holds the `hatpehda` package). It
+and pass --hatpehda ../hatpehda (the directory that holds the `hatpehda` package). It
 imports `graphviz` for its pictures, which planning does not use: when the module is missing
 this program puts an empty stand-in in its place.
 
@@ -373,7 +373,9 @@ def plan_in_child(hatpehda_dir, family, n, channel):
             stand_in.Digraph = None
             sys.modules["graphviz"] = stand_in
         sys.path.insert(0, hatpehda_dir)
-        sys.setrecursionlimit(100000)  # see main(): the reference deep-copies long task chains
+        # Each task on the reference's agendas links to the task it was refined from, so copying an
+        # agenda recurses as deep as the plan is long: allow it (the thread has a large stack).
+        sys.setrecursionlimit(100000)
         import hatpehda as htpa
         import hatpehda.hatpehda as planner
 
