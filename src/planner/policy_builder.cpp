@@ -75,6 +75,7 @@ Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root
         return index;
     };
     policy.root = node_for(root_link);
+    StepMaker step_maker(ctx_);
     std::size_t materialised = 0;
     std::size_t built = 0;
     while (!pending.empty()) {
@@ -82,9 +83,12 @@ Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root
         const auto [head_link, index] = pending.back();
         pending.pop_back();
         std::uint32_t l = head_link;
+        std::size_t length = 0;
+        for (std::uint32_t k = head_link; links_[k].kind == Link::Kind::step; k = links_[k].next) ++length;
         std::vector<Step> steps;
+        steps.reserve(length);
         while (links_[l].kind == Link::Kind::step) {
-            steps.push_back(make_step(ctx_, steps_[links_[l].ref]));
+            steps.push_back(step_maker.make(steps_[links_[l].ref]));
             materialised += 1 + steps.back().divergences.size() + steps.back().payload.size();
             if (materialised > policy_budget)
                 throw LimitReached{"the policy is too large to return (more than " + std::to_string(policy_budget) +
@@ -132,7 +136,7 @@ Policy PolicyBuilder::build_policy(std::uint32_t root_link, const StateKey& root
     return policy;
 }
 
-PlanOutline PolicyBuilder::outline(std::uint32_t root_link) const {
+PlanOutline PolicyBuilder::outline(std::uint32_t root_link, bool plans) const {
     // The policy's nodes are the chains that start at the root and at the choices' alternatives
     // (a node per chain head, as build_policy makes them); a node's steps run to the next
     // non-step link, so two heads that share a tail each count its steps, like the two nodes
@@ -201,6 +205,24 @@ PlanOutline PolicyBuilder::outline(std::uint32_t root_link) const {
             if (step.kind == StepKind::wait && step.agent != ir::robot) ++result.human_wait_steps;
         });
     });
+    // The 2023 rules: the policy's metrics (summarise_2023: its root node's, which build_policy
+    // takes from the root chain's first other link), and whether some node's success leaves the
+    // human's belief diverging (build_policy's non_rel_div, over every node).
+    if (ctx_.options.semantics == Semantics::v2023) {
+        std::uint32_t l = root_link;
+        while (links_[l].kind == Link::Kind::step) l = links_[l].next;
+        if (l < terminal_extra_.size() && terminal_extra_[l].set) result.metrics = terminal_extra_[l].metrics;
+    }
+    if (!terminal_extra_.empty()) {  // only the 2023 search sets them
+        each_chain(false, [&](std::uint32_t head) {
+            std::uint32_t l = head;
+            while (links_[l].kind == Link::Kind::step) l = links_[l].next;
+            if (links_[l].kind == Link::Kind::success && l < terminal_extra_.size() && terminal_extra_[l].set &&
+                terminal_extra_[l].diverges)
+                result.non_rel_div = true;
+        });
+    }
+    if (plans) result.plans_truncated = plan_texts(root_link, result.plans);
     return result;
 }
 

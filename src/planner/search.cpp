@@ -11,9 +11,19 @@ namespace hatp::planner {
 
 using ir::Value;
 
+namespace {
+
+// Policy::plans of the one-node policy `run` and `plan` return when no chain was built (invalid
+// options, a limit, no memory): that node's failure.
+std::vector<std::string> failure_plans(const Failure& failure) { return {std::string("FAIL:") + to_string(failure.kind)}; }
+
+} // namespace
+
 Search::Search(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
                const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace)
-    : ctx_(domain, problem, options, functions, index, workspace),
+    : functions_(functions),
+      given_index_(index),
+      ctx_(domain, problem, options, functions, index, workspace),
       refiner_(ctx_),
       beliefs_(ctx_),
       successors_(ctx_, refiner_, beliefs_),
@@ -28,6 +38,54 @@ Search::~Search() {
     successors_.release_to(*ctx_.workspace);
     results_.release_to(*ctx_.workspace);
 }
+
+bool Search::reusable_for(const ir::Domain& domain, const std::vector<HostFunction>& functions,
+                          const DomainIndex* index) const {
+    // A search that grew large gives its memory back rather than keep it for small ones.
+    constexpr std::size_t max_kept = 16 * SearchWorkspace::max_kept_bytes;
+    return &domain == &ctx_.domain && &functions == &functions_ && index == given_index_ && index != nullptr &&
+           bytes_in_use() <= max_kept;
+}
+
+void Search::reset(const ir::Problem& problem, const PlanOptions& options) {
+    ctx_.reset(problem, options);
+    refiner_.clear();
+    beliefs_.clear();
+    successors_.clear();
+    results_.clear();
+    info_.clear();
+    frames_.clear();
+    head_stack_.clear();
+    visited_pool_.clear();
+    visited_stack_.clear();
+    record_.clear();
+    frames_2023_.clear();
+    pre_stack_.clear();
+    heads_2023_.clear();
+    on_path_2023_.clear();
+    request_log_.clear();
+    delaying_truth_.clear();
+    root_key_2023_ = Key{};
+    root_turn_2023_ = RootTurn2023{};
+}
+
+void SearchDeleter::operator()(Search* search) const { delete search; }
+
+namespace {
+
+// The workspace's search, reset for `problem` (or a new one when it cannot be reused).
+Search& search_in(SearchWorkspace& workspace, const ir::Domain& domain, const ir::Problem& problem,
+                  const PlanOptions& options, const std::vector<HostFunction>& functions, const DomainIndex* index) {
+    if (workspace.search && workspace.search->reusable_for(domain, functions, index)) {
+        workspace.search->reset(problem, options);
+    } else {
+        workspace.search.reset();  // gives its memory back to the workspace first
+        workspace.search.reset(new Search(domain, problem, options, functions, index, &workspace));
+    }
+    return *workspace.search;
+}
+
+} // namespace
 
 std::size_t Search::bytes_in_use() const {
     return ctx_.space.bytes() + results_.bytes() + frames_.capacity() * sizeof(Frame) +
@@ -200,7 +258,7 @@ std::uint32_t Search::search_loop(Push& push, StateId root) {
 
 std::uint32_t Search::search_root(StateId& root) {
     std::optional<Failure> initial_error;
-    root = StateId{explore_root(initial_error)};
+    root = explore_root(initial_error);
     if (initial_error && initial_error->kind == FailureKind::limit) throw LimitReached{initial_error->message};
     if (initial_error) {
         ctx_.failures.push_back(*initial_error);
@@ -239,19 +297,21 @@ Policy Search::run() {
     return policy;
 }
 
-PlanOutline Search::run_outline() {
+PlanOutline Search::run_outline(bool plans) {
     PlanOutline outline;
     if (const std::string invalid = invalid_options(ctx_.options); !invalid.empty()) {
         outline.failure = Failure{FailureKind::error, "", invalid};
+        if (plans) outline.plans = failure_plans(*outline.failure);
         return outline;
     }
     try {
         StateId root;
-        outline = results_.outline(search_root(root));
+        outline = results_.outline(search_root(root), plans);
     } catch (const LimitReached& stopped) {  // RationalOverflow included
         outline = PlanOutline{};
         outline.status = PlanStatus::limit;
         outline.failure = Failure{FailureKind::limit, "", stopped.what()};
+        if (plans) outline.plans = failure_plans(*outline.failure);
     }
     return outline;
 }
@@ -259,9 +319,11 @@ PlanOutline Search::run_outline() {
 Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
             const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
     try {
+        if (workspace && workspace->keep_search) return search_in(*workspace, domain, problem, options, functions, index).run();
         Search search(domain, problem, options, functions, index, workspace);
         return search.run();
     } catch (const std::bad_alloc&) {
+        if (workspace) workspace->search.reset();
         // The search is gone with its memory, so there is room to say what happened.
         Policy policy;
         policy.status = PlanStatus::limit;
@@ -278,14 +340,19 @@ Policy plan(const ir::Domain& domain, const ir::Problem& problem, const PlanOpti
 namespace hatp::planner {
 
 PlanOutline plan_outline(const ir::Domain& domain, const ir::Problem& problem, const PlanOptions& options,
-                         const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace) {
+                         const std::vector<HostFunction>& functions, const DomainIndex* index, SearchWorkspace* workspace,
+                         bool plans) {
     try {
+        if (workspace && workspace->keep_search)
+            return search_in(*workspace, domain, problem, options, functions, index).run_outline();
         Search search(domain, problem, options, functions, index, workspace);
-        return search.run_outline();
+        return search.run_outline(plans);
     } catch (const std::bad_alloc&) {
+        if (workspace) workspace->search.reset();
         PlanOutline outline;
         outline.status = PlanStatus::limit;
         outline.failure = Failure{FailureKind::limit, "", out_of_memory_message("planning `" + problem.name + "`")};
+        if (plans) outline.plans = failure_plans(*outline.failure);
         return outline;
     }
 }

@@ -57,7 +57,7 @@ SearchContext::SearchContext(const ir::Domain& domain_, const ir::Problem& probl
                              const std::vector<HostFunction>& functions, const DomainIndex* given_index,
                              SearchWorkspace* workspace_)
     : domain(domain_),
-      problem(problem_),
+      problem(&problem_),
       options(options_),
       eval(domain_, functions),
       own_index(given_index ? nullptr : std::make_unique<DomainIndex>(domain_)),
@@ -68,6 +68,18 @@ SearchContext::SearchContext(const ir::Domain& domain_, const ir::Problem& probl
       space(domain_, workspace_),
       slots(slot_count(domain_), 0) {
     eval.set_step_check([this] { limits.check(); });
+}
+
+void SearchContext::reset(const ir::Problem& next_problem, const PlanOptions& next_options) {
+    problem = &next_problem;
+    options = next_options;
+    observed = options.beliefs == BeliefModel::observed;
+    limits.restart();
+    eval.reset_steps();
+    space.clear();
+    std::fill(slots.begin(), slots.end(), 0);
+    failures.clear();
+    payloads.clear();
 }
 
 Step make_step(const SearchContext& context, const StepRec& rec) {
@@ -88,6 +100,36 @@ Step make_step(const SearchContext& context, const StepRec& rec) {
         step.payload.push_back(InstanceValue{domain.instances[static_cast<std::size_t>(context.payloads[p].first)].text,
                                              domain.value_text(context.payloads[p].first, context.payloads[p].second)});
     step.divergences = divergences_between(context, rec.truth, rec.belief);
+    return step;
+}
+
+Step StepMaker::make(const StepRec& rec) {
+    if (rec.kind != StepKind::action) return make_step(ctx_, rec);
+    if (slot_of_call_.size() <= rec.call.value) slot_of_call_.resize(rec.call.value + 1, -1);
+    std::int32_t& slot = slot_of_call_[rec.call.value];
+    // A call's first step is made whole: only a call met again is worth keeping the texts of.
+    if (slot == -1) {
+        slot = -2;
+        return make_step(ctx_, rec);
+    }
+    if (slot == -2) {
+        StepRec bare;
+        bare.kind = StepKind::action;
+        bare.call = rec.call;
+        named_.push_back(make_step(ctx_, bare));
+        slot = static_cast<std::int32_t>(named_.size() - 1);
+    }
+    const Step& named = named_[static_cast<std::size_t>(slot)];
+    Step step;
+    step.agent = rec.agent == ir::robot ? AgentRole::robot : AgentRole::human;
+    step.kind = rec.kind;
+    step.cost = rec.cost;
+    step.name = named.name;
+    step.args = named.args;
+    for (auto p = rec.payload_begin; p < rec.payload_end; ++p)
+        step.payload.push_back(InstanceValue{ctx_.domain.instances[static_cast<std::size_t>(ctx_.payloads[p].first)].text,
+                                             ctx_.domain.value_text(ctx_.payloads[p].first, ctx_.payloads[p].second)});
+    step.divergences = divergences_between(ctx_, rec.truth, rec.belief);
     return step;
 }
 
