@@ -34,7 +34,7 @@ inline std::int64_t instance_or_none(const ir::Attribute& attr, const Value* arg
 Evaluator::Evaluator(const Program& program, const std::vector<HostFunction>& functions)
     : program_(program),
       domain_(program.domain()),
-      code_(&program.code(0)),
+      code_(program.codes()),
       children_(program.children()),
       tables_(program.instance_tables()),
       functions_(functions),
@@ -111,6 +111,13 @@ inline Value Evaluator::leaf_value(const Code& code, const Value* state, const V
 }
 
 namespace {
+// `a op b` for `+`, `-` and `*` into `result`; false when it overflows.
+inline bool arithmetic_fits(Expr::Op op, Value a, Value b, Value& result) {
+    if (op == Expr::Op::add) return !__builtin_add_overflow(a, b, &result);
+    if (op == Expr::Op::sub) return !__builtin_sub_overflow(a, b, &result);
+    return !__builtin_mul_overflow(a, b, &result);
+}
+
 inline bool compare(Expr::Op op, Value a, Value b) {
     switch (op) {
     case Expr::Op::eq: return a == b;
@@ -136,11 +143,7 @@ inline Value Evaluator::arithmetic_leaves(ir::ExprId id, const Value* state, con
     const Value a = leaf(code_[code.a], state, slots, self);
     const Value b = leaf(code_[code.b], state, slots, self);
     Value r = 0;
-    bool overflow = false;
-    if (code.op == Expr::Op::add) overflow = __builtin_add_overflow(a, b, &r);
-    else if (code.op == Expr::Op::sub) overflow = __builtin_sub_overflow(a, b, &r);
-    else overflow = __builtin_mul_overflow(a, b, &r);
-    if (overflow) fail_at(id, "arithmetic overflow");
+    if (!arithmetic_fits(code.op, a, b, r)) fail_at(id, "arithmetic overflow");
     return r;
 }
 
@@ -233,11 +236,7 @@ Value Evaluator::run(ir::ExprId id, const Value* state, Value* slots, ir::ConstI
         const Value a = sub(code.a);
         const Value b = sub(code.b);
         Value r = 0;
-        bool overflow = false;
-        if (code.op == Expr::Op::add) overflow = __builtin_add_overflow(a, b, &r);
-        else if (code.op == Expr::Op::sub) overflow = __builtin_sub_overflow(a, b, &r);
-        else overflow = __builtin_mul_overflow(a, b, &r);
-        if (overflow) fail_at(id, "arithmetic overflow");
+        if (!arithmetic_fits(code.op, a, b, r)) fail_at(id, "arithmetic overflow");
         return r;
     }
     case Code::Kind::compare:

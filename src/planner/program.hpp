@@ -84,6 +84,7 @@ public:
 
     const ir::Domain& domain() const { return domain_; }
     const Code& code(ir::ExprId id) const { return code_[static_cast<std::size_t>(id)]; }
+    const Code* codes() const { return code_.data(); }  // the array `code` indexes (may be empty)
     const EffectCode& effect(std::int32_t index) const { return effects_[static_cast<std::size_t>(index)]; }
     const std::int32_t* children() const { return children_.data(); }
     const std::int32_t* instance_tables() const { return instance_tables_.data(); }
